@@ -1,0 +1,5 @@
+# Benchmarks: programs that print figures; they assert nothing and are not part of the tests.
+add_executable(bench_physics physics_bench.cc)
+target_link_libraries(bench_physics PRIVATE gf_sim gf_warnings)
+target_compile_definitions(bench_physics PRIVATE GUIDEFLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(bench_physics PROPERTIES OUTPUT_NAME physics)

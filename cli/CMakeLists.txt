@@ -1,0 +1,13 @@
+# guidefleet: the front door. Thin: parse options, wire the modules, run. It sits on top of every
+# module, which is why it is its own folder rather than part of orchestrator/ (which must never
+# include worker/, while `guidefleet plan` and `guidefleet worker` will).
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/cli/version.h @ONLY)
+add_executable(guidefleet
+  main.cc
+  scene_commands.cc
+  sim_commands.cc
+)
+target_include_directories(guidefleet PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_link_libraries(guidefleet PRIVATE gf_sim gf_core gf_warnings CLI11::CLI11 spdlog::spdlog)
+# The quick-start scripts and the tests expect build/guidefleet.
+set_target_properties(guidefleet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

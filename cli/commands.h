@@ -1,0 +1,13 @@
+// The subcommands of the `guidefleet` front door. Each Register* function adds its commands to
+// the root app; a command's callback stores its exit status in `exit_code` (0 success, 1 the
+// command ran and found a problem or failed, 2 bad usage).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace gf::cli {
+
+void RegisterSceneCommands(CLI::App& root, int& exit_code);
+void RegisterSimCommands(CLI::App& root, int& exit_code);
+
+}  // namespace gf::cli

@@ -1,0 +1,12 @@
+# Every dependency comes from Debian 12 packages; scripts/setup.sh installs them.
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
+if(GUIDEFLEET_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()

@@ -1,0 +1,35 @@
+// The robot's planar gripper, the one geometry that the physics model, the scene checker and the
+// renderer all draw from. Parts are axis-aligned rectangles in the end-effector frame: the origin
+// is the end-effector point between the open fingers, +x points along the gripper axis out of the
+// fingers. The forearm reaches back far enough to leave the shelf through its open side.
+#pragma once
+
+#include <array>
+#include <numbers>
+#include <string_view>
+#include <vector>
+
+#include <core/geometry2d.h>
+#include <core/pose2.h>
+
+namespace gf::core {
+
+struct RobotPart {
+  std::string_view name;
+  double x_min, x_max, y_min, y_max;  // metres, end-effector frame
+};
+
+inline constexpr std::array<RobotPart, 4> kRobotParts = {{
+    {"palm", -0.070, -0.040, -0.055, 0.055},
+    {"finger_left", -0.040, 0.045, 0.040, 0.055},
+    {"finger_right", -0.040, 0.045, -0.055, -0.040},
+    {"forearm", -0.620, -0.070, -0.030, 0.030},
+}};
+
+// The hand may turn at most this far either side of facing straight into the shelf (paper: pi/4).
+inline constexpr double kRobotYawLimit = std::numbers::pi / 4.0;
+
+// The robot's parts placed at end-effector pose `ee`, in kRobotParts order.
+std::vector<OrientedBox> RobotFootprint(const Pose2& ee);
+
+}  // namespace gf::core

@@ -1,0 +1,29 @@
+# gf_sim: scene files, the randomizer, rendering, MJCF generation and the MuJoCo World.
+# The only module that calls MuJoCo.
+include(EmbedScenes)
+# Natural order: paper-s1 ... paper-s10.
+set(GF_PAPER_SCENES)
+foreach(i RANGE 1 10)
+  list(APPEND GF_PAPER_SCENES ${PROJECT_SOURCE_DIR}/scenes/paper/paper-s${i}.json)
+endforeach()
+gf_embed_scenes(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cc FILES ${GF_PAPER_SCENES})
+
+add_library(gf_sim
+  builtin_scenes.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cc
+  fidelity.cc
+  mjcf.cc
+  mujoco_log.cc
+  physics_settings.cc
+  png_export.cc
+  push_cases.cc
+  scene_generator.cc
+  scene_check.cc
+  scene_json.cc
+  scene_render.cc
+  world.cc
+  world_model.cc
+)
+target_link_libraries(gf_sim
+  PUBLIC gf_core
+  PRIVATE gf_warnings mujoco::mujoco spdlog::spdlog nlohmann_json::nlohmann_json PkgConfig::RSVG)

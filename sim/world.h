@@ -1,0 +1,111 @@
+// World: one simulation of a WorldModel, owned by one thread. It holds its own mjData; the model
+// is shared read-only. Everything the planner needs to treat the physics as a state propagator:
+// get and set the exact state, propagate a control for a duration, and ask whether a state is
+// valid and whether the goal object is in the gripper.
+//
+// Determinism: the same state and control give bit-identical results, in any World of the same
+// model, on any thread. Not thread-safe: one World per thread.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <core/pose2.h>
+#include <sim/world_model.h>
+
+struct mjData_;
+
+namespace gf::sim {
+
+// A robot velocity command in the world frame: m/s and rad/s.
+struct RobotControl {
+  double vx = 0.0;
+  double vy = 0.0;
+  double wz = 0.0;
+};
+
+// Everything needed to continue a simulation exactly: joint positions and velocities, and the
+// solver's warm start (MuJoCo's only other history).
+struct WorldState {
+  std::vector<double> qpos;
+  std::vector<double> qvel;
+  std::vector<double> qacc_warmstart;
+  bool operator==(const WorldState&) const = default;
+};
+
+// The paper's validity rules (docs/physics.md).
+enum class Violation {
+  kNone,
+  kObjectOffShelf,     // an object's centre left the shelf interior
+  kRobotTouchesShelf,  // the robot touches a wall or the surface
+  kShelfForce,         // a contact force on a wall above kMaxShelfForce
+  kObjectTilted,       // an object tilted more than kMaxTilt
+  kUnstable,           // the physics diverged (MuJoCo rejected the accelerations)
+};
+
+inline constexpr double kMaxShelfForce = 9.0;  // newtons
+inline constexpr double kMaxTilt = 0.1;        // radians
+// The goal object is in the gripper when its centre is this close to the end-effector point.
+inline constexpr double kReachRadius = 0.07;
+
+struct Validity {
+  Violation violation = Violation::kNone;
+  int object = -1;     // the object concerned, when there is one
+  double value = 0.0;  // the force (N) or tilt (rad) that broke the rule
+  bool ok() const { return violation == Violation::kNone; }
+  std::string Describe(const core::Scene& scene) const;
+};
+
+struct PropagateResult {
+  Validity validity;  // the first violation met; propagation stops there
+  int steps = 0;      // physics steps taken
+};
+
+class World {
+ public:
+  // A world at the scene's start state.
+  explicit World(const WorldModel& model);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const WorldModel& model() const { return model_; }
+
+  // Back to the scene's start: robot and objects at their poses, at rest.
+  void Reset();
+  WorldState GetState() const;
+  // Sizes must match the model (checked).
+  void SetState(const WorldState& state);
+
+  core::Pose2 RobotPose() const;  // the end-effector pose
+  core::Pose2 ObjectPose(size_t i) const;
+  double ObjectTilt(size_t i) const;  // angle between the object's axis and the vertical
+  std::vector<core::Pose2> ObjectPoses() const;
+  // Teleports (velocities of what moved are zeroed). The yaw is taken on the branch nearest the
+  // direction facing into the shelf.
+  void SetRobotPose(const core::Pose2& ee);
+  void SetObjectPose(size_t i, const core::Pose2& pose);
+
+  // Holds `control` for `duration_s` (rounded to whole timesteps), checking the validity rules
+  // after every step and stopping at the first violation.
+  PropagateResult Propagate(const RobotControl& control, double duration_s);
+
+  // Queries on the current state.
+  Validity CheckValidity() const;
+  bool RobotTouchesShelf() const;
+  double MaxShelfContactForce() const;  // newtons, over wall contacts
+  std::vector<size_t> ObjectsTouchedByRobot() const;
+  bool GoalInGripper() const;
+  double time_s() const;
+
+ private:
+  void EnsureForward() const;
+  Validity CheckContacts() const;
+  Validity CheckPositions() const;
+
+  const WorldModel& model_;
+  mjData_* data_;
+  mutable bool forward_stale_ = true;
+};
+
+}  // namespace gf::sim
