@@ -11,7 +11,12 @@ namespace {
 
 constexpr int kAttemptsPerObject = 20000;
 
-double Round(double v, double unit) { return std::round(v / unit) * unit; }
+// Rounds to `decimals` places; dividing by the power of ten gives the double nearest the decimal
+// value, so the written file shows e.g. 1.68671 rather than 1.6867100000000002.
+double Round(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(v * scale) / scale;
+}
 
 // Rotates a point given in "shelf coordinates" (depth from the open side, lateral offset) into the
 // world, so one sampler serves every open side.
@@ -93,8 +98,8 @@ core::Result<core::Scene> GenerateScene(const GeneratorOptions& o) {
     // The last `boxes` objects are boxes, so the goal is always a cylinder as in the paper.
     if (index >= o.objects - o.boxes) {
       object.shape = core::ObjectShape::kBox;
-      object.size_x = Round(rng.Uniform(o.box_min_side_m, o.box_max_side_m), 1e-3);
-      object.size_y = Round(rng.Uniform(o.box_min_side_m, o.box_max_side_m), 1e-3);
+      object.size_x = Round(rng.Uniform(o.box_min_side_m, o.box_max_side_m), 3);
+      object.size_y = Round(rng.Uniform(o.box_min_side_m, o.box_max_side_m), 3);
     } else {
       object.radius = r;
     }
@@ -106,8 +111,8 @@ core::Result<core::Scene> GenerateScene(const GeneratorOptions& o) {
                                    : rng.Uniform(reach, depth - reach);
       const double lateral = rng.Uniform(-0.5 * frame.width + reach, 0.5 * frame.width - reach);
       const core::Vec2 p = frame.At(frame.depth - from_back, lateral);
-      object.pose = {Round(p.x(), 1e-5), Round(p.y(), 1e-5),
-                     Round(rng.Uniform(-std::numbers::pi, std::numbers::pi), 1e-5)};
+      object.pose = {Round(p.x(), 5), Round(p.y(), 5),
+                     Round(rng.Uniform(-std::numbers::pi, std::numbers::pi), 5)};
       placed = Fits(scene, object, o.min_gap_m);
     }
     if (!placed) {

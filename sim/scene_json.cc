@@ -46,6 +46,21 @@ struct DuplicateKey {
 // Tracks the JSON path of every parse event so that duplicate keys can be reported where they are.
 class PathTracker {
  public:
+  // The path of the containing object or array.
+  std::string Path() const {
+    std::string path;
+    for (const Frame& frame : frames_) path += frame.segment;
+    return path.empty() ? "$" : path;
+  }
+
+  // Where the parser is now: the field whose key was read last, or the next array slot.
+  std::string CurrentPath() const {
+    if (frames_.empty()) return "$";
+    const Frame& frame = frames_.back();
+    if (frame.is_array) return Path() + "[" + std::to_string(frame.count) + "]";
+    return frame.key.empty() ? Path() : Path() + "." + frame.key;
+  }
+
   bool operator()(int depth, json::parse_event_t event, json& parsed) {
     switch (event) {
       case json::parse_event_t::object_start:
@@ -87,12 +102,6 @@ class PathTracker {
     return "." + parent.key;
   }
 
-  std::string Path() const {
-    std::string path;
-    for (const Frame& frame : frames_) path += frame.segment;
-    return path;
-  }
-
   std::vector<Frame> frames_;
 };
 
@@ -113,10 +122,17 @@ std::string LineColumn(std::string_view text, size_t byte) {
 // nlohmann's messages start with "[json.exception.parse_error.101] parse error at line 1,
 // column 2: "; keep only what follows, since we print the position ourselves.
 std::string ParseErrorReason(const std::string& what) {
+  std::string reason = what;
+  if (reason.starts_with("[json.exception.")) {
+    const size_t end = reason.find("] ");
+    if (end != std::string::npos) reason = reason.substr(end + 2);
+  }
   const std::string marker = ": ";
-  size_t pos = what.find("parse error");
-  if (pos != std::string::npos) pos = what.find(marker, pos);
-  return pos == std::string::npos ? what : what.substr(pos + marker.size());
+  if (reason.starts_with("parse error")) {
+    const size_t pos = reason.find(marker);
+    if (pos != std::string::npos) reason = reason.substr(pos + marker.size());
+  }
+  return reason;
 }
 
 enum class Sign { kAny, kPositive };
@@ -342,13 +358,24 @@ std::string FormatProblems(const SceneProblems& problems, const std::string& pre
 SceneParse ParseSceneJson(std::string_view text) {
   SceneParse result;
   json doc;
+  PathTracker tracker;
   try {
-    doc = json::parse(text.begin(), text.end(), PathTracker(), /*allow_exceptions=*/true,
-                      /*ignore_comments=*/false);
+    doc = json::parse(
+        text.begin(), text.end(),
+        [&tracker](int depth, json::parse_event_t event, json& parsed) {
+          return tracker(depth, event, parsed);
+        },
+        /*allow_exceptions=*/true, /*ignore_comments=*/false);
   } catch (const json::parse_error& e) {
-    result.problems.push_back({"$", "invalid JSON at " +
-                                        LineColumn(text, e.byte == 0 ? 0 : e.byte - 1) + ": " +
-                                        ParseErrorReason(e.what())});
+    result.problems.push_back({tracker.CurrentPath(),
+                               "invalid JSON at " + LineColumn(text, e.byte == 0 ? 0 : e.byte - 1) +
+                                   ": " + ParseErrorReason(e.what())});
+    return result;
+  } catch (const json::out_of_range& e) {
+    // The only range error of parsing: a number beyond double's range, such as 1e999.
+    result.problems.push_back(
+        {tracker.CurrentPath(),
+         "expected a finite number, got one out of range (" + ParseErrorReason(e.what()) + ")"});
     return result;
   } catch (const DepthExceeded&) {
     result.problems.push_back({"$", "nested deeper than " + std::to_string(kMaxDepth) +
@@ -359,7 +386,8 @@ SceneParse ParseSceneJson(std::string_view text) {
         {e.path + "." + e.key, "duplicate key " + Quoted(e.key) + "; every field may appear once"});
     return result;
   } catch (const json::exception& e) {
-    result.problems.push_back({"$", std::string("invalid JSON: ") + e.what()});
+    result.problems.push_back(
+        {tracker.CurrentPath(), std::string("invalid JSON: ") + ParseErrorReason(e.what())});
     return result;
   }
   core::Scene scene;

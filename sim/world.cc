@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include <mujoco/mujoco.h>
 
@@ -124,7 +125,8 @@ void World::SetRobotPose(const core::Pose2& ee) {
   double* q = data_->qpos + model_.robot_qpos();
   q[0] = ee.x;
   q[1] = ee.y;
-  q[2] = inward + core::WrapAngle(ee.yaw - inward);
+  const double turn = ee.yaw - inward;
+  q[2] = std::abs(turn) <= std::numbers::pi ? ee.yaw : inward + core::WrapAngle(turn);
   double* v = data_->qvel + model_.robot_qvel();
   v[0] = v[1] = v[2] = 0.0;
   forward_stale_ = true;

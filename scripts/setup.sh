@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages guidefleet needs (only those missing), then configures and builds
+# it into build/. Run as root, or as a user with sudo. Used by both quick-start commands.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  cmake g++ pkg-config ninja-build
+  libeigen3-dev
+  libmujoco-dev libqhull-dev libgl-dev
+  libspdlog-dev nlohmann-json3-dev libcli11-dev
+  librsvg2-dev fonts-dejavu-core
+  libgtest-dev libgmock-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "==> installing ${#missing[@]} missing Debian packages: ${missing[*]}"
+  sudo=()
+  if [ "$(id -u)" -ne 0 ]; then sudo=(sudo); fi
+  "${sudo[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  echo "==> all ${#packages[@]} Debian packages present"
+fi
+
+echo "==> configuring and building into build/"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j "$(nproc)"

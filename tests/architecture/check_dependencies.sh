@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The dependency rules of docs/architecture.md, checked on the sources: which module may include
+# which third-party headers and which other modules. Prints every violation; exits 1 if any.
+set -u
+root=${1:?usage: check_dependencies.sh SOURCE_DIR}
+cd "$root" || exit 2
+status=0
+
+# forbid WHAT PATTERN DIRS...: no file under DIRS may include a header matching PATTERN.
+forbid() {
+  local what=$1 pattern=$2
+  shift 2
+  local hits
+  hits=$(grep -rnE --include='*.h' --include='*.cc' "^#include <${pattern}" "$@" 2>/dev/null)
+  if [ -n "$hits" ]; then
+    echo "violation: $what"
+    echo "$hits" | sed 's/^/  /'
+    status=1
+  fi
+}
+
+modules="core sim worker hardware idl operator_queue orchestrator analytics cli bench"
+others() { for m in $modules; do [ "$m" != "$1" ] && [ -d "$m" ] && echo "$m"; done; }
+
+forbid "only sim/ calls MuJoCo" 'mujoco/' $(others sim)
+forbid "only idl/ includes dds/dds.h" 'dds/' $(others idl)
+forbid "only worker/planning/ sees OMPL" 'ompl/' $(others worker) $(ls -d worker/* 2>/dev/null | grep -v '^worker/planning$')
+forbid "only analytics/ touches SQLite" 'sqlite3' $(others analytics)
+forbid "core depends on Eigen only" '(sim|worker|hardware|idl|operator_queue|orchestrator|analytics|cli)/' core
+forbid "core depends on Eigen only" '(spdlog|nlohmann|CLI|mujoco|ompl|dds|boost)' core
+forbid "sim depends on core only" '(worker|hardware|idl|operator_queue|orchestrator|analytics|cli)/' sim
+forbid "operator_queue and orchestrator never include worker" 'worker/' operator_queue orchestrator
+forbid "operator_queue is pure logic below orchestrator" '(orchestrator|worker|hardware|sim)/' operator_queue
+forbid "idl depends on core only" '(sim|worker|hardware|operator_queue|orchestrator|analytics|cli)/' idl
+forbid "analytics depends on core only" '(sim|worker|hardware|idl|operator_queue|orchestrator|cli)/' analytics
+forbid "worker does not include the modules above it" '(hardware|operator_queue|orchestrator|analytics|cli)/' worker
+forbid "nothing includes the CLI" 'cli/' $(others cli)
+# No source file includes another .cc file.
+if grep -rnE --include='*.h' --include='*.cc' '^#include [<"].*\.cc[>"]' $modules tests 2>/dev/null; then
+  echo "violation: a .cc file is included"
+  status=1
+fi
+[ $status -eq 0 ] && echo "dependency rules hold"
+exit $status

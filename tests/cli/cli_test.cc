@@ -1,0 +1,200 @@
+// The guidefleet binary as a user runs it: exit codes, messages and files.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "../support/scene_mutator.h"
+
+namespace gf {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+struct Outcome {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("gf_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs guidefleet with `args` (already shell-quoted where needed), bounded by a timeout.
+  Outcome Guidefleet(const std::string& args) {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string command = "cd '" + dir_.string() + "' && timeout 120 '" + GUIDEFLEET_BINARY +
+                                "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    Outcome run;
+    run.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    run.out = Slurp(out);
+    run.err = Slurp(err);
+    return run;
+  }
+
+  std::string Paper(int n) const {
+    return std::string(GUIDEFLEET_SOURCE_DIR) + "/scenes/paper/paper-s" + std::to_string(n) +
+           ".json";
+  }
+
+  fs::path Write(const std::string& name, const std::string& text) {
+    const fs::path path = dir_ / name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CliTest, VersionAndHelpOnEveryCommand) {
+  const Outcome version = Guidefleet("--version");
+  EXPECT_EQ(version.code, 0);
+  EXPECT_THAT(version.out, HasSubstr("guidefleet 0.1.0"));
+  for (const char* command : {"", "scene", "scene check", "scene generate", "scene render", "sim",
+                              "sim push", "sim fidelity"}) {
+    const Outcome help = Guidefleet(std::string(command) + " --help");
+    EXPECT_EQ(help.code, 0) << command;
+    EXPECT_THAT(help.out, HasSubstr("Usage:")) << command;
+  }
+}
+
+TEST_F(CliTest, BadUsageExitsTwoWithAReason) {
+  const Outcome none = Guidefleet("");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_THAT(none.err, HasSubstr("subcommand is required"));
+  const Outcome bad_level = Guidefleet("--log-level loud scene check x");
+  EXPECT_EQ(bad_level.code, 2);
+  EXPECT_THAT(bad_level.err, HasSubstr("--log-level"));
+  const Outcome bad_count = Guidefleet("scene generate --seed 1 --objects 0");
+  EXPECT_EQ(bad_count.code, 2);
+  EXPECT_THAT(bad_count.err, HasSubstr("--objects"));
+}
+
+TEST_F(CliTest, SceneCheckAcceptsThePaperScenes) {
+  std::string files;
+  for (int i = 1; i <= 10; ++i) files += " '" + Paper(i) + "'";
+  const Outcome run = Guidefleet("scene check" + files);
+  EXPECT_EQ(run.code, 0) << run.out << run.err;
+  EXPECT_THAT(run.out, HasSubstr("paper-s7.json: ok (10 objects)"));
+  EXPECT_THAT(run.out, HasSubstr("10 of 10 files valid"));
+}
+
+TEST_F(CliTest, SceneCheckPrintsEveryProblemWithFileAndPath) {
+  std::string text = Slurp(Paper(1));
+  text.replace(text.find("\"radius\": 0.03"), 14, "\"radius\": -1");  // first object
+  text.replace(text.find("\"mass\": 10.0"), 12, "\"mass\": \"heavy\"");
+  const fs::path bad = Write("bad.json", text);
+  const fs::path broken = Write("broken.json", "{\"name\": \"x\",\n \"shelf\": [}\n");
+  const Outcome run = Guidefleet("scene check bad.json broken.json '" + Paper(2) + "'");
+  EXPECT_EQ(run.code, 1);
+  EXPECT_THAT(run.out,
+              HasSubstr("bad.json: $.objects[0].radius: must be positive (metres), got -1"));
+  EXPECT_THAT(
+      run.out,
+      HasSubstr(
+          "bad.json: $.objects[0].mass: expected a positive number (kilograms), got a string"));
+  EXPECT_THAT(run.out, HasSubstr("broken.json: $.shelf[0]: invalid JSON at line 2, column 12"));
+  EXPECT_THAT(run.out, HasSubstr("paper-s2.json: ok"));
+  EXPECT_THAT(run.out, HasSubstr("1 of 3 files valid"));
+  const Outcome quiet = Guidefleet("scene check --quiet '" + Paper(2) + "'");
+  EXPECT_EQ(quiet.code, 0);
+  EXPECT_EQ(quiet.out, "");
+  const Outcome missing = Guidefleet("scene check nowhere.json");
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_THAT(missing.out, HasSubstr("nowhere.json: $: cannot read: no such file"));
+}
+
+TEST_F(CliTest, SceneCheckSurvivesHundredsOfMutatedFiles) {
+  constexpr int kFiles = 300;
+  std::string files;
+  for (int i = 0; i < kFiles; ++i) {
+    const std::string name = "m" + std::to_string(i) + ".json";
+    Write(name, testing::MutateScene(Slurp(Paper(1 + i % 10)), 1000 + static_cast<uint64_t>(i)));
+    files += " " + name;
+  }
+  const Outcome run = Guidefleet("scene check --quiet" + files);
+  ASSERT_EQ(run.code, 1) << "crashed or hung? stderr: " << run.err;
+  // Every reported line names its file and a JSON path.
+  std::istringstream lines(run.out);
+  std::string line;
+  int reported = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_THAT(line, ::testing::MatchesRegex("m[0-9]+\\.json: \\$.*: .+")) << line;
+    ++reported;
+  }
+  EXPECT_GE(reported, kFiles / 2);
+}
+
+TEST_F(CliTest, SceneGenerateIsRepeatableAndValid) {
+  const Outcome a = Guidefleet("scene generate --seed 12");
+  const Outcome b = Guidefleet("scene generate --seed 12");
+  ASSERT_EQ(a.code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_THAT(a.out, HasSubstr("\"name\": \"generated-seed-12\""));
+  const Outcome to_file =
+      Guidefleet("scene generate --seed 12 --objects 12 --boxes 3 --out g.json");
+  ASSERT_EQ(to_file.code, 0) << to_file.err;
+  EXPECT_THAT(to_file.err, HasSubstr("wrote g.json: 12 objects (3 boxes), seed 12"));
+  const Outcome check = Guidefleet("scene check g.json");
+  EXPECT_EQ(check.code, 0) << check.out;
+  const Outcome full = Guidefleet("scene generate --seed 1 --objects 200");
+  EXPECT_EQ(full.code, 1);
+  EXPECT_THAT(full.err, HasSubstr("could not place object"));
+}
+
+TEST_F(CliTest, SceneRenderWritesAPicture) {
+  const Outcome run = Guidefleet("scene render builtin:paper-s3 --out s3.png");
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_GT(fs::file_size(dir_ / "s3.png"), 10000u);
+  const Outcome svg = Guidefleet("scene render '" + Paper(4) + "'");
+  ASSERT_EQ(svg.code, 0) << svg.err;
+  EXPECT_THAT(Slurp(dir_ / "paper-s4.svg"), HasSubstr(">o10</text>"));
+  const Outcome unknown = Guidefleet("scene render builtin:paper-s99");
+  EXPECT_EQ(unknown.code, 1);
+  EXPECT_THAT(unknown.err,
+              HasSubstr("no such built-in scene; built-in scenes are paper-s1, paper-s2"));
+}
+
+TEST_F(CliTest, SimPushSaysWhatMovedAndDrawsIt) {
+  const Outcome run = Guidefleet("sim push --out push.svg");
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("scene builtin:paper-s1 (paper-s1): 10 objects, goal o3"));
+  EXPECT_THAT(run.out, HasSubstr("what moved"));
+  EXPECT_THAT(run.out,
+              ::testing::ContainsRegex("\n  o4 +\\(1\\.4780, 0\\.0384\\) +\\(1\\.5[0-9]+"));
+  EXPECT_THAT(run.out, HasSubstr("every state stayed valid"));
+  EXPECT_THAT(Slurp(dir_ / "push.svg"), HasSubstr("<polyline"));
+  const Outcome bad = Guidefleet("sim push --object o42");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("paper-s1 has no object 'o42'; its objects are o1, o2"));
+  const Outcome authors =
+      Guidefleet("sim push builtin:paper-s2 --object o5 --physics authors --out p.png");
+  EXPECT_EQ(authors.code, 0) << authors.err;
+  EXPECT_THAT(authors.out, HasSubstr("physics: dt 0.001 s"));
+}
+
+}  // namespace
+}  // namespace gf
