@@ -1,6 +1,7 @@
 // guidefleet sim push | fidelity
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -36,7 +37,7 @@ struct PushArgs {
 // The object nearest the robot's start that is not the goal, or the goal if it is alone.
 size_t DefaultTarget(const core::Scene& scene) {
   size_t best = 0;
-  double best_distance = INFINITY;
+  double best_distance = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const double d = (scene.objects[i].pose.position() - scene.robot.position()).norm();
     if (!scene.objects[i].goal && d < best_distance) {

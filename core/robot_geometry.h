@@ -19,10 +19,13 @@ struct RobotPart {
   double x_min, x_max, y_min, y_max;  // metres, end-effector frame
 };
 
+// The palm's front face: where a forward push meets the object, 4 cm behind the end-effector point.
+inline constexpr double kPalmFaceX = -0.040;
+
 inline constexpr std::array<RobotPart, 4> kRobotParts = {{
-    {"palm", -0.070, -0.040, -0.055, 0.055},
-    {"finger_left", -0.040, 0.045, 0.040, 0.055},
-    {"finger_right", -0.040, 0.045, -0.055, -0.040},
+    {"palm", -0.070, kPalmFaceX, -0.055, 0.055},
+    {"finger_left", kPalmFaceX, 0.045, 0.040, 0.055},
+    {"finger_right", kPalmFaceX, 0.045, -0.055, -0.040},
     {"forearm", -0.620, -0.070, -0.030, 0.030},
 }};
 

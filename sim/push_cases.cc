@@ -48,8 +48,7 @@ std::vector<PushCase> MakePushCases(const core::Scene& scene, size_t count, uint
     for (int attempt = 0; attempt < kAttemptsPerCase; ++attempt) {
       const double aim = inward + rng.Uniform(-kMaxAimError, kMaxAimError);
       const core::Vec2 dir(std::cos(aim), std::sin(aim));
-      // Palm face sits at x = -0.04 in the end-effector frame.
-      const double back = core::EnclosingRadius(target) + kStandOff + 0.04;
+      const double back = core::EnclosingRadius(target) + kStandOff - core::kPalmFaceX;
       const core::Vec2 ee = target.pose.position() - back * dir;
       const core::Pose2 start{ee.x(), ee.y(), aim};
       if (!RobotStartIsFree(scene, start)) continue;
@@ -88,8 +87,8 @@ PushCase MakeStraightPush(const core::Scene& scene, size_t object, double distan
   const core::Vec2 offset = target.pose.position() - scene.robot.position();
   const double lateral = offset.dot(side);
   add(std::copysign(kPushSpeed, lateral) * side, 0.0, std::abs(lateral) / kPushSpeed);
-  // The palm's face is 4 cm behind the end-effector point; it meets the object at its near edge.
-  const double to_contact = offset.dot(in_dir) - core::EnclosingRadius(target) + 0.04;
+  // The palm's face meets the object at its near edge.
+  const double to_contact = offset.dot(in_dir) - core::EnclosingRadius(target) - core::kPalmFaceX;
   add(kPushSpeed * in_dir, 0.0, std::max(0.0, to_contact + distance_m) / kPushSpeed);
   return push;
 }

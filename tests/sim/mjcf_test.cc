@@ -1,3 +1,4 @@
+#include <numbers>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -69,10 +70,11 @@ TEST(MjcfTest, EveryOpenSideGivesAWorkingShelfWithTheRobotFacingIn) {
   };
   const core::Shelf& s = base.shelf;
   const double cx = 0.5 * (s.x_min + s.x_max), cy = 0.5 * (s.y_min + s.y_max);
-  for (const Case& c : {Case{core::ShelfSide::kXMin, {s.x_min + 0.08, cy, 0.0}},
-                        Case{core::ShelfSide::kXMax, {s.x_max - 0.08, cy, M_PI}},
-                        Case{core::ShelfSide::kYMin, {cx, s.y_min + 0.08, M_PI / 2}},
-                        Case{core::ShelfSide::kYMax, {cx, s.y_max - 0.08, -M_PI / 2}}}) {
+  for (const Case& c :
+       {Case{core::ShelfSide::kXMin, {s.x_min + 0.08, cy, 0.0}},
+        Case{core::ShelfSide::kXMax, {s.x_max - 0.08, cy, std::numbers::pi}},
+        Case{core::ShelfSide::kYMin, {cx, s.y_min + 0.08, std::numbers::pi / 2}},
+        Case{core::ShelfSide::kYMax, {cx, s.y_max - 0.08, -std::numbers::pi / 2}}}) {
     core::Scene scene = base;
     scene.shelf.open_side = c.side;
     scene.robot = c.robot;

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,7 +14,7 @@ namespace gf::sim {
 namespace {
 
 double NearestPair(const core::Scene& scene) {
-  double best = INFINITY;
+  double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     for (size_t j = i + 1; j < scene.objects.size(); ++j) {
       best = std::min(best,
@@ -92,7 +94,7 @@ TEST(SceneGeneratorTest, BoxesAndOtherCounts) {
 TEST(SceneGeneratorTest, OtherOpenSides) {
   GeneratorOptions o = Seeded(9);
   o.shelf.open_side = core::ShelfSide::kYMax;
-  o.robot = {0.5 * (o.shelf.x_min + o.shelf.x_max), o.shelf.y_max - 0.07, -M_PI / 2.0};
+  o.robot = {0.5 * (o.shelf.x_min + o.shelf.x_max), o.shelf.y_max - 0.07, -std::numbers::pi / 2.0};
   const auto scene = GenerateScene(o);
   ASSERT_TRUE(scene.ok()) << scene.message();
   // The goal is near the wall opposite the open side.
