@@ -50,7 +50,8 @@ std::string Validity::Describe(const core::Scene& scene) const {
     case Violation::kRobotTouchesShelf:
       return "the robot touches the shelf";
     case Violation::kShelfForce:
-      return "a contact force of " + Number(value) + " N on the shelf (limit 9 N)";
+      return (object >= 0 ? "object " + name + " pressed" : std::string("a contact pressed")) +
+             " against the shelf with " + Number(value) + " N (limit 9 N)";
     case Violation::kObjectTilted:
       return "object " + name + " tilted " + Number(value) + " rad (limit 0.1)";
     case Violation::kUnstable:

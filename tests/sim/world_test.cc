@@ -1,6 +1,7 @@
 #include <cmath>
 #include <thread>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <sim/world.h>
@@ -133,6 +134,7 @@ TEST(WorldTest, PressingAnObjectIntoTheBackWallIsInvalid) {
   EXPECT_EQ(r.validity.violation, Violation::kShelfForce) << r.validity.Describe(scene);
   EXPECT_EQ(r.validity.object, 1);
   EXPECT_GT(r.validity.value, kMaxShelfForce);
+  EXPECT_THAT(r.validity.Describe(scene), ::testing::StartsWith("object c1 pressed against the shelf with"));
   EXPECT_GT(world.MaxShelfContactForce(), 0.0);
 }
 
