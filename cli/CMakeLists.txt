@@ -3,11 +3,14 @@
 # include worker/, while `guidefleet plan` and `guidefleet worker` will).
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/cli/version.h @ONLY)
 add_executable(guidefleet
+  bench_commands.cc
   main.cc
+  plan_command.cc
+  run_options.cc
   scene_commands.cc
   sim_commands.cc
 )
 target_include_directories(guidefleet PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(guidefleet PRIVATE gf_sim gf_core gf_warnings CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(guidefleet PRIVATE gf_worker gf_sim gf_core gf_warnings CLI11::CLI11 spdlog::spdlog)
 # The quick-start scripts and the tests expect build/guidefleet.
 set_target_properties(guidefleet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -9,5 +9,7 @@ namespace gf::cli {
 
 void RegisterSceneCommands(CLI::App& root, int& exit_code);
 void RegisterSimCommands(CLI::App& root, int& exit_code);
+void RegisterPlanCommand(CLI::App& root, int& exit_code);
+void RegisterBenchCommands(CLI::App& root, int& exit_code);
 
 }  // namespace gf::cli

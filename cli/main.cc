@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   gf::cli::RegisterSceneCommands(app, exit_code);
   gf::cli::RegisterSimCommands(app, exit_code);
+  gf::cli::RegisterPlanCommand(app, exit_code);
+  gf::cli::RegisterBenchCommands(app, exit_code);
 
   app.parse_complete_callback([&] {
     auto logger = spdlog::stderr_color_mt("guidefleet");

@@ -1,11 +1,14 @@
 # gf_core: value types every module shares. Depends on Eigen only.
 add_library(gf_core
   check.cc
+  clock.cc
   geometry2d.cc
+  high_level_action.cc
   pose2.cc
   random.cc
   robot_geometry.cc
   scene.cc
+  statistics.cc
 )
 target_include_directories(gf_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gf_core PUBLIC Eigen3::Eigen PRIVATE gf_warnings)

@@ -1,3 +1,6 @@
+#include <cmath>
+#include <numbers>
+
 #include <core/check.h>
 #include <core/random.h>
 
@@ -40,6 +43,12 @@ uint64_t Rng::Below(uint64_t n) {
   uint64_t x = NextU64();
   while (x >= limit) x = NextU64();
   return x % n;
+}
+
+double Rng::Normal() {
+  const double u1 = 1.0 - Uniform01();  // in (0, 1]: log is finite
+  const double u2 = Uniform01();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
 }  // namespace gf::core

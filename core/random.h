@@ -18,6 +18,8 @@ class Rng {
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform01(); }
   // Uniform integer in [0, n); n must be positive.
   uint64_t Below(uint64_t n);
+  // Standard normal (Box-Muller, one draw per call).
+  double Normal();
 
  private:
   uint64_t s_[4];

@@ -30,6 +30,25 @@ AxisBox Interior(const Shelf& shelf) {
   return {{shelf.x_min, shelf.y_min}, {shelf.x_max, shelf.y_max}};
 }
 
+AxisBox InteriorWithRoomInFront(const Shelf& shelf, double room_m) {
+  AxisBox box = Interior(shelf);
+  switch (shelf.open_side) {
+    case ShelfSide::kXMin:
+      box.min.x() -= room_m;
+      break;
+    case ShelfSide::kXMax:
+      box.max.x() += room_m;
+      break;
+    case ShelfSide::kYMin:
+      box.min.y() -= room_m;
+      break;
+    case ShelfSide::kYMax:
+      box.max.y() += room_m;
+      break;
+  }
+  return box;
+}
+
 std::vector<Wall> Walls(const Shelf& shelf) {
   const double t = shelf.wall_thickness;
   const bool open_x_min = shelf.open_side == ShelfSide::kXMin;

@@ -68,6 +68,8 @@ struct Wall {
 };
 
 AxisBox Interior(const Shelf& shelf);
+// The interior extended by `room_m` past the open side: where the end-effector may be.
+AxisBox InteriorWithRoomInFront(const Shelf& shelf, double room_m);
 std::vector<Wall> Walls(const Shelf& shelf);
 
 // The yaw of a hand pointing from the open side into the shelf (0 when the open side is x_min).

@@ -8,6 +8,7 @@ packages=(
   cmake g++ pkg-config ninja-build
   libeigen3-dev
   libmujoco-dev libqhull-dev libgl-dev
+  libompl-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libspdlog-dev nlohmann-json3-dev libcli11-dev
   librsvg2-dev fonts-dejavu-core
   libgtest-dev libgmock-dev

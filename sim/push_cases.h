@@ -12,11 +12,6 @@
 
 namespace gf::sim {
 
-struct ControlSegment {
-  RobotControl control;
-  double duration_s = 0.0;
-};
-
 struct PushCase {
   core::Pose2 robot_start;
   size_t target_object = 0;  // the object the robot drives at

@@ -24,6 +24,12 @@ struct RobotControl {
   double wz = 0.0;
 };
 
+// A control held for a duration: the unit plans are made of.
+struct ControlSegment {
+  RobotControl control;
+  double duration_s = 0.0;
+};
+
 // Everything needed to continue a simulation exactly: joint positions and velocities, and the
 // solver's warm start (MuJoCo's only other history).
 struct WorldState {

@@ -1,4 +1,5 @@
 #include <cstring>
+#include <mutex>
 #include <string_view>
 
 #include <mujoco/mujoco.h>
@@ -21,7 +22,13 @@ core::Result<mjModel*> Compile(const std::string& mjcf) {
   const int index = mj_findFileVFS(vfs.get(), kModelFile);
   std::memcpy(vfs->filedata[index], mjcf.data(), mjcf.size());
   char error[1024] = "";
-  mjModel* model = mj_loadXML(kModelFile, vfs.get(), error, sizeof error);
+  // MuJoCo 2.2's XML loader is not documented as thread-safe: compile one model at a time.
+  static std::mutex compile_mutex;
+  mjModel* model = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(compile_mutex);
+    model = mj_loadXML(kModelFile, vfs.get(), error, sizeof error);
+  }
   mj_deleteVFS(vfs.get());
   if (model == nullptr)
     return core::Status::Error(std::string("MuJoCo cannot compile the scene: ") + error);

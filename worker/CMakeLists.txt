@@ -1,5 +1,29 @@
-# gf_worker: one robot's brain (planning/ over OMPL, grtc/, guidance/, the robot-backend
-# interface, the worker node). Filled by the planning issue; the dependency direction is fixed
-# now: worker -> sim, idl, core.
-add_library(gf_worker INTERFACE)
-target_link_libraries(gf_worker INTERFACE gf_sim gf_idl gf_core)
+# gf_worker: one robot's brain. planning/ wraps OMPL (the only code that sees OMPL types);
+# geometry/ is the planar geometry of reaching and pushing (corridors, approaching states);
+# guidance/ the sources of high-level actions; grtc/ is Guided-RTC (Algorithm 1) on top of them.
+# worker -> sim, idl, core.
+find_package(ompl REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS serialization filesystem system)
+add_library(gf_ompl INTERFACE)
+target_include_directories(gf_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(gf_ompl INTERFACE ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem)
+
+add_library(gf_worker
+  geometry/approach_states.cc
+  geometry/corridor.cc
+  grtc/executor.cc
+  grtc/grtc.cc
+  grtc/run_result_json.cc
+  guidance/guidance_factory.cc
+  guidance/heuristic_guidance.cc
+  guidance/namo_guidance.cc
+  guidance/scripted_guidance.cc
+  guidance/synthetic_operator.cc
+  planning/kinodynamic_planner.cc
+  planning/ompl_goals.cc
+  planning/planning_problem.cc
+  planning/world_state_space.cc
+)
+target_link_libraries(gf_worker
+  PUBLIC gf_sim gf_idl gf_core
+  PRIVATE gf_warnings gf_ompl nlohmann_json::nlohmann_json Threads::Threads)

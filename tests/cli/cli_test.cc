@@ -7,6 +7,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -194,6 +195,60 @@ TEST_F(CliTest, SimPushSaysWhatMovedAndDrawsIt) {
       Guidefleet("sim push builtin:paper-s2 --object o5 --physics authors --out p.png");
   EXPECT_EQ(authors.code, 0) << authors.err;
   EXPECT_THAT(authors.out, HasSubstr("physics: dt 0.001 s"));
+}
+
+// The easy three-object scene of the planning tests, as a file.
+constexpr const char* kEasyScene = R"({"name": "easy",
+  "shelf": {"x_min": 1.193, "x_max": 1.787, "y_min": -0.339, "y_max": 0.245, "wall_height": 0.26,
+            "wall_thickness": 0.01, "open_side": "x_min", "surface_z": 0.4282},
+  "robot": {"x": 1.268, "y": -0.179, "yaw": -0.07},
+  "objects": [
+    {"name": "goal", "shape": "cylinder", "radius": 0.03, "height": 0.1, "mass": 10, "x": 1.70, "y": 0.0, "yaw": 0, "goal": true},
+    {"name": "o1", "shape": "cylinder", "radius": 0.03, "height": 0.1, "mass": 10, "x": 1.55, "y": 0.02, "yaw": 0, "goal": false},
+    {"name": "o2", "shape": "cylinder", "radius": 0.03, "height": 0.1, "mass": 10, "x": 1.60, "y": -0.12, "yaw": 0, "goal": false},
+    {"name": "o3", "shape": "cylinder", "radius": 0.03, "height": 0.1, "mass": 10, "x": 1.50, "y": 0.15, "yaw": 0, "goal": false}]})";
+
+TEST_F(CliTest, PlanPrintsAResultRecordAsJson) {
+  Write("easy.json", kEasyScene);
+  const Outcome run = Guidefleet(
+      "plan easy.json --guidance none --planner rrt --iterations 3000 --seed 1 --json "
+      "--budget-clock cpu --svg easy.svg");
+  ASSERT_EQ(run.code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["success"], true);
+  EXPECT_EQ(j["seed"], 1);
+  EXPECT_EQ(j["budget_clock"], "cpu");
+  for (const char* key :
+       {"failure", "planning_time_s", "guidance_time_s", "actions_proposed", "actions_succeeded"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_THAT(run.err, HasSubstr("reach: planning the reach"));  // live progress on stderr
+  EXPECT_THAT(Slurp(dir_ / "easy.svg"), HasSubstr("<polyline"));
+  const Outcome text =
+      Guidefleet("plan easy.json --guidance synthetic --iterations 2500 --budget-clock cpu");
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_THAT(text.out, HasSubstr("easy: SUCCESS"));
+  EXPECT_THAT(text.out, HasSubstr("reach"));
+}
+
+TEST_F(CliTest, PlanRefusesBadInputWithAReason) {
+  Write("easy.json", kEasyScene);
+  const Outcome missing = Guidefleet("plan nowhere.json");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_THAT(missing.err, HasSubstr("nowhere.json: $: cannot read: no such file"));
+  const Outcome planner = Guidefleet("plan easy.json --planner prm");
+  EXPECT_EQ(planner.code, 2);
+  EXPECT_THAT(planner.err, HasSubstr("--planner"));
+  const Outcome guidance = Guidefleet("plan easy.json --guidance oracle");
+  EXPECT_EQ(guidance.code, 2);
+  EXPECT_THAT(guidance.err, HasSubstr("unknown guidance 'oracle'"));
+  const Outcome limit = Guidefleet("plan easy.json --time-limit 0");
+  EXPECT_EQ(limit.code, 2);
+  EXPECT_THAT(limit.err, HasSubstr("--time-limit"));
+  const Outcome push = Guidefleet("plan easy.json --push-time-limit -3");
+  EXPECT_EQ(push.code, 2);
+  const Outcome clock = Guidefleet("plan easy.json --budget-clock sundial");
+  EXPECT_EQ(clock.code, 2);
 }
 
 }  // namespace

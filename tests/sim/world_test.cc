@@ -134,7 +134,8 @@ TEST(WorldTest, PressingAnObjectIntoTheBackWallIsInvalid) {
   EXPECT_EQ(r.validity.violation, Violation::kShelfForce) << r.validity.Describe(scene);
   EXPECT_EQ(r.validity.object, 1);
   EXPECT_GT(r.validity.value, kMaxShelfForce);
-  EXPECT_THAT(r.validity.Describe(scene), ::testing::StartsWith("object c1 pressed against the shelf with"));
+  EXPECT_THAT(r.validity.Describe(scene),
+              ::testing::StartsWith("object c1 pressed against the shelf with"));
   EXPECT_GT(world.MaxShelfContactForce(), 0.0);
 }
 

@@ -1,0 +1,67 @@
+#include <cli/run_options.h>
+#include <worker/planning/planning_problem.h>
+
+namespace gf::cli {
+
+void RunOptions::Register(CLI::App& app, bool with_planner) {
+  if (with_planner) {
+    app.add_option("--planner", planner, "Low-level planner")
+        ->check(CLI::IsMember({"rrt", "kpiece"}))
+        ->capture_default_str();
+  }
+  app.add_option("--time-limit", time_limit_s,
+                 "T_overall: seconds for the whole run, guidance included")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--push-time-limit", push_time_limit_s,
+                 "T_pushing: seconds for each approach and push call")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--budget-clock", budget_clock,
+                 "Clock the budgets run on: wall, or the planning thread's cpu")
+      ->check(CLI::IsMember({"wall", "cpu"}))
+      ->capture_default_str();
+  app.add_option("--seed", seed, "Seed of every random choice (recorded with the result)")
+      ->capture_default_str();
+  app.add_option("--threads", threads, "Threads planning approaching states in parallel")
+      ->check(CLI::Range(1, 16))
+      ->capture_default_str();
+  app.add_option(
+      "--iterations", iterations,
+      "Limit each planning call to this many iterations instead of time (bit-reproducible runs)");
+  app.add_option("--control-duration", control_step_s, "Seconds each control is held")
+      ->check(CLI::Range(0.05, 5.0))
+      ->capture_default_str();
+  app.add_option("--friction-scale", friction_scale,
+                 "Reality gap: execution friction = scene friction x this")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--mass-scale", mass_scale, "Reality gap: execution masses = scene masses x this")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--pose-noise", pose_noise_m,
+                 "Reality gap: observation noise on object positions (m, sd)")
+      ->check(CLI::Range(0.0, 0.05))
+      ->capture_default_str();
+}
+
+worker::grtc::GrtcOptions RunOptions::ToGrtc(const std::string& planner_name,
+                                             uint64_t run_seed) const {
+  worker::grtc::GrtcOptions o;
+  o.planner =
+      worker::planning::ParsePlanner(planner_name).value_or(worker::planning::PlannerKind::kRrt);
+  o.time_limit_s = time_limit_s;
+  o.push_time_limit_s = push_time_limit_s;
+  o.clock = core::ParseBudgetClock(budget_clock).value_or(core::BudgetClock::kWall);
+  o.seed = run_seed;
+  o.threads = threads;
+  o.max_iterations_per_call = iterations;
+  o.control_step_s = control_step_s;
+  o.reality_gap.friction_scale = friction_scale;
+  o.reality_gap.mass_scale = mass_scale;
+  o.reality_gap.pose_noise_m = pose_noise_m;
+  o.reality_gap.seed = run_seed;
+  return o;
+}
+
+}  // namespace gf::cli

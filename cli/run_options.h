@@ -1,0 +1,30 @@
+// The options that `guidefleet plan` and `guidefleet bench planners` share: planner limits, budget
+// clock, seeds, threads, the reality gap. Registered once, read into a GrtcOptions.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <worker/grtc/grtc.h>
+
+namespace gf::cli {
+
+struct RunOptions {
+  std::string planner = "rrt";
+  double time_limit_s = 300.0;
+  double push_time_limit_s = 10.0;
+  std::string budget_clock = "wall";
+  uint64_t seed = 1;
+  int threads = 1;
+  uint64_t iterations = 0;
+  double control_step_s = 1.0;
+  double friction_scale = 1.0;
+  double mass_scale = 1.0;
+  double pose_noise_m = 0.0;
+
+  // `with_planner`: whether --planner is registered (bench takes a list instead).
+  void Register(CLI::App& app, bool with_planner);
+  worker::grtc::GrtcOptions ToGrtc(const std::string& planner_name, uint64_t seed) const;
+};
+
+}  // namespace gf::cli

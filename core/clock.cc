@@ -1,0 +1,29 @@
+#include <chrono>
+
+#include <time.h>
+
+#include <core/clock.h>
+
+namespace gf::core {
+
+std::string_view BudgetClockName(BudgetClock clock) {
+  return clock == BudgetClock::kWall ? "wall" : "cpu";
+}
+
+std::optional<BudgetClock> ParseBudgetClock(std::string_view name) {
+  if (name == "wall") return BudgetClock::kWall;
+  if (name == "cpu") return BudgetClock::kCpu;
+  return std::nullopt;
+}
+
+double WallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace gf::core

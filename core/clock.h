@@ -1,0 +1,35 @@
+// Clocks for planning budgets. A budget runs on the wall clock or on the CPU clock of the thread
+// that plans (`--budget-clock wall|cpu`): the CPU clock makes results independent of how many
+// robots share a core. Stopwatch measures both at once.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace gf::core {
+
+enum class BudgetClock { kWall, kCpu };
+
+std::string_view BudgetClockName(BudgetClock clock);  // "wall" or "cpu"
+std::optional<BudgetClock> ParseBudgetClock(std::string_view name);
+
+double WallSeconds();       // monotonic, arbitrary origin
+double ThreadCpuSeconds();  // CPU time consumed by the calling thread
+
+// Started at construction. Reads are only meaningful on the thread that created it for the CPU
+// clock (it is that thread's CPU time).
+class Stopwatch {
+ public:
+  Stopwatch() : wall0_(WallSeconds()), cpu0_(ThreadCpuSeconds()) {}
+  double wall_s() const { return WallSeconds() - wall0_; }
+  double cpu_s() const { return ThreadCpuSeconds() - cpu0_; }
+  double Elapsed(BudgetClock clock) const {
+    return clock == BudgetClock::kWall ? wall_s() : cpu_s();
+  }
+
+ private:
+  double wall0_;
+  double cpu0_;
+};
+
+}  // namespace gf::core

@@ -1,0 +1,199 @@
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <core/statistics.h>
+#include <worker/geometry/corridor.h>
+#include <worker/guidance/guidance_factory.h>
+#include <worker/guidance/heuristic_guidance.h>
+#include <worker/guidance/namo_guidance.h>
+#include <worker/guidance/scripted_guidance.h>
+#include <worker/guidance/synthetic_operator.h>
+
+#include "worker_scenes.h"
+
+namespace gf::worker::guidance {
+namespace {
+
+Observation Observe(const core::Scene& scene) {
+  Observation obs;
+  obs.scene = &scene;
+  obs.robot = scene.robot;
+  for (const auto& o : scene.objects) obs.objects.push_back(o.pose);
+  obs.time_left_s = 300.0;
+  return obs;
+}
+
+// Whether `target` is a legal place for `object`: on the shelf, on no other object.
+bool Legal(const core::Scene& scene, const Observation& obs, size_t object,
+           const core::Vec2& target) {
+  return geometry::FreePlacement(scene, obs.objects, object, target, 0.0, {}, 0.0);
+}
+
+TEST(HeuristicGuidanceTest, PushesTheFirstBlockerOffTheProbe) {
+  const core::Scene scene =
+      testing::Cylinders({{1.70, 0.0}, {1.60, -0.04}, {1.45, -0.10}, {1.45, 0.15}});
+  HeuristicGuidance heuristic(7);
+  const Observation obs = Observe(scene);
+  const Decision d = heuristic.Next(obs);
+  ASSERT_FALSE(d.action.is_reach()) << d.note;
+  EXPECT_EQ(d.action.object, 2u);  // o2 at (1.45, -0.10) is met first
+  EXPECT_TRUE(Legal(scene, obs, 2, d.action.target));
+  EXPECT_LE((d.action.target - obs.objects[2].position()).cwiseAbs().maxCoeff(), 0.3 + 1e-12);
+  EXPECT_GE((d.action.target - obs.objects[2].position()).norm(), 0.2);
+  const geometry::Corridor probe = geometry::StraightReach(scene, scene.robot, {1.70, 0.0});
+  EXPECT_GE(geometry::GapToCorridor(
+                probe, core::FootprintAt(scene.objects[2],
+                                         {d.action.target.x(), d.action.target.y(), 0.0})),
+            0.0);
+  // Seeded: the same seed proposes the same target.
+  HeuristicGuidance again(7);
+  EXPECT_EQ(again.Next(obs).action.target, d.action.target);
+}
+
+TEST(HeuristicGuidanceTest, ReachesWhenTheProbeIsClear) {
+  const core::Scene scene = testing::Cylinders({{1.70, 0.0}, {1.45, 0.20}});
+  HeuristicGuidance heuristic(1);
+  EXPECT_TRUE(heuristic.Next(Observe(scene)).action.is_reach());
+}
+
+TEST(SyntheticOperatorTest, PushesTheFirstBlockerSidewaysIntoFreeSpace) {
+  const core::Scene scene =
+      testing::Cylinders({{1.70, 0.0}, {1.60, -0.04}, {1.45, -0.10}, {1.45, 0.15}});
+  SyntheticOperator op(3);
+  const Observation obs = Observe(scene);
+  const Decision d = op.Next(obs);
+  ASSERT_FALSE(d.action.is_reach());
+  EXPECT_EQ(d.action.object, 2u);
+  EXPECT_TRUE(Legal(scene, obs, 2, d.action.target));
+  EXPECT_GT(d.extra_time_s, 0.0);
+  EXPECT_THAT(d.note, ::testing::HasSubstr("o2 blocks the corridor"));
+}
+
+TEST(SyntheticOperatorTest, NeverTargetsOffTheShelfOrOnAnotherObject) {
+  // Every paper scene, and after each proposal a failure, so that it works through its fallbacks.
+  for (int n = 1; n <= 10; ++n) {
+    const core::Scene scene = testing::PaperScene(n);
+    SyntheticOperator op(static_cast<uint64_t>(n));
+    Observation obs = Observe(scene);
+    for (int k = 0; k < 12; ++k) {
+      const Decision d = op.Next(obs);
+      if (d.action.is_reach()) break;
+      ASSERT_LT(d.action.object, scene.objects.size());
+      EXPECT_FALSE(scene.objects[d.action.object].goal);
+      EXPECT_TRUE(Legal(scene, obs, d.action.object, d.action.target))
+          << scene.name << " proposal " << k;
+      obs.last_outcome = core::ActionOutcome::kPushFailed;
+      obs.actions_so_far++;
+    }
+  }
+}
+
+TEST(SyntheticOperatorTest, AfterAFailureAnotherTargetOrObject) {
+  const core::Scene scene =
+      testing::Cylinders({{1.70, 0.0}, {1.60, -0.04}, {1.45, -0.10}, {1.45, 0.15}});
+  SyntheticOperator op(5);
+  Observation obs = Observe(scene);
+  const Decision first = op.Next(obs);
+  obs.last_outcome = core::ActionOutcome::kApproachFailed;
+  const Decision second = op.Next(obs);
+  ASSERT_FALSE(second.action.is_reach());
+  EXPECT_TRUE(second.action.object != first.action.object ||
+              (second.action.target - first.action.target).norm() >= 0.05);
+  // Two failures on o2: it moves on to the next blocker, o1.
+  const Decision third = op.Next(obs);
+  ASSERT_FALSE(third.action.is_reach());
+  EXPECT_EQ(third.action.object, 1u);
+}
+
+TEST(SyntheticOperatorTest, DecisionTimesMatchThePaperCalibration) {
+  SyntheticOperator op(11);
+  std::vector<double> times;
+  for (int i = 0; i < 4000; ++i) times.push_back(op.DrawDecisionTime());
+  EXPECT_NEAR(core::Mean(times), 2.8, 0.15);
+  EXPECT_NEAR(core::SampleStdDev(times), 2.0, 0.3);
+  for (double t : times) EXPECT_GT(t, 0.0);
+}
+
+TEST(SyntheticOperatorTest, SwitchingRobotsCostsTime) {
+  SyntheticOperator::Options options;
+  options.switching_cost_s = 100.0;
+  SyntheticOperator op(2, options);
+  const core::Scene scene = testing::EasyScene();
+  Observation obs = Observe(scene);
+  obs.robot_id = "r1";
+  EXPECT_LT(op.Next(obs).extra_time_s, 100.0);
+  obs.robot_id = "r2";
+  EXPECT_GE(op.Next(obs).extra_time_s, 100.0);
+}
+
+TEST(NamoGuidanceTest, MovesBlockersOutOfTheSweptVolumeLastPlannedFirst) {
+  // One blocker on the reach, plenty of room.
+  const core::Scene scene = testing::Cylinders({{1.70, 0.0}, {1.55, -0.06}});
+  NamoGuidance namo;
+  const Observation obs = Observe(scene);
+  const Decision d = namo.Next(obs);
+  ASSERT_FALSE(d.action.is_reach()) << d.note;
+  EXPECT_EQ(d.action.object, 1u);
+  const geometry::Corridor reach = geometry::StraightReach(scene, scene.robot, {1.70, 0.0});
+  EXPECT_GE(geometry::GapToCorridor(
+                reach, core::FootprintAt(scene.objects[1],
+                                         {d.action.target.x(), d.action.target.y(), 0.0})),
+            0.0);
+}
+
+TEST(NamoGuidanceTest, SaysHowItFailsInThePapersClutter) {
+  int failed = 0;
+  for (int n = 1; n <= 10; ++n) {
+    const core::Scene scene = testing::PaperScene(n);
+    NamoGuidance namo;
+    const Decision d = namo.Next(Observe(scene));
+    if (d.action.is_reach() && d.note.starts_with("NAMO failed: ")) {
+      ++failed;
+      EXPECT_THAT(d.note, ::testing::HasSubstr("outside the accumulated swept volume"));
+    }
+  }
+  EXPECT_GT(failed, 0);
+}
+
+TEST(ScriptedGuidanceTest, ReplaysAFileThenReaches) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("gf_script_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(path)
+      << R"({"actions": [{"object": "o1", "target": [1.6, 0.1], "decision_time_s": 3.5},
+                                         {"reach": true}]})";
+  const core::Scene scene = testing::EasyScene();
+  auto script = ScriptedGuidance::Load(path, scene);
+  ASSERT_TRUE(script.ok()) << script.message();
+  const Decision first = (*script)->Next(Observe(scene));
+  EXPECT_EQ(first.action.object, 1u);
+  EXPECT_EQ(first.action.target, core::Vec2(1.6, 0.1));
+  EXPECT_DOUBLE_EQ(first.extra_time_s, 3.5);
+  EXPECT_TRUE((*script)->Next(Observe(scene)).action.is_reach());
+  EXPECT_TRUE((*script)->Next(Observe(scene)).action.is_reach());
+  std::ofstream(path) << R"({"actions": [{"object": "o9", "target": [1.6, 0.1]}]})";
+  const auto bad = ScriptedGuidance::Load(path, scene);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_THAT(bad.message(),
+              ::testing::HasSubstr("actions[0].object: the scene has no object \"o9\""));
+  std::filesystem::remove(path);
+}
+
+TEST(GuidanceFactoryTest, KnownNamesAndAClearErrorOtherwise) {
+  const core::Scene scene = testing::EasyScene();
+  for (const char* name : {"none", "heuristic", "namo", "synthetic"}) {
+    auto source = MakeGuidance(name, scene, 1);
+    ASSERT_TRUE(source.ok()) << name;
+    EXPECT_EQ((*source)->Name(), name);
+  }
+  const auto bad = MakeGuidance("oracle", scene, 1);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_THAT(bad.message(),
+              ::testing::HasSubstr("unknown guidance 'oracle'; expected one of none, heuristic"));
+  EXPECT_FALSE(MakeGuidance("scripted:/nonexistent.json", scene, 1).ok());
+}
+
+}  // namespace
+}  // namespace gf::worker::guidance

@@ -1,0 +1,382 @@
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include <worker/geometry/approach_states.h>
+#include <worker/grtc/grtc.h>
+#include <worker/planning/kinodynamic_planner.h>
+
+namespace gf::worker::grtc {
+namespace {
+
+using geometry::ApproachState;
+using geometry::ApproachStates;
+using planning::KinodynamicPlanner;
+using planning::PlanResult;
+using planning::PlanStatus;
+
+std::string Format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, fmt, a, b, c);
+  return buffer;
+}
+
+core::Pose2 RobotIn(const sim::WorldModel& model, const sim::WorldState& state) {
+  const double* q = state.qpos.data() + model.robot_qpos();
+  return {q[0], q[1], q[2]};
+}
+
+planning::PlannerSettings Settings(const GrtcOptions& o, double speed, double goal_bias,
+                                   bool approximate) {
+  planning::PlannerSettings s;
+  s.kind = o.planner;
+  s.max_speed = speed;
+  s.max_turn_rate = speed;
+  s.control_step_s = o.control_step_s;
+  s.min_steps = o.min_control_steps;
+  s.max_steps = o.max_control_steps;
+  s.goal_bias = goal_bias;
+  s.accept_approximate = approximate;
+  s.seed = o.seed;
+  return s;
+}
+
+// The outcome of planning one push: approach and push plans, or why not.
+struct ActionPlan {
+  core::ActionOutcome outcome = core::ActionOutcome::kApproachFailed;
+  planning::Plan approach;
+  planning::Plan push;
+  std::string approach_kind;
+  double approach_s = 0.0;
+  double push_s = 0.0;
+};
+
+class Run {
+ public:
+  Run(const sim::WorldModel& model, guidance::GuidanceSource& source, const GrtcOptions& options,
+      ProgressObserver* observer)
+      : model_(model),
+        source_(source),
+        o_(options),
+        observer_(observer),
+        executor_(model, options.reality_gap),
+        view_(model) {}
+
+  RunResult Go();
+
+ private:
+  double Left() const { return o_.time_limit_s - used_; }
+  void Report(const std::string& phase, const std::string& message) {
+    if (observer_ != nullptr) observer_->OnProgress({phase, message, used_, o_.time_limit_s});
+  }
+  planning::StopCondition Stop(double budget_s, const std::atomic<bool>* cancel,
+                               const std::string& phase) {
+    planning::StopCondition stop;
+    stop.clock = o_.clock;
+    stop.budget_s = budget_s;
+    stop.cancel = cancel;
+    stop.max_iterations = o_.max_iterations_per_call;
+    if (observer_ != nullptr && o_.threads <= 1) {
+      stop.on_progress = [this, phase](double s) {
+        observer_->OnProgress({phase, "planning", used_ + s, o_.time_limit_s});
+      };
+    }
+    return stop;
+  }
+  guidance::Observation Observe(const sim::WorldState& q);
+  ActionPlan PlanPushes(const sim::WorldState& q, const core::HighLevelAction& a,
+                        const std::vector<ApproachState>& candidates, int thread, int threads,
+                        std::atomic<bool>* done);
+  ActionPlan PlanAction(const sim::WorldState& q, const core::HighLevelAction& a,
+                        const std::vector<ApproachState>& candidates);
+  void Reach(RunResult& result);
+  void Finish(RunResult& result);
+
+  const sim::WorldModel& model_;
+  guidance::GuidanceSource& source_;
+  const GrtcOptions& o_;
+  ProgressObserver* observer_;
+  Executor executor_;
+  sim::World view_;  // reads poses out of states
+  double used_ = 0.0;
+  uint64_t calls_ = 0;
+  std::vector<core::Vec2> path_;
+};
+
+guidance::Observation Run::Observe(const sim::WorldState& q) {
+  view_.SetState(q);
+  guidance::Observation obs;
+  obs.scene = &model_.scene();
+  obs.robot = view_.RobotPose();
+  obs.objects = view_.ObjectPoses();
+  obs.time_left_s = Left();
+  return obs;
+}
+
+ActionPlan Run::PlanPushes(const sim::WorldState& q, const core::HighLevelAction& a,
+                           const std::vector<ApproachState>& candidates, int thread, int threads,
+                           std::atomic<bool>* done) {
+  ActionPlan out;
+  planning::ApproachGoal approach_goal;
+  std::vector<std::string> kinds;
+  for (size_t i = static_cast<size_t>(thread); i < candidates.size();
+       i += static_cast<size_t>(threads)) {
+    approach_goal.poses.push_back(candidates[i].pose);
+    kinds.push_back(candidates[i].kind);
+  }
+  if (approach_goal.poses.empty()) return out;
+  const uint64_t call = calls_ + static_cast<uint64_t>(thread) * 2;
+  KinodynamicPlanner approach_planner(model_,
+                                      Settings(o_, o_.push_speed, o_.approach_goal_bias, false));
+  const PlanResult approach = approach_planner.Solve(
+      q, approach_goal, Stop(std::min(o_.push_time_limit_s, Left()), done, "approach"), call);
+  out.approach_s = o_.clock == core::BudgetClock::kWall ? approach.wall_s : approach.cpu_s;
+  if (approach.status != PlanStatus::kExact) return out;
+  // Which approaching state was reached.
+  const core::Pose2 reached = RobotIn(model_, approach.plan.end);
+  double best = 1e9;
+  for (size_t i = 0; i < approach_goal.poses.size(); ++i) {
+    const core::Pose2& p = approach_goal.poses[i];
+    const double d = std::hypot(reached.x - p.x, reached.y - p.y) + std::abs(reached.yaw - p.yaw);
+    if (d < best) {
+      best = d;
+      out.approach_kind = kinds[i];
+    }
+  }
+  out.approach = approach.plan;
+  planning::PushGoal push_goal{a.object, a.target, planning::kPushRadius, reached};
+  KinodynamicPlanner push_planner(model_, Settings(o_, o_.push_speed, o_.push_goal_bias, false));
+  const PlanResult push =
+      push_planner.Solve(approach.plan.end, push_goal,
+                         Stop(std::min(o_.push_time_limit_s, Left()), done, "push"), call + 1);
+  out.push_s = o_.clock == core::BudgetClock::kWall ? push.wall_s : push.cpu_s;
+  if (push.status != PlanStatus::kExact) {
+    out.outcome = core::ActionOutcome::kPushFailed;
+    return out;
+  }
+  out.push = push.plan;
+  out.outcome = core::ActionOutcome::kSucceeded;
+  if (done != nullptr) done->store(true);
+  return out;
+}
+
+ActionPlan Run::PlanAction(const sim::WorldState& q, const core::HighLevelAction& a,
+                           const std::vector<ApproachState>& candidates) {
+  const int threads = std::clamp(o_.threads, 1, static_cast<int>(candidates.size()));
+  ActionPlan result;
+  if (threads == 1) {
+    result = PlanPushes(q, a, candidates, 0, 1, nullptr);
+  } else {
+    std::atomic<bool> done{false};
+    std::vector<ActionPlan> plans(static_cast<size_t>(threads));
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) {
+      pool.emplace_back([&, t] {
+        plans[static_cast<size_t>(t)] = PlanPushes(q, a, candidates, t, threads, &done);
+      });
+    }
+    for (std::thread& thread : pool) thread.join();
+    // The first success wins, else a reached approach; the action costs the longest thread's time.
+    auto pick = [&](core::ActionOutcome outcome) {
+      return std::find_if(plans.begin(), plans.end(),
+                          [&](const ActionPlan& p) { return p.outcome == outcome; });
+    };
+    auto winner = pick(core::ActionOutcome::kSucceeded);
+    if (winner == plans.end()) winner = pick(core::ActionOutcome::kPushFailed);
+    result = winner == plans.end() ? plans.front() : *winner;
+    for (const ActionPlan& p : plans) {
+      result.approach_s = std::max(result.approach_s, p.approach_s);
+      result.push_s = std::max(result.push_s, p.push_s);
+    }
+  }
+  calls_ += 2 * static_cast<uint64_t>(threads);
+  return result;
+}
+
+void Run::Reach(RunResult& result) {
+  ActionRecord record;
+  record.action = core::HighLevelAction::Reach();
+  record.source = source_.Name();
+  const double budget = Left();
+  if (budget <= 0.0) {
+    result.failure = RunFailure::kTimeLimit;
+    result.failure_detail = "T_overall was spent before the reach could be planned";
+    return;
+  }
+  Report("reach", Format("planning the reach with %.1f s left", budget));
+  const sim::WorldState q = executor_.Observe();
+  KinodynamicPlanner planner(model_, Settings(o_, o_.reach_speed, o_.reach_goal_bias, true));
+  const PlanResult reach =
+      planner.Solve(q, planning::ReachGoal{}, Stop(budget, nullptr, "reach"), calls_++);
+  const double spent = o_.clock == core::BudgetClock::kWall ? reach.wall_s : reach.cpu_s;
+  used_ += spent;
+  result.phases.reach_s += spent;
+  result.reach_status = std::string(planning::PlanStatusName(reach.status));
+  if (!reach.has_plan()) {
+    result.failure = RunFailure::kPlanning;
+    result.failure_detail = "no reach plan: " + result.reach_status +
+                            (reach.problem.empty() ? "" : ": " + reach.problem);
+    return;
+  }
+  const Execution exec = executor_.Run(reach.plan.controls);
+  path_.insert(path_.end(), exec.robot_path.begin(), exec.robot_path.end());
+  const bool reached = exec.validity.ok() && executor_.world().GoalInGripper();
+  if (reached) {
+    result.success = true;
+    return;
+  }
+  // An exact plan that fails in execution is the reality gap's doing; an approximate plan that does
+  // not reach the goal is a planning failure.
+  result.failure =
+      reach.status == PlanStatus::kExact ? RunFailure::kExecution : RunFailure::kPlanning;
+  result.failure_detail =
+      !exec.validity.ok() ? "executing the reach: " + exec.validity.Describe(model_.scene())
+                          : Format("the reach ends %.3f m short of the goal", reach.goal_distance);
+}
+
+void Run::Finish(RunResult& result) {
+  const sim::World& w = executor_.world();
+  result.final_robot = w.RobotPose();
+  result.final_objects = w.ObjectPoses();
+  result.robot_path = path_;
+  result.planning_time_s = used_;
+  result.guidance_time_s = result.phases.guidance_s;
+}
+
+RunResult Run::Go() {
+  const core::Stopwatch watch;
+  RunResult result;
+  result.scene = model_.scene().name;
+  result.planner = std::string(planning::PlannerName(o_.planner));
+  result.guidance = source_.Name();
+  result.guidance_parameters = source_.Parameters();
+  result.seed = o_.seed;
+  result.clock = o_.clock;
+  result.time_limit_s = o_.time_limit_s;
+  result.push_time_limit_s = o_.push_time_limit_s;
+  path_.push_back(executor_.world().RobotPose().position());
+
+  std::optional<core::ActionOutcome> last;
+  bool aborted = false;
+  while (!aborted) {
+    if (Left() <= 0.0) break;
+    const sim::WorldState q = executor_.Observe();
+    guidance::Observation obs = Observe(q);
+    obs.actions_so_far = static_cast<size_t>(result.actions_proposed);
+    obs.last_outcome = last;
+    Report("guidance", "asking " + source_.Name() + " for the next action");
+    const core::Stopwatch decide;
+    const guidance::Decision decision = source_.Next(obs);
+    const double decision_time = decide.Elapsed(o_.clock) + decision.extra_time_s;
+    used_ += decision_time;
+    result.phases.guidance_s += decision_time;
+
+    ActionRecord record;
+    record.action = decision.action;
+    record.source = source_.Name();
+    record.note = decision.note;
+    record.decision_time_s = decision_time;
+    if (decision.action.is_reach()) {
+      result.actions.push_back(record);
+      break;
+    }
+    ++result.actions_proposed;
+    const core::HighLevelAction& a = decision.action;
+    const core::Scene& scene = model_.scene();
+    const core::AxisBox interior = core::Interior(scene.shelf);
+    const bool known = a.object < scene.objects.size() && !scene.objects[a.object].goal;
+    const bool on_shelf = a.target.x() >= interior.min.x() && a.target.x() <= interior.max.x() &&
+                          a.target.y() >= interior.min.y() && a.target.y() <= interior.max.y();
+    std::string label = known ? "push " + scene.objects[a.object].name : "push ?";
+    char target[64];
+    std::snprintf(target, sizeof target, " -> (%.3f, %.3f)", a.target.x(), a.target.y());
+    label += target;
+    if (!known || !on_shelf) {
+      record.outcome = core::ActionOutcome::kRejected;
+      record.note += known ? " (target off the shelf)" : " (not a movable object)";
+      result.actions.push_back(record);
+      last = record.outcome;
+      Report("guidance", label + ": rejected");
+      continue;
+    }
+    const std::vector<ApproachState> candidates =
+        ApproachStates(scene, a.object, obs.objects[a.object], a.target);
+    if (candidates.empty()) {
+      record.outcome = core::ActionOutcome::kNoApproach;
+      result.actions.push_back(record);
+      last = record.outcome;
+      Report("approach", label + ": no approaching state clear of the shelf");
+      continue;
+    }
+    Report("approach", label + ": planning");
+    const ActionPlan plan = PlanAction(q, a, candidates);
+    used_ += plan.approach_s + plan.push_s;
+    result.phases.approach_s += plan.approach_s;
+    result.phases.push_s += plan.push_s;
+    record.planning_time_s = plan.approach_s + plan.push_s;
+    record.approach_kind = plan.approach_kind;
+    record.outcome = plan.outcome;
+    if (plan.outcome == core::ActionOutcome::kSucceeded) {
+      Execution exec = executor_.Run(plan.approach.controls);
+      path_.insert(path_.end(), exec.robot_path.begin(), exec.robot_path.end());
+      if (exec.validity.ok()) {
+        exec = executor_.Run(plan.push.controls);
+        path_.insert(path_.end(), exec.robot_path.begin(), exec.robot_path.end());
+      }
+      if (!exec.validity.ok()) {
+        record.outcome = core::ActionOutcome::kExecutionInvalid;
+        result.failure = RunFailure::kExecution;
+        result.failure_detail = "executing " + label + ": " + exec.validity.Describe(scene);
+        aborted = true;
+      } else if (planning::GoalDistance(
+                     executor_.world(),
+                     planning::PushGoal{a.object, a.target, planning::kPushRadius, {}}) > 0.0) {
+        record.outcome = core::ActionOutcome::kExecutionMissed;
+      } else {
+        ++result.actions_succeeded;
+      }
+      if (!aborted) executor_.BackOff(o_.backoff_m);
+    }
+    Report("execute", label + ": " + std::string(core::ActionOutcomeName(*record.outcome)));
+    last = record.outcome;
+    result.actions.push_back(record);
+  }
+  if (!aborted) {
+    if (Left() <= 0.0 && (result.actions.empty() || !result.actions.back().action.is_reach())) {
+      result.failure = RunFailure::kTimeLimit;
+      result.failure_detail = "T_overall was spent during guidance and pushing";
+    } else {
+      Reach(result);
+    }
+  }
+  Finish(result);
+  result.wall_time_s = watch.wall_s();
+  Report("done",
+         result.success ? "success" : "failure: " + std::string(RunFailureName(result.failure)));
+  return result;
+}
+
+}  // namespace
+
+std::string_view RunFailureName(RunFailure failure) {
+  switch (failure) {
+    case RunFailure::kNone:
+      return "none";
+    case RunFailure::kPlanning:
+      return "planning";
+    case RunFailure::kExecution:
+      return "execution";
+    case RunFailure::kTimeLimit:
+      return "time_limit";
+  }
+  return "?";
+}
+
+RunResult RunGrtc(const sim::WorldModel& model, guidance::GuidanceSource& source,
+                  const GrtcOptions& options, ProgressObserver* observer) {
+  return Run(model, source, options, observer).Go();
+}
+
+}  // namespace gf::worker::grtc

@@ -1,0 +1,120 @@
+// Guided-RTC, Algorithm 1 of the paper: ask a guidance source for high-level actions; for each
+// push, plan to the approaching states (one multi-goal call), then plan the push from the state
+// reached, each call within T_pushing; a failure moves on to the next action; success executes both
+// on the robot's real simulation and backs off. Choosing the goal ends guidance: the reach is
+// planned with what is left of T_overall and executed.
+//
+// Time: the guidance source's decision time (measured, plus a simulated operator's thinking time)
+// and every planning call count against T_overall on the run's budget clock. With threads > 1 the
+// approaching states are split over that many threads, each with its own simulation; the first
+// to plan approach and push wins, the action is charged the longest thread's time, and the run is
+// no longer bit-reproducible (which thread wins depends on timing).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <core/clock.h>
+#include <core/high_level_action.h>
+#include <sim/world.h>
+#include <worker/grtc/executor.h>
+#include <worker/guidance/guidance_source.h>
+#include <worker/planning/planning_problem.h>
+
+namespace gf::worker::grtc {
+
+struct GrtcOptions {
+  planning::PlannerKind planner = planning::PlannerKind::kRrt;
+  double time_limit_s = 300.0;      // T_overall
+  double push_time_limit_s = 10.0;  // T_pushing, for each approach and each push call
+  core::BudgetClock clock = core::BudgetClock::kWall;
+  uint64_t seed = 1;
+  int threads = 1;
+  double control_step_s = 1.0;
+  unsigned min_control_steps = 1;
+  unsigned max_control_steps = 1;
+  double push_speed = 0.1;    // control bound for approach and push (m/s, rad/s)
+  double reach_speed = 0.05;  // control bound for the final reach
+  double approach_goal_bias = 0.6;
+  double push_goal_bias = 0.5;
+  double reach_goal_bias = 0.1;
+  double backoff_m = 0.15;
+  uint64_t max_iterations_per_call = 0;  // > 0: iteration-limited calls (bit-reproducible runs)
+  RealityGap reality_gap;
+};
+
+enum class RunFailure {
+  kNone,
+  kPlanning,   // the reach planner found no plan that puts the goal in the gripper
+  kExecution,  // a plan was found but executing it broke a rule or missed the goal
+  kTimeLimit,  // T_overall ran out before the reach could be planned
+};
+std::string_view RunFailureName(
+    RunFailure failure);  // "none", "planning", "execution", "time_limit"
+
+struct ActionRecord {
+  core::HighLevelAction action;
+  std::string source;                          // the guidance source's name
+  std::string note;                            // the source's reason
+  std::optional<core::ActionOutcome> outcome;  // none for the final "reach"
+  double decision_time_s = 0.0;                // guidance time of this action
+  double planning_time_s = 0.0;                // approach + push (or reach) planning, budget clock
+  std::string approach_kind;                   // which approaching state was reached, when one was
+};
+
+struct PhaseTimes {
+  double guidance_s = 0.0;
+  double approach_s = 0.0;
+  double push_s = 0.0;
+  double reach_s = 0.0;
+};
+
+struct RunResult {
+  std::string scene;
+  std::string planner;
+  std::string guidance;
+  std::vector<std::pair<std::string, std::string>> guidance_parameters;
+  uint64_t seed = 0;
+  core::BudgetClock clock = core::BudgetClock::kWall;
+  double time_limit_s = 0.0;
+  double push_time_limit_s = 0.0;
+
+  bool success = false;
+  RunFailure failure = RunFailure::kNone;
+  std::string failure_detail;
+  double planning_time_s = 0.0;  // overall: guidance + every planning call, budget clock
+  double guidance_time_s = 0.0;
+  PhaseTimes phases;
+  double wall_time_s = 0.0;
+  std::vector<ActionRecord> actions;  // every proposed action, the final reach last
+  int actions_proposed = 0;           // pushes proposed
+  int actions_succeeded = 0;
+  std::string reach_status;  // the reach planner's status ("exact", "approximate", ...)
+
+  core::Pose2 final_robot;
+  std::vector<core::Pose2> final_objects;
+  std::vector<core::Vec2> robot_path;  // executed end-effector path
+};
+
+// What a run reports as it goes, for live progress.
+struct Progress {
+  std::string phase;  // "guidance", "approach", "push", "execute", "reach", "done"
+  std::string message;
+  double used_s = 0.0;
+  double budget_s = 0.0;
+};
+
+class ProgressObserver {
+ public:
+  virtual ~ProgressObserver() = default;
+  virtual void OnProgress(const Progress& progress) = 0;
+};
+
+// One robot, one scene: Algorithm 1 from the scene's start state. `model` is the planning model
+// (shared with the executor unless the reality gap perturbs physics).
+RunResult RunGrtc(const sim::WorldModel& model, guidance::GuidanceSource& source,
+                  const GrtcOptions& options, ProgressObserver* observer = nullptr);
+
+}  // namespace gf::worker::grtc

@@ -1,0 +1,68 @@
+#include <nlohmann/json.hpp>
+
+#include <worker/grtc/run_result_json.h>
+
+namespace gf::worker::grtc {
+
+std::string RunResultJson(const RunResult& r, const core::Scene& scene, int indent) {
+  using nlohmann::ordered_json;
+  ordered_json doc;
+  doc["scene"] = r.scene;
+  doc["planner"] = r.planner;
+  doc["guidance"] = r.guidance;
+  doc["success"] = r.success;
+  doc["failure"] = r.success ? nullptr : ordered_json(std::string(RunFailureName(r.failure)));
+  doc["failure_detail"] = r.failure_detail;
+  doc["planning_time_s"] = r.planning_time_s;
+  doc["guidance_time_s"] = r.guidance_time_s;
+  doc["phases"] = {{"guidance_s", r.phases.guidance_s},
+                   {"approach_s", r.phases.approach_s},
+                   {"push_s", r.phases.push_s},
+                   {"reach_s", r.phases.reach_s}};
+  doc["wall_time_s"] = r.wall_time_s;
+  doc["actions_proposed"] = r.actions_proposed;
+  doc["actions_succeeded"] = r.actions_succeeded;
+  doc["reach_status"] = r.reach_status;
+  doc["seed"] = r.seed;
+  doc["budget_clock"] = std::string(core::BudgetClockName(r.clock));
+  doc["time_limit_s"] = r.time_limit_s;
+  doc["push_time_limit_s"] = r.push_time_limit_s;
+  ordered_json params = ordered_json::object();
+  for (const auto& [key, value] : r.guidance_parameters) params[key] = value;
+  doc["guidance_parameters"] = params;
+  ordered_json actions = ordered_json::array();
+  for (const ActionRecord& a : r.actions) {
+    ordered_json item;
+    if (a.action.is_reach()) {
+      item["action"] = "reach";
+    } else {
+      item["action"] = "push";
+      item["object"] =
+          a.action.object < scene.objects.size() ? scene.objects[a.action.object].name : "?";
+      item["x"] = a.action.target.x();
+      item["y"] = a.action.target.y();
+    }
+    item["source"] = a.source;
+    item["outcome"] =
+        a.outcome ? ordered_json(std::string(core::ActionOutcomeName(*a.outcome))) : nullptr;
+    item["decision_time_s"] = a.decision_time_s;
+    item["planning_time_s"] = a.planning_time_s;
+    if (!a.approach_kind.empty()) item["approach"] = a.approach_kind;
+    item["note"] = a.note;
+    actions.push_back(item);
+  }
+  doc["actions"] = actions;
+  ordered_json objects = ordered_json::array();
+  for (size_t i = 0; i < r.final_objects.size(); ++i) {
+    objects.push_back({{"name", scene.objects[i].name},
+                       {"x", r.final_objects[i].x},
+                       {"y", r.final_objects[i].y},
+                       {"yaw", r.final_objects[i].yaw}});
+  }
+  doc["final_state"] = {
+      {"robot", {{"x", r.final_robot.x}, {"y", r.final_robot.y}, {"yaw", r.final_robot.yaw}}},
+      {"objects", objects}};
+  return doc.dump(indent);
+}
+
+}  // namespace gf::worker::grtc

@@ -1,0 +1,116 @@
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+
+#include <worker/geometry/corridor.h>
+#include <worker/guidance/synthetic_operator.h>
+
+namespace gf::worker::guidance {
+
+using geometry::Blocker;
+using geometry::Blockers;
+using geometry::Corridor;
+using geometry::FreePlacement;
+using geometry::GapToCorridor;
+using geometry::StraightReach;
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kSameTarget_m = 0.05;
+constexpr double kPushStep_m = 0.01;
+constexpr double kMinPush_m = 0.06;
+constexpr double kPlacementMargin_m = 0.003;
+
+std::string Fixed(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", v);
+  return buffer;
+}
+
+}  // namespace
+
+SyntheticOperator::SyntheticOperator(uint64_t seed, Options options)
+    : options_(options), seed_(seed), rng_(seed) {
+  // A log-normal with the requested mean m and standard deviation s.
+  const double m = options_.mean_decision_s, s = options_.sd_decision_s;
+  log_sigma_ = std::sqrt(std::log(1.0 + (s * s) / (m * m)));
+  log_mu_ = std::log(m) - 0.5 * log_sigma_ * log_sigma_;
+}
+
+std::vector<std::pair<std::string, std::string>> SyntheticOperator::Parameters() const {
+  return {{"seed", std::to_string(seed_)},
+          {"mean_decision_s", Fixed(options_.mean_decision_s)},
+          {"sd_decision_s", Fixed(options_.sd_decision_s)},
+          {"switching_cost_s", Fixed(options_.switching_cost_s)},
+          {"clearance_m", Fixed(options_.clearance_m)},
+          {"corridor_margin_m", Fixed(options_.corridor_margin_m)},
+          {"tries_per_object", std::to_string(options_.tries_per_object)},
+          {"max_push_m", Fixed(options_.max_push_m)}};
+}
+
+double SyntheticOperator::DrawDecisionTime() {
+  return std::exp(log_mu_ + log_sigma_ * rng_.Normal());
+}
+
+Decision SyntheticOperator::Next(const Observation& obs) {
+  double time = DrawDecisionTime();
+  if (!last_robot_.empty() && obs.robot_id != last_robot_) time += options_.switching_cost_s;
+  last_robot_ = obs.robot_id;
+  // Learn from the previous action's outcome.
+  if (last_object_ && obs.last_outcome && *obs.last_outcome != core::ActionOutcome::kSucceeded) {
+    ++failures_[*last_object_];
+    if (last_target_) failed_targets_[*last_object_].push_back(*last_target_);
+  }
+  last_object_.reset();
+  last_target_.reset();
+
+  const core::Scene& scene = *obs.scene;
+  const auto goal = core::GoalIndex(scene);
+  if (!goal) return {core::HighLevelAction::Reach(), time, "no goal object"};
+  const Corridor corridor = StraightReach(scene, obs.robot, obs.objects[*goal].position());
+  const std::vector<Blocker> blockers =
+      Blockers(scene, obs.objects, corridor, options_.corridor_margin_m);
+  if (blockers.empty())
+    return {core::HighLevelAction::Reach(), time, "the corridor to the goal is clear"};
+
+  const core::Vec2 along = (corridor.to.position() - corridor.from.position()).normalized();
+  for (const Blocker& blocker : blockers) {
+    const size_t b = blocker.object;
+    if (failures_[b] >= options_.tries_per_object) continue;
+    const core::Vec2 at = obs.objects[b].position();
+    double best_push = std::numeric_limits<double>::infinity();
+    core::Vec2 best(0.0, 0.0);
+    for (double angle : {90.0, -90.0, 60.0, -60.0, 45.0, -45.0}) {
+      const double a = angle * kDegree;
+      const core::Vec2 dir(std::cos(a) * along.x() - std::sin(a) * along.y(),
+                           std::sin(a) * along.x() + std::cos(a) * along.y());
+      for (double push = kMinPush_m; push <= options_.max_push_m && push < best_push;
+           push += kPushStep_m) {
+        const core::Vec2 target = at + push * dir;
+        bool tried = false;
+        for (const core::Vec2& f : failed_targets_[b])
+          tried = tried || (f - target).norm() < kSameTarget_m;
+        if (tried) continue;
+        if (FreePlacement(scene, obs.objects, b, target, kPlacementMargin_m, {&corridor},
+                          options_.clearance_m)) {
+          best_push = push;
+          best = target;
+          break;
+        }
+      }
+    }
+    if (std::isfinite(best_push)) {
+      last_object_ = b;
+      last_target_ = best;
+      char note[160];
+      std::snprintf(note, sizeof note,
+                    "%s blocks the corridor %.2f m along; pushing it %.2f m aside",
+                    scene.objects[b].name.c_str(), blocker.along_m, best_push);
+      return {core::HighLevelAction::Push(b, best), time, note};
+    }
+  }
+  return {core::HighLevelAction::Reach(), time, "no blocker left to try; reaching"};
+}
+
+}  // namespace gf::worker::guidance

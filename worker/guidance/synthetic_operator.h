@@ -1,0 +1,60 @@
+// SyntheticOperator: a stand-in for a trained human operator, for scripted experiments and tests.
+// It sees only an Observation (what the operator terminal shows), never the planner's internals.
+//
+// Policy. Find the objects that block the straight corridor from the gripper to the goal (the
+// robot's swept footprint, corridor.h), first met first. When there are none, reach. Otherwise push
+// the first blocker sideways, off the corridor, into free space inside the shelf: for directions at
+// 90, 60 and 45 degrees either side of the corridor's (deeper first), the shortest push that leaves
+// the object `clearance_m` clear of the corridor, touching nothing, wholly on the shelf; the
+// shortest such push wins. After a failed action, the next best target for that object (targets
+// within 5 cm of a failed one are not proposed again); after `tries_per_object` failures, the next
+// blocker; when every blocker has failed that often, reach.
+//
+// Timing. Each decision takes a seeded, log-normally distributed time, mean `mean_decision_s` and
+// standard deviation `sd_decision_s`: calibrated to the paper (13.6 s of guidance over 4.9 proposed
+// actions: about 2.8 s an action, with a spread like a person's). Serving a different robot than
+// the last one adds `switching_cost_s`. All parameters are recorded with every result.
+#pragma once
+
+#include <map>
+
+#include <core/random.h>
+#include <worker/guidance/guidance_source.h>
+
+namespace gf::worker::guidance {
+
+class SyntheticOperator : public GuidanceSource {
+ public:
+  struct Options {
+    double mean_decision_s = 2.8;
+    double sd_decision_s = 2.0;
+    double switching_cost_s = 0.0;
+    double clearance_m = 0.04;         // between the pushed object and the corridor
+    double corridor_margin_m = 0.005;  // an object closer than this to the sweep blocks it
+    int tries_per_object = 2;
+    double max_push_m = 0.35;
+  };
+
+  SyntheticOperator(uint64_t seed, Options options);
+  explicit SyntheticOperator(uint64_t seed) : SyntheticOperator(seed, Options{}) {}
+
+  std::string Name() const override { return "synthetic"; }
+  std::vector<std::pair<std::string, std::string>> Parameters() const override;
+  Decision Next(const Observation& observation) override;
+
+  // The decision time alone (also used by the fleet's operator model).
+  double DrawDecisionTime();
+
+ private:
+  Options options_;
+  uint64_t seed_;
+  core::Rng rng_;
+  double log_mu_, log_sigma_;
+  std::string last_robot_;
+  std::optional<size_t> last_object_;
+  std::optional<core::Vec2> last_target_;
+  std::map<size_t, int> failures_;
+  std::map<size_t, std::vector<core::Vec2>> failed_targets_;
+};
+
+}  // namespace gf::worker::guidance
