@@ -3,6 +3,8 @@
 #include <limits>
 #include <numbers>
 
+#include <core/robot_geometry.h>
+#include <worker/geometry/approach_states.h>
 #include <worker/geometry/corridor.h>
 #include <worker/guidance/synthetic_operator.h>
 
@@ -21,6 +23,25 @@ constexpr double kSameTarget_m = 0.05;
 constexpr double kPushStep_m = 0.01;
 constexpr double kMinPush_m = 0.06;
 constexpr double kPlacementMargin_m = 0.003;
+
+// Whether pushing `object` to `target` has an approaching state (clear of the shelf and, if
+// `free`, of every other object).
+bool Approachable(const core::Scene& scene, const std::vector<core::Pose2>& poses, size_t object,
+                  const core::Vec2& target, bool free) {
+  for (const geometry::ApproachState& state :
+       geometry::ApproachStates(scene, object, poses[object], target)) {
+    if (!free) return true;
+    bool clear = true;
+    for (const core::OrientedBox& part : core::RobotFootprint(state.pose)) {
+      for (size_t j = 0; j < scene.objects.size() && clear; ++j) {
+        if (j != object && core::Gap(part, core::FootprintAt(scene.objects[j], poses[j])) < 0.0)
+          clear = false;
+      }
+    }
+    if (clear) return true;
+  }
+  return false;
+}
 
 std::string Fixed(double v) {
   char buffer[32];
@@ -75,39 +96,46 @@ Decision SyntheticOperator::Next(const Observation& obs) {
     return {core::HighLevelAction::Reach(), time, "the corridor to the goal is clear"};
 
   const core::Vec2 along = (corridor.to.position() - corridor.from.position()).normalized();
-  for (const Blocker& blocker : blockers) {
-    const size_t b = blocker.object;
-    if (failures_[b] >= options_.tries_per_object) continue;
-    const core::Vec2 at = obs.objects[b].position();
-    double best_push = std::numeric_limits<double>::infinity();
-    core::Vec2 best(0.0, 0.0);
-    for (double angle : {90.0, -90.0, 60.0, -60.0, 45.0, -45.0}) {
-      const double a = angle * kDegree;
-      const core::Vec2 dir(std::cos(a) * along.x() - std::sin(a) * along.y(),
-                           std::sin(a) * along.x() + std::cos(a) * along.y());
-      for (double push = kMinPush_m; push <= options_.max_push_m && push < best_push;
-           push += kPushStep_m) {
-        const core::Vec2 target = at + push * dir;
-        bool tried = false;
-        for (const core::Vec2& f : failed_targets_[b])
-          tried = tried || (f - target).norm() < kSameTarget_m;
-        if (tried) continue;
-        if (FreePlacement(scene, obs.objects, b, target, kPlacementMargin_m, {&corridor},
-                          options_.clearance_m)) {
+  // First only pushes whose approaching state the gripper can take without touching another object,
+  // as an operator would pick them; failing that, any push with an approaching state.
+  for (const bool need_free_approach : {true, false}) {
+    for (const Blocker& blocker : blockers) {
+      const size_t b = blocker.object;
+      if (failures_[b] >= options_.tries_per_object) continue;
+      const core::Vec2 at = obs.objects[b].position();
+      double best_push = std::numeric_limits<double>::infinity();
+      core::Vec2 best(0.0, 0.0);
+      for (double angle : {90.0, -90.0, 60.0, -60.0, 45.0, -45.0}) {
+        const double a = angle * kDegree;
+        const core::Vec2 dir(std::cos(a) * along.x() - std::sin(a) * along.y(),
+                             std::sin(a) * along.x() + std::cos(a) * along.y());
+        for (double push = kMinPush_m; push <= options_.max_push_m && push < best_push;
+             push += kPushStep_m) {
+          const core::Vec2 target = at + push * dir;
+          bool tried = false;
+          for (const core::Vec2& f : failed_targets_[b])
+            tried = tried || (f - target).norm() < kSameTarget_m;
+          if (tried) continue;
+          if (!FreePlacement(scene, obs.objects, b, target, kPlacementMargin_m, {&corridor},
+                             options_.clearance_m)) {
+            continue;
+          }
+          if (!Approachable(scene, obs.objects, b, target, need_free_approach))
+            break;  // farther is no better
           best_push = push;
           best = target;
           break;
         }
       }
-    }
-    if (std::isfinite(best_push)) {
-      last_object_ = b;
-      last_target_ = best;
-      char note[160];
-      std::snprintf(note, sizeof note,
-                    "%s blocks the corridor %.2f m along; pushing it %.2f m aside",
-                    scene.objects[b].name.c_str(), blocker.along_m, best_push);
-      return {core::HighLevelAction::Push(b, best), time, note};
+      if (std::isfinite(best_push)) {
+        last_object_ = b;
+        last_target_ = best;
+        char note[160];
+        std::snprintf(note, sizeof note,
+                      "%s blocks the corridor %.2f m along; pushing it %.2f m aside",
+                      scene.objects[b].name.c_str(), blocker.along_m, best_push);
+        return {core::HighLevelAction::Push(b, best), time, note};
+      }
     }
   }
   return {core::HighLevelAction::Reach(), time, "no blocker left to try; reaching"};
