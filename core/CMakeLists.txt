@@ -2,6 +2,7 @@
 add_library(gf_core
   check.cc
   clock.cc
+  format.cc
   geometry2d.cc
   high_level_action.cc
   pose2.cc

@@ -3,6 +3,7 @@
 #include <map>
 #include <numbers>
 
+#include <core/format.h>
 #include <core/robot_geometry.h>
 #include <sim/scene_check.h>
 
@@ -29,11 +30,7 @@ std::string Length(double metres) {
   return buffer;
 }
 
-std::string Number(double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.4g", v);
-  return buffer;
-}
+std::string Number(double v) { return core::FormatNumber(v, 4); }
 
 std::string InteriorText(const core::Shelf& s) {
   return "x in [" + Number(s.x_min) + ", " + Number(s.x_max) + "], y in [" + Number(s.y_min) +

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <core/format.h>
 #include <sim/scene_check.h>
 #include <sim/scene_json.h>
 
@@ -29,12 +30,6 @@ std::string TypeName(const json& value) {
 
 std::string Quoted(const std::string& s) {
   return json(s).dump(-1, ' ', true, json::error_handler_t::replace);
-}
-
-std::string FormatNumber(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
 }
 
 struct DepthExceeded {};
@@ -175,7 +170,7 @@ class FieldReader {
       return 0.0;
     }
     if (sign == Sign::kPositive && v <= 0.0) {
-      Problem(key, "must be positive (" + std::string(unit) + "), got " + FormatNumber(v));
+      Problem(key, "must be positive (" + std::string(unit) + "), got " + core::FormatNumber(v));
       return 0.0;
     }
     return v;

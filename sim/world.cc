@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <core/check.h>
+#include <core/format.h>
 #include <sim/world.h>
 
 namespace gf::sim {
@@ -30,11 +31,7 @@ double ContactForce(const mjModel* m, const mjData* d, int c) {
   return std::sqrt(force[0] * force[0] + force[1] * force[1] + force[2] * force[2]);
 }
 
-std::string Number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", v);
-  return buffer;
-}
+std::string Number(double v) { return core::FormatNumber(v, 3); }
 
 }  // namespace
 

@@ -1,17 +1,11 @@
 #include <cstdio>
 
+#include <core/format.h>
 #include <worker/geometry/approach_states.h>
 #include <worker/geometry/corridor.h>
 #include <worker/guidance/heuristic_guidance.h>
 
 namespace gf::worker::guidance {
-
-using geometry::Blocker;
-using geometry::Blockers;
-using geometry::Corridor;
-using geometry::FreePlacement;
-using geometry::GapToCorridor;
-using geometry::StraightReach;
 
 namespace {
 constexpr double kSameTarget_m = 0.05;
@@ -19,8 +13,8 @@ constexpr double kSameTarget_m = 0.05;
 
 std::vector<std::pair<std::string, std::string>> HeuristicGuidance::Parameters() const {
   return {{"seed", std::to_string(seed_)},
-          {"window_m", std::to_string(options_.window_m)},
-          {"min_distance_m", std::to_string(options_.min_distance_m)},
+          {"window_m", core::FormatNumber(options_.window_m)},
+          {"min_distance_m", core::FormatNumber(options_.min_distance_m)},
           {"draws_near", std::to_string(options_.draws_near)},
           {"draws_anywhere", std::to_string(options_.draws_anywhere)}};
 }
@@ -33,8 +27,10 @@ Decision HeuristicGuidance::Next(const Observation& obs) {
   const core::Scene& scene = *obs.scene;
   const auto goal = core::GoalIndex(scene);
   if (!goal) return {core::HighLevelAction::Reach(), 0.0, "no goal object"};
-  const Corridor probe = StraightReach(scene, obs.robot, obs.objects[*goal].position());
-  const std::vector<Blocker> blockers = Blockers(scene, obs.objects, probe, 0.0);
+  const geometry::Corridor probe =
+      geometry::StraightReach(scene, obs.robot, obs.objects[*goal].position());
+  const std::vector<geometry::Blocker> blockers =
+      geometry::Blockers(scene, obs.objects, probe, 0.0);
   if (blockers.empty()) return {core::HighLevelAction::Reach(), 0.0, "the straight reach is clear"};
   const size_t b = blockers.front().object;
   const core::Vec2 at = obs.objects[b].position();
@@ -53,7 +49,7 @@ Decision HeuristicGuidance::Next(const Observation& obs) {
     for (const core::Vec2& f : failed_[b])
       failed_before = failed_before || (f - target).norm() < kSameTarget_m;
     if (failed_before) continue;
-    if (FreePlacement(scene, obs.objects, b, target, options_.margin_m, {&probe}, 0.0) &&
+    if (geometry::FreePlacement(scene, obs.objects, b, target, options_.margin_m, {&probe}, 0.0) &&
         !geometry::ApproachStates(scene, b, obs.objects[b], target).empty()) {
       last_ = {b, target};
       char note[128];

@@ -3,6 +3,7 @@
 #include <numbers>
 #include <set>
 
+#include <core/format.h>
 #include <core/robot_geometry.h>
 #include <worker/geometry/corridor.h>
 #include <worker/guidance/namo_guidance.h>
@@ -12,16 +13,8 @@ namespace gf::worker::guidance {
 using geometry::Blocker;
 using geometry::Blockers;
 using geometry::Corridor;
-using geometry::FreePlacement;
-using geometry::GapToCorridor;
 using geometry::StraightReach;
 namespace {
-
-std::string Num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
 
 // The share of the shelf interior that the sweeps cover, sampled on a 1 cm grid.
 double CoveredShare(const core::Scene& scene, const std::vector<Corridor>& sweeps) {
@@ -32,7 +25,7 @@ double CoveredShare(const core::Scene& scene, const std::vector<Corridor>& sweep
       ++total;
       const core::Circle point{{x, y}, 0.0};
       for (const Corridor& c : sweeps) {
-        if (GapToCorridor(c, point) <= 0.0) {
+        if (geometry::GapToCorridor(c, point) <= 0.0) {
           ++covered;
           break;
         }
@@ -45,8 +38,8 @@ double CoveredShare(const core::Scene& scene, const std::vector<Corridor>& sweep
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> NamoGuidance::Parameters() const {
-  return {{"search_radius_m", Num(options_.search_radius_m)},
-          {"ring_step_m", Num(options_.ring_step_m)},
+  return {{"search_radius_m", core::FormatNumber(options_.search_radius_m)},
+          {"ring_step_m", core::FormatNumber(options_.ring_step_m)},
           {"directions", std::to_string(options_.directions)},
           {"max_objects", std::to_string(options_.max_objects)},
           {"max_replans", std::to_string(options_.max_replans)}};
@@ -83,8 +76,8 @@ bool NamoGuidance::Plan(const Observation& obs) {
       for (int k = 0; k < options_.directions && !placed; ++k) {
         const double a = 2.0 * std::numbers::pi * k / options_.directions;
         const core::Vec2 target = from + r * core::Vec2(std::cos(a), std::sin(a));
-        if (!FreePlacement(scene, poses, o, target, options_.margin_m, keep_clear,
-                           options_.margin_m))
+        if (!geometry::FreePlacement(scene, poses, o, target, options_.margin_m, keep_clear,
+                                     options_.margin_m))
           continue;
         // The push: the hand from behind the object straight through to the placement.
         const core::Vec2 dir = (target - from).normalized();

@@ -3,6 +3,7 @@
 #include <limits>
 #include <numbers>
 
+#include <core/format.h>
 #include <core/robot_geometry.h>
 #include <worker/geometry/approach_states.h>
 #include <worker/geometry/corridor.h>
@@ -11,11 +12,7 @@
 namespace gf::worker::guidance {
 
 using geometry::Blocker;
-using geometry::Blockers;
-using geometry::Corridor;
 using geometry::FreePlacement;
-using geometry::GapToCorridor;
-using geometry::StraightReach;
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
@@ -43,12 +40,6 @@ bool Approachable(const core::Scene& scene, const std::vector<core::Pose2>& pose
   return false;
 }
 
-std::string Fixed(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
-
 }  // namespace
 
 SyntheticOperator::SyntheticOperator(uint64_t seed, Options options)
@@ -61,13 +52,13 @@ SyntheticOperator::SyntheticOperator(uint64_t seed, Options options)
 
 std::vector<std::pair<std::string, std::string>> SyntheticOperator::Parameters() const {
   return {{"seed", std::to_string(seed_)},
-          {"mean_decision_s", Fixed(options_.mean_decision_s)},
-          {"sd_decision_s", Fixed(options_.sd_decision_s)},
-          {"switching_cost_s", Fixed(options_.switching_cost_s)},
-          {"clearance_m", Fixed(options_.clearance_m)},
-          {"corridor_margin_m", Fixed(options_.corridor_margin_m)},
+          {"mean_decision_s", core::FormatNumber(options_.mean_decision_s)},
+          {"sd_decision_s", core::FormatNumber(options_.sd_decision_s)},
+          {"switching_cost_s", core::FormatNumber(options_.switching_cost_s)},
+          {"clearance_m", core::FormatNumber(options_.clearance_m)},
+          {"corridor_margin_m", core::FormatNumber(options_.corridor_margin_m)},
           {"tries_per_object", std::to_string(options_.tries_per_object)},
-          {"max_push_m", Fixed(options_.max_push_m)}};
+          {"max_push_m", core::FormatNumber(options_.max_push_m)}};
 }
 
 double SyntheticOperator::DrawDecisionTime() {
@@ -89,7 +80,8 @@ Decision SyntheticOperator::Next(const Observation& obs) {
   const core::Scene& scene = *obs.scene;
   const auto goal = core::GoalIndex(scene);
   if (!goal) return {core::HighLevelAction::Reach(), time, "no goal object"};
-  const Corridor corridor = StraightReach(scene, obs.robot, obs.objects[*goal].position());
+  const geometry::Corridor corridor =
+      geometry::StraightReach(scene, obs.robot, obs.objects[*goal].position());
   const std::vector<Blocker> blockers =
       Blockers(scene, obs.objects, corridor, options_.corridor_margin_m);
   if (blockers.empty())
