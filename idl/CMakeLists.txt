@@ -1,5 +1,19 @@
-# gf_idl: the wire contract (*.idl) and its transport wrappers; the only code that includes
-# dds/dds.h. Filled by the fleet issue; until then an interface library fixing the dependency
-# direction (idl -> core).
-add_library(gf_idl INTERFACE)
-target_link_libraries(gf_idl INTERFACE gf_core)
+# gf_idl: the wire contract (guidefleet.idl, compiled by Cyclone DDS's idlc) and the transport
+# wrappers. The only code that includes dds/dds.h. idl -> core.
+find_package(CycloneDDS REQUIRED)
+idlc_generate(TARGET gf_idl_types FILES guidefleet.idl WARNINGS no-implicit-extensibility)
+# idlc_generate makes an INTERFACE library whose sources every consumer would compile again: take
+# its generated sources and headers into one static library instead, compiled once.
+get_target_property(GF_IDL_SOURCES gf_idl_types INTERFACE_SOURCES)
+get_target_property(GF_IDL_INCLUDES gf_idl_types INTERFACE_INCLUDE_DIRECTORIES)
+add_library(gf_idl_types_c STATIC ${GF_IDL_SOURCES})
+add_dependencies(gf_idl_types_c gf_idl_types_generate)
+target_include_directories(gf_idl_types_c PUBLIC ${GF_IDL_INCLUDES})
+target_link_libraries(gf_idl_types_c PUBLIC CycloneDDS::ddsc)
+
+add_library(gf_idl
+  transport.cc
+)
+target_link_libraries(gf_idl
+  PUBLIC gf_core
+  PRIVATE gf_warnings gf_idl_types_c CycloneDDS::ddsc spdlog::spdlog Threads::Threads)

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev
   libmujoco-dev libqhull-dev libgl-dev
   libompl-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  cyclonedds-dev cyclonedds-tools
   libspdlog-dev nlohmann-json3-dev libcli11-dev
   librsvg2-dev fonts-dejavu-core
   libgtest-dev libgmock-dev

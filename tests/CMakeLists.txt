@@ -13,6 +13,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(idl)
 add_subdirectory(worker)
 add_subdirectory(cli)
 

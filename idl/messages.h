@@ -1,0 +1,103 @@
+// The wire messages as C++ types (docs/wire.md). These are what every module outside idl/ sees;
+// only idl/transport.cc knows their DDS form. Every message has the robot id, a sequence number
+// (per sender and topic, strictly increasing; it starts from the sender's start time in
+// microseconds, so a restarted sender is never mistaken for a stale one) and a timestamp.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gf::idl {
+
+struct MessageHeader {
+  std::string robot_id;
+  uint64_t seq = 0;
+  int64_t stamp_ns = 0;
+};
+
+struct WorkerAnnouncement {
+  MessageHeader header;
+  std::string backend;
+  std::string version;
+  int64_t pid = 0;
+};
+
+struct JobAssignment {
+  MessageHeader header;
+  std::string job_id;
+  std::string scene_json;
+  std::string planner;
+  std::string guidance;
+  std::string budget_clock;
+  double time_limit_s = 0.0;
+  double push_time_limit_s = 0.0;
+  uint64_t seed = 0;
+  uint64_t max_iterations = 0;
+};
+
+struct JobCancel {
+  MessageHeader header;
+  std::string job_id;
+  std::string reason;
+};
+
+struct RobotStatus {
+  MessageHeader header;
+  std::string job_id;
+  std::string state;
+  std::string phase;
+  double used_s = 0.0;
+  double budget_s = 0.0;
+  uint32_t actions = 0;
+};
+
+struct GuidanceRequest {
+  MessageHeader header;
+  std::string request_id;
+  std::string job_id;
+  std::string observation_json;
+  double time_left_s = 0.0;
+  uint32_t actions_so_far = 0;
+  std::string last_outcome;
+};
+
+struct GuidanceAnswer {
+  MessageHeader header;  // robot_id: the robot the answer is for
+  std::string request_id;
+  bool reach = false;
+  std::string object;
+  double x = 0.0;
+  double y = 0.0;
+  std::string operator_id;
+};
+
+struct RequestWithdrawal {
+  MessageHeader header;
+  std::string request_id;
+  std::string reason;
+};
+
+struct ActionReport {
+  MessageHeader header;
+  std::string job_id;
+  std::string request_id;
+  std::string action_json;
+};
+
+struct JobResult {
+  MessageHeader header;
+  std::string job_id;
+  std::string result_json;
+};
+
+struct PoseSample {
+  MessageHeader header;
+  std::string job_id;
+  double robot_x = 0.0;
+  double robot_y = 0.0;
+  double robot_yaw = 0.0;
+  std::vector<double> objects_xy;
+};
+
+}  // namespace gf::idl

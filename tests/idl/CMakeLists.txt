@@ -1,0 +1,9 @@
+# A helper process for the transport tests: joins the domain as a worker and waits to be killed.
+add_executable(bus_peer bus_peer.cc)
+target_link_libraries(bus_peer PRIVATE gf_idl gf_warnings)
+
+gf_add_test(NAME idl_tests LABELS integration
+  SOURCES transport_test.cc
+  LIBS gf_idl)
+target_compile_definitions(idl_tests PRIVATE GUIDEFLEET_BUS_PEER="$<TARGET_FILE:bus_peer>")
+add_dependencies(idl_tests bus_peer)

@@ -1,0 +1,201 @@
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <idl/transport.h>
+
+extern char** environ;
+
+namespace gf::idl {
+namespace {
+
+// Each test on its own domain, so that tests running in parallel never see each other.
+uint32_t TestDomain() {
+  // Cyclone maps domain d to ports 7400 + 250 d + ...: stay below 200.
+  static uint32_t next = 10 + static_cast<uint32_t>(getpid() % 40) * 4;
+  return next++;
+}
+
+// Collects what a handler receives; waits on a condition, never by sleeping.
+template <typename T>
+class Inbox {
+ public:
+  Bus::Handler<T> Handler() {
+    return [this](const T& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      items_.push_back(m);
+      changed_.notify_all();
+    };
+  }
+  bool WaitFor(size_t n, double timeout_s = 5.0) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return changed_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                             [&] { return items_.size() >= n; });
+  }
+  std::vector<T> Items() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return items_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<T> items_;
+};
+
+std::unique_ptr<Bus> MakeBus(uint32_t domain, const std::string& id) {
+  DdsOptions options;
+  options.domain_id = domain;
+  auto bus = Bus::Create(options, id);
+  EXPECT_TRUE(bus.ok()) << bus.message();
+  return std::move(bus).value();
+}
+
+TEST(TransportTest, LoopbackConfigurationIsBuiltIn) {
+  const std::string xml = LoopbackConfigXml();
+  EXPECT_NE(xml.find("<NetworkInterface name=\"lo\"/>"), std::string::npos);
+  EXPECT_NE(xml.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
+  EXPECT_NE(xml.find("<Peer address=\"127.0.0.1\"/>"), std::string::npos);
+}
+
+TEST(TransportTest, MessagesRoundTripBetweenTwoParticipants) {
+  const uint32_t domain = TestDomain();
+  auto orchestrator = MakeBus(domain, "orchestrator");
+  auto worker = MakeBus(domain, "r1");
+  Inbox<GuidanceRequest> requests;
+  Inbox<PoseSample> poses;
+  orchestrator->Subscribe(requests.Handler());
+  orchestrator->Subscribe(poses.Handler());
+  ASSERT_TRUE(orchestrator->Start().ok());
+  ASSERT_TRUE(worker->Start().ok());
+  ASSERT_TRUE(worker->WaitForReaders(Topic::kGuidanceRequest, 1, 10.0));
+
+  GuidanceRequest r;
+  r.request_id = "r1-1";
+  r.job_id = "job-7";
+  r.observation_json = "{\"objects\": []}";
+  r.time_left_s = 250.5;
+  r.actions_so_far = 3;
+  r.last_outcome = "push_failed";
+  ASSERT_TRUE(worker->Publish(r).ok());
+  ASSERT_TRUE(requests.WaitFor(1));
+  const GuidanceRequest got = requests.Items().front();
+  EXPECT_EQ(got.header.robot_id, "r1");  // filled in from the sender
+  EXPECT_GT(got.header.seq, 0u);
+  EXPECT_GT(got.header.stamp_ns, 0);
+  EXPECT_EQ(got.request_id, "r1-1");
+  EXPECT_EQ(got.observation_json, r.observation_json);
+  EXPECT_DOUBLE_EQ(got.time_left_s, 250.5);
+  EXPECT_EQ(got.actions_so_far, 3u);
+  EXPECT_EQ(got.last_outcome, "push_failed");
+}
+
+TEST(TransportTest, MalformedSamplesAreDroppedAndCounted) {
+  const uint32_t domain = TestDomain();
+  auto a = MakeBus(domain, "orchestrator");
+  auto b = MakeBus(domain, "r2");
+  Inbox<ActionReport> reports;  // keeps 32 samples per robot: none is overwritten unread
+  a->Subscribe(reports.Handler());
+  ASSERT_TRUE(a->Start().ok());
+  ASSERT_TRUE(b->Start().ok());
+  ASSERT_TRUE(b->WaitForReaders(Topic::kActionReport, 1, 10.0));
+  ActionReport no_job;  // no job id
+  ASSERT_TRUE(b->Publish(no_job).ok());
+  ActionReport long_id;
+  long_id.header.robot_id = std::string(300, 'r');  // longer than any robot id may be
+  long_id.job_id = "job-1";
+  ASSERT_TRUE(b->Publish(long_id).ok());
+  ActionReport good;
+  good.job_id = "job-1";
+  good.action_json = "{}";
+  ASSERT_TRUE(b->Publish(good).ok());
+  ASSERT_TRUE(reports.WaitFor(1));
+  // The good one arrives last: by then both bad ones have been seen and dropped.
+  EXPECT_EQ(reports.Items().size(), 1u);
+  EXPECT_EQ(reports.Items().front().job_id, "job-1");
+  EXPECT_EQ(a->stats().malformed, 2u);
+  EXPECT_EQ(a->stats().delivered, 1u);
+}
+
+TEST(TransportTest, StaleAndDuplicateSamplesAreDropped) {
+  const uint32_t domain = TestDomain();
+  auto reader = MakeBus(domain, "orchestrator");
+  // Two senders speaking for the same robot: `older` started first, so its sequence numbers are
+  // lower.
+  auto older = MakeBus(domain, "r3");
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  auto newer = MakeBus(domain, "r3");
+  Inbox<ActionReport> reports;
+  reader->Subscribe(reports.Handler());
+  ASSERT_TRUE(reader->Start().ok());
+  ASSERT_TRUE(older->Start().ok());
+  ASSERT_TRUE(newer->Start().ok());
+  ASSERT_TRUE(newer->WaitForReaders(Topic::kActionReport, 1, 10.0));
+  ASSERT_TRUE(older->WaitForReaders(Topic::kActionReport, 1, 10.0));
+  ActionReport m;
+  m.job_id = "from-newer";
+  ASSERT_TRUE(newer->Publish(m).ok());
+  ASSERT_TRUE(reports.WaitFor(1));
+  m.job_id = "from-older";
+  ASSERT_TRUE(older->Publish(m).ok());  // a lower sequence number than the last seen for r3
+  m.job_id = "newer-again";
+  ASSERT_TRUE(newer->Publish(m).ok());
+  ASSERT_TRUE(reports.WaitFor(2));
+  const auto items = reports.Items();
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(items[0].job_id, "from-newer");
+  EXPECT_EQ(items[1].job_id, "newer-again");
+  // The two writers' samples may arrive in either order; the stale one is dropped either way.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (reader->stats().stale < 1 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::yield();
+  EXPECT_EQ(reader->stats().stale, 1u);
+}
+
+TEST(TransportTest, AKilledWorkerIsNoticedWithinTwoSeconds) {
+  const uint32_t domain = TestDomain();
+  auto orchestrator = MakeBus(domain, "orchestrator");
+  Inbox<WorkerAnnouncement> hellos;
+  std::mutex mutex;
+  std::condition_variable lost_cv;
+  std::vector<std::string> lost;
+  orchestrator->Subscribe(hellos.Handler());
+  orchestrator->OnWorkerLost([&](const std::string& id) {
+    std::lock_guard<std::mutex> lock(mutex);
+    lost.push_back(id);
+    lost_cv.notify_all();
+  });
+  ASSERT_TRUE(orchestrator->Start().ok());
+
+  const std::string domain_arg = std::to_string(domain);
+  char* args[] = {const_cast<char*>(GUIDEFLEET_BUS_PEER), const_cast<char*>("peer-9"),
+                  const_cast<char*>(domain_arg.c_str()), nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, GUIDEFLEET_BUS_PEER, nullptr, nullptr, args, environ), 0);
+  ASSERT_TRUE(hellos.WaitFor(1, 10.0));
+  EXPECT_EQ(hellos.Items().front().header.robot_id, "peer-9");
+  EXPECT_EQ(hellos.Items().front().pid, pid);
+
+  const auto killed_at = std::chrono::steady_clock::now();
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  waitpid(pid, nullptr, 0);
+  std::unique_lock<std::mutex> lock(mutex);
+  ASSERT_TRUE(lost_cv.wait_for(lock, std::chrono::seconds(5), [&] { return !lost.empty(); }));
+  const double noticed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  EXPECT_EQ(lost.front(), "peer-9");
+  EXPECT_LT(noticed_s, 2.0);
+  std::printf("killed worker noticed after %.3f s\n", noticed_s);
+}
+
+}  // namespace
+}  // namespace gf::idl
