@@ -16,6 +16,7 @@ option(GUIDEFLEET_BUILD_TESTS "Build the test suite" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)
 include(Dependencies)
+include(EmbedScenes)
 
 # Every module library is named gf_<module> and exposes headers as <module/file.h>.
 # Dependencies point one way: core <- sim <- worker <- hardware, core <- idl,

@@ -10,6 +10,7 @@ packages=(
   libmujoco-dev libqhull-dev libgl-dev
   libompl-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   cyclonedds-dev cyclonedds-tools
+  libsqlite3-dev sqlite3
   libspdlog-dev nlohmann-json3-dev libcli11-dev
   librsvg2-dev fonts-dejavu-core
   libgtest-dev libgmock-dev

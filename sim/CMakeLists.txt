@@ -1,6 +1,5 @@
 # gf_sim: scene files, the randomizer, rendering, MJCF generation and the MuJoCo World.
 # The only module that calls MuJoCo.
-include(EmbedScenes)
 # Natural order: paper-s1 ... paper-s10.
 set(GF_PAPER_SCENES)
 foreach(i RANGE 1 10)

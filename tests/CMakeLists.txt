@@ -14,6 +14,7 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(idl)
+add_subdirectory(analytics)
 add_subdirectory(worker)
 add_subdirectory(cli)
 

@@ -1,0 +1,90 @@
+#include <chrono>
+
+#include <spdlog/spdlog.h>
+
+#include <analytics/recorder.h>
+
+namespace gf::analytics {
+namespace {
+
+constexpr size_t kBatch = 500;
+constexpr auto kInterval = std::chrono::milliseconds(50);
+
+}  // namespace
+
+core::Result<std::unique_ptr<Recorder>> Recorder::Open(const std::filesystem::path& path) {
+  auto db = Database::Open(path);
+  if (!db.ok()) return db.status();
+  return std::unique_ptr<Recorder>(new Recorder(std::move(db).value()));
+}
+
+Recorder::Recorder(std::unique_ptr<Database> db)
+    : db_(std::move(db)), thread_([this] { Loop(); }) {}
+
+Recorder::~Recorder() {
+  Flush();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void Recorder::Execute(std::string sql, Row args) {
+  bool full = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    queue_.push_back({std::move(sql), std::move(args)});
+    ++enqueued_;
+    full = queue_.size() >= kBatch;
+  }
+  if (full) wake_.notify_one();
+}
+
+void Recorder::Flush() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const uint64_t target = enqueued_;
+  wake_.notify_one();
+  flushed_.wait(lock, [&] { return done_ >= target; });
+}
+
+uint64_t Recorder::failures() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return failures_;
+}
+
+uint64_t Recorder::committed() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return done_;
+}
+
+void Recorder::Loop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    wake_.wait_for(lock, kInterval, [&] { return stop_ || !queue_.empty(); });
+    if (queue_.empty()) {
+      if (stop_) return;
+      continue;
+    }
+    std::deque<Statement> batch;
+    batch.swap(queue_);
+    lock.unlock();
+    uint64_t failed = 0;
+    db_->Begin();
+    for (const Statement& s : batch) {
+      if (core::Status st = db_->Execute(s.sql, s.args); !st.ok()) {
+        ++failed;
+        spdlog::error("recording failed: {}", st.message());
+      }
+    }
+    if (core::Status st = db_->Commit(); !st.ok())
+      spdlog::error("recording: commit failed: {}", st.message());
+    lock.lock();
+    done_ += batch.size();
+    failures_ += failed;
+    flushed_.notify_all();
+  }
+}
+
+}  // namespace gf::analytics
