@@ -4,6 +4,7 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/cli/version.h @ONLY)
 add_executable(guidefleet
   bench_commands.cc
+  fleet_commands.cc
   main.cc
   plan_command.cc
   run_options.cc
@@ -11,6 +12,6 @@ add_executable(guidefleet
   sim_commands.cc
 )
 target_include_directories(guidefleet PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(guidefleet PRIVATE gf_worker gf_sim gf_core gf_warnings CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(guidefleet PRIVATE gf_orchestrator gf_worker gf_analytics gf_idl gf_sim gf_core gf_warnings CLI11::CLI11 spdlog::spdlog)
 # The quick-start scripts and the tests expect build/guidefleet.
 set_target_properties(guidefleet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

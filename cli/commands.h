@@ -11,5 +11,6 @@ void RegisterSceneCommands(CLI::App& root, int& exit_code);
 void RegisterSimCommands(CLI::App& root, int& exit_code);
 void RegisterPlanCommand(CLI::App& root, int& exit_code);
 void RegisterBenchCommands(CLI::App& root, int& exit_code);
+void RegisterFleetCommands(CLI::App& root, int& exit_code);
 
 }  // namespace gf::cli

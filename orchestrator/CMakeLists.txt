@@ -1,5 +1,15 @@
 # gf_orchestrator: the fleet - worker registry and liveliness, the job ledger, the experiment
-# runner, routing requests into the operator queue. Filled by the fleet issue:
+# runner, routing requests into the operator queue, recording.
 # orchestrator -> operator_queue, analytics, idl, sim (scenes), core; never worker.
-add_library(gf_orchestrator INTERFACE)
-target_link_libraries(gf_orchestrator INTERFACE gf_operator_queue gf_analytics gf_idl gf_sim gf_core)
+find_package(tomlplusplus REQUIRED)
+add_library(gf_orchestrator
+  automatic_operator.cc
+  experiment.cc
+  experiment_runner.cc
+  fleet.cc
+  ledger.cc
+  local_workers.cc
+)
+target_link_libraries(gf_orchestrator
+  PUBLIC gf_operator_queue gf_analytics gf_idl gf_sim gf_core
+  PRIVATE gf_warnings tomlplusplus::tomlplusplus spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads)

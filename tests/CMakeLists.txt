@@ -16,6 +16,7 @@ add_subdirectory(sim)
 add_subdirectory(idl)
 add_subdirectory(analytics)
 add_subdirectory(operator_queue)
+add_subdirectory(orchestrator)
 add_subdirectory(worker)
 add_subdirectory(cli)
 

@@ -17,8 +17,11 @@ add_library(gf_worker
   guidance/guidance_factory.cc
   guidance/heuristic_guidance.cc
   guidance/namo_guidance.cc
+  guidance/observation_json.cc
+  guidance/remote_guidance.cc
   guidance/scripted_guidance.cc
   guidance/synthetic_operator.cc
+  node/worker_node.cc
   planning/kinodynamic_planner.cc
   planning/ompl_goals.cc
   planning/planning_problem.cc
@@ -26,4 +29,5 @@ add_library(gf_worker
 )
 target_link_libraries(gf_worker
   PUBLIC gf_sim gf_idl gf_core
-  PRIVATE gf_warnings gf_ompl nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE gf_warnings gf_ompl nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)
+target_compile_definitions(gf_worker PRIVATE GUIDEFLEET_VERSION="${PROJECT_VERSION}")

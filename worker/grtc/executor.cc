@@ -33,7 +33,8 @@ Executor::Executor(const sim::WorldModel& planning_model, const RealityGap& gap)
 
 Executor::~Executor() = default;
 
-Execution Executor::Run(const std::vector<sim::ControlSegment>& controls) {
+Execution Executor::Run(const std::vector<sim::ControlSegment>& controls,
+                        const std::function<void(const sim::World&)>& on_sample) {
   Execution out;
   out.robot_path.push_back(world_->RobotPose().position());
   const double dt = world_->model().settings().timestep_s;
@@ -45,6 +46,7 @@ Execution Executor::Run(const std::vector<sim::ControlSegment>& controls) {
       const sim::PropagateResult r = world_->Propagate(segment.control, steps * dt);
       remaining -= steps;
       out.robot_path.push_back(world_->RobotPose().position());
+      if (on_sample) on_sample(*world_);
       if (!r.validity.ok()) {
         out.validity = r.validity;
         return out;

@@ -4,6 +4,7 @@
 // model the reality gap; unperturbed, execution reproduces the plan exactly.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,7 +33,9 @@ class Executor {
   Executor(const sim::WorldModel& planning_model, const RealityGap& gap);
   ~Executor();
 
-  Execution Run(const std::vector<sim::ControlSegment>& controls);
+  // Executes `controls`; `on_sample`, if set, sees the world every 0.1 s of simulated time.
+  Execution Run(const std::vector<sim::ControlSegment>& controls,
+                const std::function<void(const sim::World&)>& on_sample = {});
   // Moves the hand straight back along its axis by up to `distance_m` at 0.1 m/s, stopping before
   // any step that would break a validity rule.
   void BackOff(double distance_m);

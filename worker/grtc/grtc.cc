@@ -76,7 +76,7 @@ class Run {
     planning::StopCondition stop;
     stop.clock = o_.clock;
     stop.budget_s = budget_s;
-    stop.cancel = cancel;
+    stop.cancel = cancel != nullptr ? cancel : o_.cancel;
     stop.max_iterations = o_.max_iterations_per_call;
     if (observer_ != nullptr && o_.threads <= 1) {
       stop.on_progress = [this, phase](double s) {
@@ -100,9 +100,25 @@ class Run {
   ProgressObserver* observer_;
   Executor executor_;
   sim::World view_;  // reads poses out of states
+  void Executed(const Execution& exec) {
+    path_.insert(path_.end(), exec.robot_path.begin(), exec.robot_path.end());
+  }
+  void Record(const std::string& phase, const PlanResult& r) {
+    const std::lock_guard<std::mutex> lock(calls_mutex_);
+    calls_made_.push_back({phase, std::string(planning::PlanStatusName(r.status)),
+                           o_.clock == core::BudgetClock::kWall ? r.wall_s : r.cpu_s});
+  }
+  bool Cancelled() const { return o_.cancel != nullptr && o_.cancel->load(); }
+  std::function<void(const sim::World&)> PoseSink() {
+    if (observer_ == nullptr) return {};
+    return [this](const sim::World& w) { observer_->OnPose(w.RobotPose(), w.ObjectPoses()); };
+  }
+
   double used_ = 0.0;
   uint64_t calls_ = 0;
   std::vector<core::Vec2> path_;
+  std::mutex calls_mutex_;
+  std::vector<PlanningCall> calls_made_;
 };
 
 guidance::Observation Run::Observe(const sim::WorldState& q) {
@@ -133,6 +149,7 @@ ActionPlan Run::PlanPushes(const sim::WorldState& q, const core::HighLevelAction
   const PlanResult approach = approach_planner.Solve(
       q, approach_goal, Stop(std::min(o_.push_time_limit_s, Left()), done, "approach"), call);
   out.approach_s = o_.clock == core::BudgetClock::kWall ? approach.wall_s : approach.cpu_s;
+  Record("approach", approach);
   if (approach.status != PlanStatus::kExact) return out;
   // Which approaching state was reached.
   const core::Pose2 reached = RobotIn(model_, approach.plan.end);
@@ -152,6 +169,7 @@ ActionPlan Run::PlanPushes(const sim::WorldState& q, const core::HighLevelAction
       push_planner.Solve(approach.plan.end, push_goal,
                          Stop(std::min(o_.push_time_limit_s, Left()), done, "push"), call + 1);
   out.push_s = o_.clock == core::BudgetClock::kWall ? push.wall_s : push.cpu_s;
+  Record("push", push);
   if (push.status != PlanStatus::kExact) {
     out.outcome = core::ActionOutcome::kPushFailed;
     return out;
@@ -211,17 +229,23 @@ void Run::Reach(RunResult& result) {
   const PlanResult reach =
       planner.Solve(q, planning::ReachGoal{}, Stop(budget, nullptr, "reach"), calls_++);
   const double spent = o_.clock == core::BudgetClock::kWall ? reach.wall_s : reach.cpu_s;
+  Record("reach", reach);
   used_ += spent;
   result.phases.reach_s += spent;
   result.reach_status = std::string(planning::PlanStatusName(reach.status));
+  if (reach.status == PlanStatus::kCancelled) {
+    result.failure = RunFailure::kCancelled;
+    result.failure_detail = "cancelled while planning the reach";
+    return;
+  }
   if (!reach.has_plan()) {
     result.failure = RunFailure::kPlanning;
     result.failure_detail = "no reach plan: " + result.reach_status +
                             (reach.problem.empty() ? "" : ": " + reach.problem);
     return;
   }
-  const Execution exec = executor_.Run(reach.plan.controls);
-  path_.insert(path_.end(), exec.robot_path.begin(), exec.robot_path.end());
+  const Execution exec = executor_.Run(reach.plan.controls, PoseSink());
+  Executed(exec);
   const bool reached = exec.validity.ok() && executor_.world().GoalInGripper();
   if (reached) {
     result.success = true;
@@ -243,6 +267,8 @@ void Run::Finish(RunResult& result) {
   result.robot_path = path_;
   result.planning_time_s = used_;
   result.guidance_time_s = result.phases.guidance_s;
+  result.idle_time_s = source_.WaitingTime();
+  result.planning_calls = calls_made_;
 }
 
 RunResult Run::Go() {
@@ -261,7 +287,7 @@ RunResult Run::Go() {
   std::optional<core::ActionOutcome> last;
   bool aborted = false;
   while (!aborted) {
-    if (Left() <= 0.0) break;
+    if (Left() <= 0.0 || Cancelled()) break;
     const sim::WorldState q = executor_.Observe();
     guidance::Observation obs = Observe(q);
     obs.actions_so_far = static_cast<size_t>(result.actions_proposed);
@@ -280,6 +306,7 @@ RunResult Run::Go() {
     record.decision_time_s = decision_time;
     if (decision.action.is_reach()) {
       result.actions.push_back(record);
+      if (observer_ != nullptr) observer_->OnAction(record);
       break;
     }
     ++result.actions_proposed;
@@ -297,6 +324,7 @@ RunResult Run::Go() {
       record.outcome = core::ActionOutcome::kRejected;
       record.note += known ? " (target off the shelf)" : " (not a movable object)";
       result.actions.push_back(record);
+      if (observer_ != nullptr) observer_->OnAction(record);
       last = record.outcome;
       Report("guidance", label + ": rejected");
       continue;
@@ -306,6 +334,7 @@ RunResult Run::Go() {
     if (candidates.empty()) {
       record.outcome = core::ActionOutcome::kNoApproach;
       result.actions.push_back(record);
+      if (observer_ != nullptr) observer_->OnAction(record);
       last = record.outcome;
       Report("approach", label + ": no approaching state clear of the shelf");
       continue;
@@ -319,11 +348,11 @@ RunResult Run::Go() {
     record.approach_kind = plan.approach_kind;
     record.outcome = plan.outcome;
     if (plan.outcome == core::ActionOutcome::kSucceeded) {
-      Execution exec = executor_.Run(plan.approach.controls);
-      path_.insert(path_.end(), exec.robot_path.begin(), exec.robot_path.end());
+      Execution exec = executor_.Run(plan.approach.controls, PoseSink());
+      Executed(exec);
       if (exec.validity.ok()) {
-        exec = executor_.Run(plan.push.controls);
-        path_.insert(path_.end(), exec.robot_path.begin(), exec.robot_path.end());
+        exec = executor_.Run(plan.push.controls, PoseSink());
+        Executed(exec);
       }
       if (!exec.validity.ok()) {
         record.outcome = core::ActionOutcome::kExecutionInvalid;
@@ -342,8 +371,12 @@ RunResult Run::Go() {
     Report("execute", label + ": " + std::string(core::ActionOutcomeName(*record.outcome)));
     last = record.outcome;
     result.actions.push_back(record);
+    if (observer_ != nullptr) observer_->OnAction(record);
   }
-  if (!aborted) {
+  if (!aborted && Cancelled()) {
+    result.failure = RunFailure::kCancelled;
+    result.failure_detail = "cancelled";
+  } else if (!aborted) {
     if (Left() <= 0.0 && (result.actions.empty() || !result.actions.back().action.is_reach())) {
       result.failure = RunFailure::kTimeLimit;
       result.failure_detail = "T_overall was spent during guidance and pushing";
@@ -370,6 +403,8 @@ std::string_view RunFailureName(RunFailure failure) {
       return "execution";
     case RunFailure::kTimeLimit:
       return "time_limit";
+    case RunFailure::kCancelled:
+      return "cancelled";
   }
   return "?";
 }

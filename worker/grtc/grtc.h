@@ -11,6 +11,7 @@
 // no longer bit-reproducible (which thread wins depends on timing).
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <utility>
@@ -43,6 +44,7 @@ struct GrtcOptions {
   double backoff_m = 0.15;
   uint64_t max_iterations_per_call = 0;  // > 0: iteration-limited calls (bit-reproducible runs)
   RealityGap reality_gap;
+  const std::atomic<bool>* cancel = nullptr;  // not owned: set to end the run early (kCancelled)
 };
 
 enum class RunFailure {
@@ -50,6 +52,7 @@ enum class RunFailure {
   kPlanning,   // the reach planner found no plan that puts the goal in the gripper
   kExecution,  // a plan was found but executing it broke a rule or missed the goal
   kTimeLimit,  // T_overall ran out before the reach could be planned
+  kCancelled,  // stopped from outside (options.cancel)
 };
 std::string_view RunFailureName(
     RunFailure failure);  // "none", "planning", "execution", "time_limit"
@@ -62,6 +65,12 @@ struct ActionRecord {
   double decision_time_s = 0.0;                // guidance time of this action
   double planning_time_s = 0.0;                // approach + push (or reach) planning, budget clock
   std::string approach_kind;                   // which approaching state was reached, when one was
+};
+
+struct PlanningCall {
+  std::string phase;        // "approach", "push", "reach"
+  std::string status;       // the planner's status ("exact", "no_solution", ...)
+  double duration_s = 0.0;  // budget clock
 };
 
 struct PhaseTimes {
@@ -88,8 +97,11 @@ struct RunResult {
   double guidance_time_s = 0.0;
   PhaseTimes phases;
   double wall_time_s = 0.0;
+  double idle_time_s =
+      0.0;  // waiting for an operator's answer (wall clock), from the guidance source
   std::vector<ActionRecord> actions;  // every proposed action, the final reach last
-  int actions_proposed = 0;           // pushes proposed
+  std::vector<PlanningCall> planning_calls;
+  int actions_proposed = 0;  // pushes proposed
   int actions_succeeded = 0;
   std::string reach_status;  // the reach planner's status ("exact", "approximate", ...)
 
@@ -110,6 +122,10 @@ class ProgressObserver {
  public:
   virtual ~ProgressObserver() = default;
   virtual void OnProgress(const Progress& progress) = 0;
+  // After each decided action, with its outcome (none for the final reach).
+  virtual void OnAction(const ActionRecord&) {}
+  // While plans execute, about ten times a second of simulated time.
+  virtual void OnPose(const core::Pose2& /*robot*/, const std::vector<core::Pose2>& /*objects*/) {}
 };
 
 // One robot, one scene: Algorithm 1 from the scene's start state. `model` is the planning model

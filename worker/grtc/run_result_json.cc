@@ -4,6 +4,28 @@
 
 namespace gf::worker::grtc {
 
+std::string ActionRecordJson(const ActionRecord& a, const core::Scene& scene) {
+  nlohmann::ordered_json item;
+  if (a.action.is_reach()) {
+    item["action"] = "reach";
+  } else {
+    item["action"] = "push";
+    item["object"] =
+        a.action.object < scene.objects.size() ? scene.objects[a.action.object].name : "?";
+    item["x"] = a.action.target.x();
+    item["y"] = a.action.target.y();
+  }
+  item["source"] = a.source;
+  item["outcome"] = a.outcome
+                        ? nlohmann::ordered_json(std::string(core::ActionOutcomeName(*a.outcome)))
+                        : nullptr;
+  item["decision_time_s"] = a.decision_time_s;
+  item["planning_time_s"] = a.planning_time_s;
+  if (!a.approach_kind.empty()) item["approach"] = a.approach_kind;
+  item["note"] = a.note;
+  return item.dump();
+}
+
 std::string RunResultJson(const RunResult& r, const core::Scene& scene, int indent) {
   using nlohmann::ordered_json;
   ordered_json doc;
@@ -20,6 +42,7 @@ std::string RunResultJson(const RunResult& r, const core::Scene& scene, int inde
                    {"push_s", r.phases.push_s},
                    {"reach_s", r.phases.reach_s}};
   doc["wall_time_s"] = r.wall_time_s;
+  doc["idle_time_s"] = r.idle_time_s;
   doc["actions_proposed"] = r.actions_proposed;
   doc["actions_succeeded"] = r.actions_succeeded;
   doc["reach_status"] = r.reach_status;
@@ -31,27 +54,14 @@ std::string RunResultJson(const RunResult& r, const core::Scene& scene, int inde
   for (const auto& [key, value] : r.guidance_parameters) params[key] = value;
   doc["guidance_parameters"] = params;
   ordered_json actions = ordered_json::array();
-  for (const ActionRecord& a : r.actions) {
-    ordered_json item;
-    if (a.action.is_reach()) {
-      item["action"] = "reach";
-    } else {
-      item["action"] = "push";
-      item["object"] =
-          a.action.object < scene.objects.size() ? scene.objects[a.action.object].name : "?";
-      item["x"] = a.action.target.x();
-      item["y"] = a.action.target.y();
-    }
-    item["source"] = a.source;
-    item["outcome"] =
-        a.outcome ? ordered_json(std::string(core::ActionOutcomeName(*a.outcome))) : nullptr;
-    item["decision_time_s"] = a.decision_time_s;
-    item["planning_time_s"] = a.planning_time_s;
-    if (!a.approach_kind.empty()) item["approach"] = a.approach_kind;
-    item["note"] = a.note;
-    actions.push_back(item);
-  }
+  for (const ActionRecord& a : r.actions)
+    actions.push_back(ordered_json::parse(ActionRecordJson(a, scene)));
   doc["actions"] = actions;
+  ordered_json calls = ordered_json::array();
+  for (const PlanningCall& c : r.planning_calls) {
+    calls.push_back({{"phase", c.phase}, {"status", c.status}, {"duration_s", c.duration_s}});
+  }
+  doc["planning_calls"] = calls;
   ordered_json objects = ordered_json::array();
   for (size_t i = 0; i < r.final_objects.size(); ++i) {
     objects.push_back({{"name", scene.objects[i].name},

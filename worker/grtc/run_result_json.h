@@ -11,4 +11,7 @@ namespace gf::worker::grtc {
 
 std::string RunResultJson(const RunResult& result, const core::Scene& scene, int indent = -1);
 
+// One entry of the record's "actions".
+std::string ActionRecordJson(const ActionRecord& action, const core::Scene& scene);
+
 }  // namespace gf::worker::grtc

@@ -39,6 +39,8 @@ class GuidanceSource {
   // The source's parameters, as "key=value" pairs, recorded with every result.
   virtual std::vector<std::pair<std::string, std::string>> Parameters() const = 0;
   virtual Decision Next(const Observation& observation) = 0;
+  // Time spent waiting for an answer from outside (an operator), wall clock; 0 for local sources.
+  virtual double WaitingTime() const { return 0.0; }
 };
 
 }  // namespace gf::worker::guidance

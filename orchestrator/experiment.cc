@@ -1,0 +1,281 @@
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include <core/check.h>
+#include <orchestrator/experiment.h>
+#include <sim/builtin_scenes.h>
+
+namespace gf::orchestrator {
+
+const char* const kDefaultExperimentToml = R"(# The built-in experiment of `guidefleet run`.
+name = "default"
+seed = 1
+time_limit_s = 300
+push_time_limit_s = 10
+planner = "rrt"
+budget_clock = "wall"
+repetitions = 1
+
+[operator]
+kind = "synthetic"
+policy = "fifo"
+
+[[condition]]
+name = "parallel"
+scenes = ["builtin:paper-s1", "builtin:paper-s5", "builtin:paper-s8", "builtin:paper-s9"]
+robots = 4
+guidance = "operator"
+)";
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Collects problems as "FILE:LINE: KEY: message".
+class Problems {
+ public:
+  explicit Problems(std::string origin) : origin_(std::move(origin)) {}
+  void Add(const toml::node* node, const std::string& key, const std::string& message) {
+    std::string where = origin_;
+    if (node != nullptr && node->source().begin.line > 0)
+      where += ":" + std::to_string(node->source().begin.line);
+    lines_.push_back(where + ": " + key + ": " + message);
+  }
+  bool empty() const { return lines_.empty(); }
+  std::string Join() const {
+    std::string out;
+    for (const std::string& l : lines_) out += (out.empty() ? "" : "\n") + l;
+    return out;
+  }
+
+ private:
+  std::string origin_;
+  std::vector<std::string> lines_;
+};
+
+void RejectUnknown(const toml::table& table, std::initializer_list<const char*> known,
+                   const std::string& prefix, Problems& problems) {
+  for (const auto& [key, node] : table) {
+    const std::string k(key.str());
+    if (std::none_of(known.begin(), known.end(), [&](const char* n) { return k == n; })) {
+      std::string list;
+      for (const char* n : known) list += (list.empty() ? "" : ", ") + std::string(n);
+      problems.Add(&node, prefix + k, "unknown key; expected one of " + list);
+    }
+  }
+}
+
+template <typename T>
+void Read(const toml::table& table, const char* key, const std::string& prefix, T& out,
+          Problems& problems, const char* expected) {
+  const toml::node* node = table.get(key);
+  if (node == nullptr) return;
+  if constexpr (std::is_same_v<T, double>) {
+    if (auto v = node->value<double>()) {
+      out = *v;
+      return;
+    }
+  } else if constexpr (std::is_same_v<T, bool>) {
+    if (auto v = node->value<bool>()) {
+      out = *v;
+      return;
+    }
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    if (auto v = node->value<std::string>()) {
+      out = *v;
+      return;
+    }
+  } else {
+    if (auto v = node->value<int64_t>(); v && *v >= 0) {
+      out = static_cast<T>(*v);
+      return;
+    }
+  }
+  problems.Add(node, prefix + key, std::string("expected ") + expected);
+}
+
+void OneOf(const toml::table& table, const char* key, const std::string& prefix,
+           const std::string& value, std::initializer_list<const char*> allowed,
+           Problems& problems) {
+  if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return value == a; })) {
+    std::string list;
+    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    problems.Add(table.get(key), prefix + key, "\"" + value + "\" is not one of " + list);
+  }
+}
+
+bool NaturalLess(const std::string& a, const std::string& b) {
+  return a.size() != b.size() ? a.size() < b.size() : a < b;
+}
+
+// A directory (its *.json), a glob-free file, a builtin name, or a list of those.
+void ResolveScenes(const toml::node* node, const fs::path& base, const std::string& key,
+                   Condition& c, Problems& problems) {
+  std::vector<std::string> items;
+  if (node == nullptr) {
+    problems.Add(nullptr, key, "missing; expected a directory, a file or a list of scene files");
+    return;
+  }
+  if (auto s = node->value<std::string>()) {
+    items.push_back(*s);
+  } else if (const toml::array* list = node->as_array()) {
+    for (const toml::node& item : *list) {
+      if (auto path = item.value<std::string>()) {
+        items.push_back(*path);
+      } else {
+        problems.Add(&item, key, "expected scene paths as strings");
+      }
+    }
+  } else {
+    problems.Add(node, key, "expected a directory, a file or a list of scene files");
+    return;
+  }
+  for (const std::string& item : items) {
+    if (item.starts_with(sim::kBuiltinPrefix)) {
+      c.scene_specs.push_back(item);
+      continue;
+    }
+    const fs::path path = fs::path(item).is_absolute() ? fs::path(item) : base / item;
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) {
+      std::vector<std::string> files;
+      for (const auto& entry : fs::directory_iterator(path)) {
+        if (entry.path().extension() == ".json") files.push_back(entry.path().string());
+      }
+      std::sort(files.begin(), files.end(), NaturalLess);
+      if (files.empty()) problems.Add(node, key, "no .json scene files in " + path.string());
+      c.scene_specs.insert(c.scene_specs.end(), files.begin(), files.end());
+    } else if (fs::exists(path, ec)) {
+      c.scene_specs.push_back(path.string());
+    } else {
+      problems.Add(node, key, path.string() + " does not exist");
+    }
+  }
+  for (const std::string& spec : c.scene_specs) {
+    auto scene = sim::LoadSceneSpec(spec);
+    if (!scene.ok()) {
+      problems.Add(node, key, scene.message());
+    } else {
+      c.scenes.push_back(std::move(scene).value());
+    }
+  }
+}
+
+}  // namespace
+
+core::Result<Experiment> ParseExperiment(const std::string& text, const std::string& origin,
+                                         const fs::path& base_dir) {
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    return core::Status::Error(origin + ":" + std::to_string(e.source().begin.line) +
+                               ": invalid TOML: " + std::string(e.description()));
+  }
+  Problems problems(origin);
+  Experiment x;
+  x.source = origin;
+  x.text = text;
+  RejectUnknown(root,
+                {"name", "seed", "time_limit_s", "push_time_limit_s", "planner", "budget_clock",
+                 "repetitions", "max_iterations", "rerun_on_worker_loss", "operator", "condition"},
+                "", problems);
+  if (auto name = root["name"].value<std::string>()) {
+    x.name = *name;
+  } else {
+    problems.Add(root.get("name"), "name",
+                 "missing or not a string; expected the experiment's name");
+  }
+  Read(root, "seed", "", x.seed, problems, "a non-negative integer");
+  Read(root, "time_limit_s", "", x.time_limit_s, problems, "a number of seconds");
+  Read(root, "push_time_limit_s", "", x.push_time_limit_s, problems, "a number of seconds");
+  Read(root, "planner", "", x.planner, problems, "\"rrt\" or \"kpiece\"");
+  Read(root, "budget_clock", "", x.budget_clock, problems, "\"wall\" or \"cpu\"");
+  Read(root, "repetitions", "", x.repetitions, problems, "a positive integer");
+  Read(root, "max_iterations", "", x.max_iterations, problems, "a non-negative integer");
+  Read(root, "rerun_on_worker_loss", "", x.rerun_on_worker_loss, problems, "true or false");
+  OneOf(root, "planner", "", x.planner, {"rrt", "kpiece"}, problems);
+  OneOf(root, "budget_clock", "", x.budget_clock, {"wall", "cpu"}, problems);
+  if (x.time_limit_s <= 0.0)
+    problems.Add(root.get("time_limit_s"), "time_limit_s", "must be positive");
+  if (x.push_time_limit_s <= 0.0)
+    problems.Add(root.get("push_time_limit_s"), "push_time_limit_s", "must be positive");
+  if (x.repetitions < 1) problems.Add(root.get("repetitions"), "repetitions", "must be at least 1");
+  if (const toml::table* op = root["operator"].as_table()) {
+    RejectUnknown(*op, {"kind", "policy", "switching_cost_s"}, "operator.", problems);
+    Read(*op, "kind", "operator.", x.operator_kind, problems, "\"synthetic\" or \"human\"");
+    Read(*op, "policy", "operator.", x.policy, problems, "a queue policy");
+    Read(*op, "switching_cost_s", "operator.", x.operator_switching_cost_s, problems,
+         "a number of seconds");
+    OneOf(*op, "kind", "operator.", x.operator_kind, {"synthetic", "human"}, problems);
+    OneOf(*op, "policy", "operator.", x.policy, {"fifo"}, problems);
+  } else if (root.contains("operator")) {
+    problems.Add(root.get("operator"), "operator", "expected a table [operator]");
+  }
+  const toml::array* conditions = root["condition"].as_array();
+  if (conditions == nullptr || conditions->empty()) {
+    problems.Add(root.get("condition"), "condition",
+                 "missing; expected at least one [[condition]]");
+  } else {
+    std::set<std::string> names;
+    for (size_t i = 0; i < conditions->size(); ++i) {
+      const toml::table* t = (*conditions)[i].as_table();
+      const std::string prefix = "condition[" + std::to_string(i) + "].";
+      if (t == nullptr) {
+        problems.Add(&(*conditions)[i], "condition[" + std::to_string(i) + "]", "expected a table");
+        continue;
+      }
+      RejectUnknown(*t,
+                    {"name", "scenes", "robots", "guidance", "planner", "time_limit_s",
+                     "push_time_limit_s", "budget_clock"},
+                    prefix, problems);
+      Condition c;
+      c.planner = x.planner;
+      c.time_limit_s = x.time_limit_s;
+      c.push_time_limit_s = x.push_time_limit_s;
+      c.budget_clock = x.budget_clock;
+      if (auto name = (*t)["name"].value<std::string>()) {
+        c.name = *name;
+        if (!names.insert(c.name).second)
+          problems.Add(t->get("name"), prefix + "name", "duplicate condition name");
+      } else {
+        problems.Add(t, prefix + "name", "missing; expected the condition's name");
+      }
+      Read(*t, "robots", prefix, c.robots, problems, "a positive integer");
+      if (c.robots < 1) problems.Add(t->get("robots"), prefix + "robots", "must be at least 1");
+      Read(*t, "guidance", prefix, c.guidance, problems, "operator, heuristic, namo or none");
+      OneOf(*t, "guidance", prefix, c.guidance, {"operator", "heuristic", "namo", "none"},
+            problems);
+      Read(*t, "planner", prefix, c.planner, problems, "\"rrt\" or \"kpiece\"");
+      OneOf(*t, "planner", prefix, c.planner, {"rrt", "kpiece"}, problems);
+      Read(*t, "time_limit_s", prefix, c.time_limit_s, problems, "a number of seconds");
+      Read(*t, "push_time_limit_s", prefix, c.push_time_limit_s, problems, "a number of seconds");
+      Read(*t, "budget_clock", prefix, c.budget_clock, problems, "\"wall\" or \"cpu\"");
+      OneOf(*t, "budget_clock", prefix, c.budget_clock, {"wall", "cpu"}, problems);
+      ResolveScenes(t->get("scenes"), base_dir, prefix + "scenes", c, problems);
+      x.conditions.push_back(std::move(c));
+    }
+  }
+  if (!problems.empty()) return core::Status::Error(problems.Join());
+  return x;
+}
+
+core::Result<Experiment> LoadExperiment(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) return core::Status::Error(file.string() + ": cannot read the experiment file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseExperiment(text.str(), file.string(), fs::absolute(file).parent_path());
+}
+
+Experiment DefaultExperiment() {
+  auto x = ParseExperiment(kDefaultExperimentToml, "built-in", fs::current_path());
+  GF_CHECK(x.ok(), x.message());
+  return std::move(x).value();
+}
+
+}  // namespace gf::orchestrator

@@ -1,0 +1,55 @@
+// Experiment files (TOML; docs/experiments.md): what to run, under which conditions, with which
+// operator. Relative scene paths resolve against the experiment file; `builtin:paper-sN` names a
+// compiled-in scene. Every error names the file, the line and the key.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <core/scene.h>
+#include <core/status.h>
+
+namespace gf::orchestrator {
+
+struct Condition {
+  std::string name;
+  std::vector<std::string> scene_specs;  // resolved files or builtin:NAME, sorted naturally
+  std::vector<core::Scene> scenes;       // loaded and checked
+  int robots = 1;                        // how many run at once under the one operator
+  std::string guidance = "operator";     // operator | heuristic | namo | none
+  std::string planner;                   // inherits the experiment's
+  double time_limit_s = 0.0;
+  double push_time_limit_s = 0.0;
+  std::string budget_clock;
+};
+
+struct Experiment {
+  std::string name;
+  std::string source;  // the file, or "built-in"
+  std::string text;    // the TOML as given, recorded with the results
+  uint64_t seed = 1;
+  double time_limit_s = 300.0;
+  double push_time_limit_s = 10.0;
+  std::string planner = "rrt";
+  std::string budget_clock = "wall";
+  int repetitions = 1;
+  uint64_t max_iterations = 0;
+  bool rerun_on_worker_loss = true;
+  std::string operator_kind = "synthetic";  // synthetic | human
+  std::string policy = "fifo";
+  double operator_switching_cost_s = 0.0;
+  std::vector<Condition> conditions;
+};
+
+core::Result<Experiment> ParseExperiment(const std::string& text, const std::string& origin,
+                                         const std::filesystem::path& base_dir);
+core::Result<Experiment> LoadExperiment(const std::filesystem::path& file);
+
+// `guidefleet run` with no file: four simulated robots on four paper scenes, guided in parallel by
+// the synthetic operator through the operator queue.
+Experiment DefaultExperiment();
+extern const char* const kDefaultExperimentToml;
+
+}  // namespace gf::orchestrator

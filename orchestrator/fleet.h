@@ -1,0 +1,125 @@
+// Fleet: the orchestrator's view of the robots and its side of the wire. It keeps the worker
+// registry (announcements, liveliness), routes every guidance request into the operator queue and
+// delivers answers (it is the OperatorClient), assigns jobs, and records what happens - workers,
+// robot state intervals, every request's lifecycle, actions - through the Recorder.
+//
+// What the experiment runner needs to react to comes out of NextEvent(): finished jobs and lost
+// workers. Thread-safe: bus handlers, the runner and operator threads all call in.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <analytics/recorder.h>
+#include <core/scene.h>
+#include <idl/transport.h>
+#include <operator_queue/operator_queue.h>
+#include <orchestrator/operator_client.h>
+
+namespace gf::orchestrator {
+
+struct WorkerInfo {
+  std::string robot_id;
+  std::string backend;
+  int64_t pid = 0;
+  bool alive = false;
+  std::string job_id;  // the job it runs, empty when idle
+  std::string state;   // its last reported state
+  std::string phase;
+  double used_s = 0.0;
+  double budget_s = 0.0;
+  uint32_t actions = 0;
+};
+
+struct JobFinished {
+  std::string job_id;
+  std::string robot_id;
+  std::string result_json;
+  double operator_time_s = 0.0;  // operators' time on this job's requests: claim to answer, summed
+};
+
+struct WorkerLost {
+  std::string robot_id;
+  std::string job_id;  // the job it was running, if any
+};
+
+using FleetEvent = std::variant<JobFinished, WorkerLost>;
+
+struct JobOrder {
+  std::string job_id;
+  core::Scene scene;
+  std::string scene_json;
+  std::string planner;
+  std::string guidance;
+  std::string budget_clock;
+  double time_limit_s = 0.0;
+  double push_time_limit_s = 0.0;
+  uint64_t seed = 0;
+  uint64_t max_iterations = 0;
+};
+
+class Fleet : public OperatorClient {
+ public:
+  // `recorder` must outlive the Fleet.
+  static core::Result<std::unique_ptr<Fleet>> Create(const idl::DdsOptions& dds,
+                                                     analytics::Recorder& recorder);
+  ~Fleet() override;
+
+  void SetExperiment(int64_t experiment_id);
+  // From now on workers that leave are stopping, not lost: they are recorded as such and raise no
+  // WorkerLost event.
+  void BeginShutdown();
+
+  std::vector<WorkerInfo> Workers();
+  // Waits until at least `count` workers are alive; false on timeout.
+  bool WaitForWorkers(int count, double timeout_s);
+  // Idle, alive workers, in robot id order.
+  std::vector<std::string> IdleWorkers();
+
+  core::Status Assign(const JobOrder& job, const std::string& robot_id);
+  void Cancel(const std::string& job_id, const std::string& robot_id, const std::string& reason);
+  std::optional<FleetEvent> NextEvent(double timeout_s);
+
+  // OperatorClient
+  std::optional<operator_queue::Request> NextRequest(const std::string& operator_id,
+                                                     double timeout_s) override;
+  core::Status Claim(const std::string& request_id, const std::string& operator_id) override;
+  core::Status Answer(const std::string& request_id, const std::string& operator_id,
+                      const OperatorAnswer& answer) override;
+  bool IsOpen(const std::string& request_id) override;
+
+  idl::BusStats bus_stats() const { return bus_->stats(); }
+
+ private:
+  Fleet(analytics::Recorder& recorder) : recorder_(recorder) {}
+  void OnAnnouncement(const idl::WorkerAnnouncement& m);
+  void OnLost(const std::string& robot_id);
+  void OnStatus(const idl::RobotStatus& m);
+  void OnRequest(const idl::GuidanceRequest& m);
+  void OnAction(const idl::ActionReport& m);
+  void OnResult(const idl::JobResult& m);
+  void Event(const std::string& kind, const std::string& robot, const std::string& job,
+             const std::string& detail);
+
+  analytics::Recorder& recorder_;
+  std::unique_ptr<idl::Bus> bus_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::map<std::string, WorkerInfo> workers_;
+  std::map<std::string, core::Scene> job_scenes_;  // job id -> its scene, to check answers
+  std::map<std::string, std::string> job_robot_;   // job id -> robot running it
+  std::map<std::string, double> operator_time_s_;  // job id -> claim-to-answer time so far
+  operator_queue::OperatorQueue queue_;
+  std::deque<FleetEvent> events_;
+  int64_t experiment_id_ = 0;
+  bool shutting_down_ = false;
+};
+
+}  // namespace gf::orchestrator

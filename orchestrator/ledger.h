@@ -1,0 +1,74 @@
+// Ledger: the experiment's jobs and their fate, kept in the database so that a crashed run can be
+// resumed (`guidefleet run EXP --resume`) without repeating completed jobs. A job is done exactly
+// when its result is committed, in the same transaction as its status. Not thread-safe: the
+// experiment runner owns it.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <analytics/database.h>
+#include <orchestrator/experiment.h>
+
+namespace gf::orchestrator {
+
+struct JobSpec {
+  std::string id;  // "<condition>/r<repetition>/g<group>/<index>-<scene>"
+  size_t condition = 0;
+  int group = 0;
+  int repetition = 0;
+  size_t scene_index = 0;  // into the condition's scenes
+  std::string scene_name;
+  std::string scene_json;
+  uint64_t seed = 0;
+  std::string status = "pending";  // pending, running, done, interrupted
+  int attempts = 0;
+};
+
+// Every job of the experiment: each condition's scenes, per repetition, dealt in order into groups
+// of `robots` that run together. Job k (over the whole experiment) gets seed `experiment.seed + k`.
+std::vector<JobSpec> ExpandJobs(const Experiment& experiment);
+
+class Ledger {
+ public:
+  static core::Result<std::unique_ptr<Ledger>> Open(const std::filesystem::path& db);
+
+  // A new experiment with its conditions and jobs; or, resuming, the newest unfinished experiment
+  // of this name, its jobs' statuses loaded into `jobs` (running ones count as interrupted).
+  core::Result<int64_t> Begin(const Experiment& experiment, std::vector<JobSpec>& jobs,
+                              bool resume);
+  core::Status MarkRunning(const JobSpec& job, const std::string& robot_id);
+  // Records the result (job_results, planning_calls) and marks the job done, in one transaction.
+  // `operator_time_s`, when set, is the job's guidance time (the operators' claim-to-answer time);
+  // otherwise the result's own guidance time is kept (automatic guidance sources).
+  core::Status MarkDone(const JobSpec& job, const std::string& robot_id,
+                        const std::string& result_json, std::optional<double> operator_time_s);
+  core::Status MarkInterrupted(const JobSpec& job, const std::string& robot_id,
+                               const std::string& reason);
+  core::Status Finish(int64_t experiment_id, const std::string& status);
+
+  analytics::Database& db() { return *db_; }
+
+ private:
+  explicit Ledger(std::unique_ptr<analytics::Database> db) : db_(std::move(db)) {}
+  std::unique_ptr<analytics::Database> db_;
+  std::map<size_t, int64_t> condition_ids_;
+  int64_t experiment_id_ = 0;
+};
+
+// The paper's Table II rows for one experiment, per condition.
+struct ConditionSummary {
+  std::string condition;
+  int runs = 0;
+  int successes = 0;
+  std::vector<double> guidance_s, planning_s, idle_s;
+};
+
+core::Result<std::vector<ConditionSummary>> Summarize(analytics::Database& db,
+                                                      int64_t experiment_id);
+
+}  // namespace gf::orchestrator

@@ -1,0 +1,9 @@
+gf_add_test(NAME orchestrator_tests LABELS unit
+  SOURCES experiment_test.cc fleet_test.cc
+  LIBS gf_orchestrator)
+
+# Real processes: an orchestrator and its workers over DDS on loopback, recording to SQLite.
+gf_add_test(NAME fleet_process_tests LABELS integration slow
+  SOURCES fleet_process_test.cc
+  LIBS gf_analytics)
+add_dependencies(fleet_process_tests guidefleet)

@@ -1,0 +1,82 @@
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <orchestrator/experiment.h>
+#include <orchestrator/ledger.h>
+
+namespace gf::orchestrator {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::filesystem::path kExperiments =
+    std::filesystem::path(GUIDEFLEET_SOURCE_DIR) / "experiments";
+
+TEST(ExperimentTest, TheShippedExperimentsLoad) {
+  for (const char* name : {"quick.toml", "paper-parallel.toml", "paper-planners.toml"}) {
+    auto x = LoadExperiment(kExperiments / name);
+    ASSERT_TRUE(x.ok()) << name << ": " << x.message();
+    EXPECT_FALSE(x->conditions.empty());
+  }
+  const auto quick = LoadExperiment(kExperiments / "quick.toml");
+  ASSERT_EQ(quick->conditions.size(), 2u);
+  EXPECT_EQ(quick->conditions[1].robots, 2);
+  EXPECT_EQ(quick->conditions[1].scenes.size(), 2u);  // relative to the file
+  EXPECT_EQ(quick->conditions[1].planner, "rrt");     // inherited
+}
+
+TEST(ExperimentTest, ParallelScenesAreDealtIntoGroupsOfFour) {
+  const auto x = LoadExperiment(kExperiments / "paper-parallel.toml");
+  ASSERT_TRUE(x.ok()) << x.message();
+  const auto jobs = ExpandJobs(*x);
+  ASSERT_EQ(jobs.size(), 40u);  // 20 scenes individually and 20 in parallel
+  int max_group = 0;
+  for (const JobSpec& j : jobs) {
+    if (x->conditions[j.condition].name == "parallel") max_group = std::max(max_group, j.group);
+  }
+  EXPECT_EQ(max_group, 4);  // five groups of four
+  EXPECT_NE(jobs[0].seed, jobs[1].seed);
+}
+
+TEST(ExperimentTest, ErrorsNameTheFileLineAndKey) {
+  const std::string text = R"(name = "bad"
+time_limit_s = "long"
+colour = 3
+
+[operator]
+kind = "robot"
+
+[[condition]]
+name = "c"
+scenes = "nowhere"
+robots = 0
+guidance = "telepathy"
+)";
+  const auto x = ParseExperiment(text, "bad.toml", "/tmp");
+  ASSERT_FALSE(x.ok());
+  EXPECT_THAT(x.message(), HasSubstr("bad.toml:2: time_limit_s: expected a number of seconds"));
+  EXPECT_THAT(x.message(), HasSubstr("bad.toml:3: colour: unknown key"));
+  EXPECT_THAT(x.message(),
+              HasSubstr("bad.toml:6: operator.kind: \"robot\" is not one of synthetic, human"));
+  EXPECT_THAT(x.message(), HasSubstr("bad.toml:11: condition[0].robots: must be at least 1"));
+  EXPECT_THAT(x.message(),
+              HasSubstr("condition[0].guidance: \"telepathy\" is not one of operator"));
+  EXPECT_THAT(x.message(), HasSubstr("condition[0].scenes: /tmp/nowhere does not exist"));
+  const auto broken = ParseExperiment("name = \n", "broken.toml", "/tmp");
+  ASSERT_FALSE(broken.ok());
+  EXPECT_THAT(broken.message(), HasSubstr("broken.toml:1: invalid TOML"));
+}
+
+TEST(ExperimentTest, TheBuiltInDefaultIsFourRobotsOnFourPaperScenes) {
+  const Experiment x = DefaultExperiment();
+  ASSERT_EQ(x.conditions.size(), 1u);
+  EXPECT_EQ(x.conditions[0].robots, 4);
+  EXPECT_EQ(x.conditions[0].scenes.size(), 4u);
+  EXPECT_EQ(x.conditions[0].guidance, "operator");
+  EXPECT_EQ(x.operator_kind, "synthetic");
+}
+
+}  // namespace
+}  // namespace gf::orchestrator

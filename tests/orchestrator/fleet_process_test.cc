@@ -1,0 +1,226 @@
+// The fleet as it runs: `guidefleet run` with its worker processes over DDS on loopback, recording
+// to a real SQLite file; workers and the orchestrator killed with SIGKILL.
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <thread>
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <analytics/database.h>
+
+extern char** environ;
+
+namespace gf {
+namespace {
+
+namespace fs = std::filesystem;
+using analytics::AsDouble;
+using analytics::AsInt;
+using analytics::AsText;
+using Clock = std::chrono::steady_clock;
+
+class FleetProcessTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("gf_fleet_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    db_ = (dir_ / "fleet.db").string();
+    static int next = 0;
+    domain_ = 120 + static_cast<int>(getpid() % 10) * 5 + next++;
+  }
+  void TearDown() override {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+    fs::remove_all(dir_);
+  }
+
+  // Starts `guidefleet run quick.toml` with extra arguments; output to files in the test directory.
+  pid_t StartRun(const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {GUIDEFLEET_BINARY,
+                                     "run",
+                                     std::string(GUIDEFLEET_SOURCE_DIR) + "/experiments/quick.toml",
+                                     "--db",
+                                     db_,
+                                     "--domain",
+                                     std::to_string(domain_)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
+    posix_spawn_file_actions_addopen(&files, 1, out.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    pid_t pid = 0;
+    EXPECT_EQ(posix_spawn(&pid, GUIDEFLEET_BINARY, &files, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&files);
+    return pid;
+  }
+
+  // Waits for the process to exit (bounded); its exit code, or -1.
+  int Wait(pid_t pid, double timeout_s) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+    int status = 0;
+    while (Clock::now() < deadline) {
+      if (waitpid(pid, &status, WNOHANG) == pid) {
+        if (pid == pid_) pid_ = 0;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return -1;
+  }
+
+  // Polls the database until `condition` holds (bounded).
+  bool WaitFor(const std::function<bool(analytics::Database&)>& condition, double timeout_s) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+    while (Clock::now() < deadline) {
+      if (fs::exists(db_)) {
+        auto db = analytics::Database::Open(db_);
+        if (db.ok() && condition(**db)) return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    return false;
+  }
+
+  int64_t Count(analytics::Database& db, const std::string& sql) {
+    auto rows = db.Query(sql);
+    return rows.ok() && !rows->empty() ? AsInt((*rows)[0][0]) : -1;
+  }
+
+  fs::path dir_;
+  std::string db_;
+  int domain_ = 0;
+  pid_t pid_ = 0;
+};
+
+TEST_F(FleetProcessTest, QuickExperimentRecordsEveryJobAndEveryRequestsLifecycle) {
+  pid_ = StartRun({"--robots", "2"});
+  ASSERT_EQ(Wait(pid_, 400.0), 0) << "see " << (dir_ / "stderr");
+  auto db = analytics::Database::Open(db_);
+  ASSERT_TRUE(db.ok());
+  analytics::Database& d = **db;
+  EXPECT_EQ(d.IntegrityCheck(), "ok");
+  EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM jobs WHERE status = 'done'"), 4);
+  EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM job_results"), 4);
+  EXPECT_GT(Count(d, "SELECT COUNT(*) FROM guidance_requests"), 0);
+  // Every request was either answered all the way through or withdrawn with a reason.
+  EXPECT_EQ(Count(d,
+                  "SELECT COUNT(*) FROM guidance_requests WHERE withdrawn_ns IS NULL AND (shown_ns "
+                  "IS NULL OR "
+                  "claimed_ns IS NULL OR answered_ns IS NULL OR delivered_ns IS NULL OR "
+                  "resolved_ns IS NULL)"),
+            0);
+  EXPECT_EQ(Count(d,
+                  "SELECT COUNT(*) FROM guidance_requests WHERE NOT (created_ns <= claimed_ns AND "
+                  "claimed_ns <= answered_ns AND answered_ns <= delivered_ns AND delivered_ns <= "
+                  "resolved_ns) AND "
+                  "withdrawn_ns IS NULL"),
+            0);
+  // Each job's idle time (measured by its robot) is the sum of its requests' waits (as recorded).
+  auto rows = d.Query(
+      "SELECT r.job_id, r.idle_time_s, (SELECT SUM(delivered_ns - created_ns) FROM "
+      "guidance_requests g WHERE g.job_id = "
+      "r.job_id AND g.delivered_ns IS NOT NULL), (SELECT COUNT(*) FROM guidance_requests g WHERE "
+      "g.job_id = r.job_id) "
+      "FROM job_results r");
+  ASSERT_TRUE(rows.ok());
+  for (const auto& row : *rows) {
+    const double idle = AsDouble(row[1]);
+    const double waits = AsDouble(row[2]) * 1e-9;
+    EXPECT_NEAR(idle, waits, 0.05 * static_cast<double>(AsInt(row[3])) + 0.05) << AsText(row[0]);
+  }
+  EXPECT_GT(Count(d, "SELECT COUNT(*) FROM robot_states WHERE state = 'waiting'"), 0);
+  EXPECT_GT(Count(d, "SELECT COUNT(*) FROM planning_calls"), 0);
+  EXPECT_GT(Count(d, "SELECT COUNT(*) FROM actions"), 0);
+}
+
+TEST_F(FleetProcessTest, AKilledWorkerIsNoticedItsRequestsWithdrawnAndItsJobRunElsewhere) {
+  pid_ = StartRun({"--robots", "2"});
+  // The individual condition runs one job at a time, so one worker is busy and the other idle.
+  int64_t victim = 0;
+  std::string robot;
+  ASSERT_TRUE(WaitFor(
+      [&](analytics::Database& d) {
+        auto rows = d.Query(
+            "SELECT w.pid, w.robot_id FROM jobs j JOIN workers w ON w.robot_id = j.robot_id "
+            "WHERE j.status = 'running' AND w.lost_ns IS NULL LIMIT 1");
+        if (!rows.ok() || rows->empty()) return false;
+        victim = AsInt((*rows)[0][0]);
+        robot = AsText((*rows)[0][1]);
+        return true;
+      },
+      60.0));
+  const int64_t killed_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                std::chrono::system_clock::now().time_since_epoch())
+                                .count();
+  ASSERT_EQ(kill(static_cast<pid_t>(victim), SIGKILL), 0);
+  ASSERT_EQ(Wait(pid_, 400.0), 0) << "see " << (dir_ / "stderr");
+  auto db = analytics::Database::Open(db_);
+  analytics::Database& d = **db;
+  EXPECT_EQ(d.IntegrityCheck(), "ok");
+  auto lost =
+      d.Query("SELECT lost_ns FROM workers WHERE robot_id = ? AND pid = ?", {robot, victim});
+  ASSERT_TRUE(lost.ok());
+  ASSERT_EQ(lost->size(), 1u);
+  const double noticed_s = static_cast<double>(AsInt((*lost)[0][0]) - killed_ns) * 1e-9;
+  EXPECT_LT(noticed_s, 2.0);
+  EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM job_interruptions WHERE reason LIKE 'worker % lost'"),
+            1);
+  EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM jobs WHERE status = 'done'"),
+            4);  // rerun on the other worker
+  EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM events WHERE kind = 'worker_lost'"), 1);
+  EXPECT_EQ(Count(d,
+                  "SELECT COUNT(*) FROM guidance_requests WHERE withdrawn_ns IS NULL AND "
+                  "answered_ns IS NULL"),
+            0);
+  std::printf("killed worker noticed after %.3f s\n", noticed_s);
+}
+
+TEST_F(FleetProcessTest, ResumingAfterTheOrchestratorIsKilledRepeatsNoCompletedJob) {
+  pid_ = StartRun({"--robots", "2"});
+  ASSERT_TRUE(WaitFor(
+      [&](analytics::Database& d) {
+        return Count(d, "SELECT COUNT(*) FROM jobs WHERE status = 'done'") >= 1;
+      },
+      200.0));
+  ASSERT_EQ(kill(pid_, SIGKILL), 0);
+  waitpid(pid_, nullptr, 0);
+  pid_ = 0;
+  std::vector<std::string> done_before;
+  {
+    auto db = analytics::Database::Open(db_);
+    EXPECT_EQ((*db)->IntegrityCheck(), "ok");
+    auto rows = (*db)->Query("SELECT id FROM jobs WHERE status = 'done'");
+    for (const auto& row : *rows) done_before.push_back(AsText(row[0]));
+  }
+  ASSERT_FALSE(done_before.empty());
+  pid_ = StartRun({"--robots", "2", "--resume"});
+  ASSERT_EQ(Wait(pid_, 400.0), 0) << "see " << (dir_ / "stderr");
+  auto db = analytics::Database::Open(db_);
+  analytics::Database& d = **db;
+  EXPECT_EQ(d.IntegrityCheck(), "ok");
+  EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM experiments"), 1);
+  EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM jobs WHERE status = 'done'"), 4);
+  for (const std::string& id : done_before) {
+    auto results = d.Query("SELECT COUNT(*) FROM job_results WHERE job_id = ?", {id});
+    EXPECT_EQ(AsInt((*results)[0][0]), 1) << id << " ran again";
+  }
+  auto status = d.Query("SELECT status FROM experiments");
+  EXPECT_EQ(AsText((*status)[0][0]), "finished");
+}
+
+}  // namespace
+}  // namespace gf

@@ -1,0 +1,269 @@
+#include <chrono>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <core/clock.h>
+#include <sim/scene_json.h>
+#include <worker/grtc/grtc.h>
+#include <worker/grtc/run_result_json.h>
+#include <worker/guidance/guidance_factory.h>
+#include <worker/node/worker_node.h>
+
+#ifndef GUIDEFLEET_VERSION
+#define GUIDEFLEET_VERSION "unknown"
+#endif
+
+namespace gf::worker::node {
+namespace {
+
+// Maps Guided-RTC's progress to robot states, action reports and pose samples on the bus.
+class JobObserver : public grtc::ProgressObserver {
+ public:
+  JobObserver(WorkerNode& node, const core::Scene& scene, bool remote)
+      : node_(node), scene_(scene), remote_(remote) {}
+
+  void OnProgress(const grtc::Progress& p) override {
+    std::string state = "planning";
+    if (p.phase == "guidance") state = remote_ ? "waiting" : "planning";
+    if (p.phase == "execute") state = "executing";
+    if (p.phase == "done") state = "done";
+    const double now = core::WallSeconds();
+    if (state == state_ && p.phase == phase_ && now - last_ < 1.0) return;
+    state_ = state;
+    phase_ = p.phase;
+    last_ = now;
+    node_.PublishStatus(state, p.phase, p.used_s, p.budget_s, actions_);
+  }
+
+  void OnAction(const grtc::ActionRecord& a) override {
+    if (!a.action.is_reach()) ++actions_;
+    idl::ActionReport report;
+    report.job_id = node_.job_id();
+    report.request_id = remote_ ? node_.last_request_id() : "";
+    report.action_json = grtc::ActionRecordJson(a, scene_);
+    node_.bus().Publish(report);
+  }
+
+  void OnPose(const core::Pose2& robot, const std::vector<core::Pose2>& objects) override {
+    const double now = core::WallSeconds();
+    if (now - last_pose_ < 0.05) return;  // at most 20 samples a second
+    last_pose_ = now;
+    idl::PoseSample sample;
+    sample.job_id = node_.job_id();
+    sample.robot_x = robot.x;
+    sample.robot_y = robot.y;
+    sample.robot_yaw = robot.yaw;
+    for (const core::Pose2& o : objects) {
+      sample.objects_xy.push_back(o.x);
+      sample.objects_xy.push_back(o.y);
+    }
+    node_.bus().Publish(sample);
+  }
+
+ private:
+  WorkerNode& node_;
+  const core::Scene& scene_;
+  bool remote_;
+  std::string state_, phase_;
+  double last_ = 0.0, last_pose_ = 0.0;
+  uint32_t actions_ = 0;
+};
+
+}  // namespace
+
+WorkerNode::WorkerNode(WorkerOptions options) : options_(std::move(options)) {}
+
+WorkerNode::~WorkerNode() = default;
+
+core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions& options) {
+  if (options.robot_id.empty()) return core::Status::Error("a worker needs a robot id");
+  std::unique_ptr<WorkerNode> node(new WorkerNode(options));
+  auto bus = idl::Bus::Create(options.dds, options.robot_id);
+  if (!bus.ok()) return bus.status();
+  node->bus_ = std::move(bus).value();
+  node->started_ns_ = idl::NowNs();
+  WorkerNode* self = node.get();
+  const std::string me = options.robot_id;
+  node->bus_->Subscribe([self, me](const idl::JobAssignment& job) {
+    if (job.header.robot_id != me) return;
+    if (job.header.stamp_ns < self->started_ns_) {
+      spdlog::info("{}: ignoring job {} assigned before this worker started", me, job.job_id);
+      return;
+    }
+    std::lock_guard<std::mutex> lock(self->mutex_);
+    if (!self->seen_jobs_.insert(job.job_id).second) return;
+    self->jobs_.push_back(job);
+    self->changed_.notify_all();
+  });
+  node->bus_->Subscribe([self, me](const idl::JobCancel& cancel) {
+    if (cancel.header.robot_id != me) return;
+    std::lock_guard<std::mutex> lock(self->mutex_);
+    if (cancel.job_id == self->job_id_) {
+      spdlog::info("{}: job {} cancelled: {}", me, cancel.job_id, cancel.reason);
+      self->cancel_ = true;
+      self->changed_.notify_all();
+    }
+  });
+  node->bus_->Subscribe([self, me](const idl::GuidanceAnswer& answer) {
+    if (answer.header.robot_id != me) return;
+    std::lock_guard<std::mutex> lock(self->mutex_);
+    if (answer.request_id != self->waiting_for_) return;
+    Reply reply;
+    reply.outcome = Outcome::kAnswered;
+    reply.reach = answer.reach;
+    reply.object = answer.object;
+    reply.target = {answer.x, answer.y};
+    reply.operator_id = answer.operator_id;
+    self->replies_[answer.request_id] = reply;
+    self->changed_.notify_all();
+  });
+  node->bus_->Subscribe([self, me](const idl::RequestWithdrawal& w) {
+    if (w.header.robot_id != me) return;
+    std::lock_guard<std::mutex> lock(self->mutex_);
+    if (w.request_id != self->waiting_for_) return;
+    Reply reply;
+    reply.outcome = Outcome::kWithdrawn;
+    reply.reason = w.reason;
+    self->replies_[w.request_id] = reply;
+    self->changed_.notify_all();
+  });
+  if (core::Status s = node->bus_->Start(); !s.ok()) return s;
+  return node;
+}
+
+void WorkerNode::PublishStatus(const std::string& state, const std::string& phase, double used_s,
+                               double budget_s, uint32_t actions) {
+  idl::RobotStatus status;
+  status.job_id = job_id_;
+  status.state = state;
+  status.phase = phase;
+  status.used_s = used_s;
+  status.budget_s = budget_s;
+  status.actions = actions;
+  bus_->Publish(status);
+}
+
+guidance::GuidanceChannel::Reply WorkerNode::Ask(const guidance::Observation& observation,
+                                                 const std::string& observation_json,
+                                                 double timeout_s) {
+  idl::GuidanceRequest request;
+  request.request_id = options_.robot_id + "/" + job_id_ + "/" + std::to_string(++requests_);
+  request.job_id = job_id_;
+  request.observation_json = observation_json;
+  request.time_left_s = observation.time_left_s;
+  request.actions_so_far = static_cast<uint32_t>(observation.actions_so_far);
+  request.last_outcome = observation.last_outcome
+                             ? std::string(core::ActionOutcomeName(*observation.last_outcome))
+                             : "";
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    waiting_for_ = request.request_id;
+    last_request_ = request.request_id;
+  }
+  bus_->Publish(request);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  std::unique_lock<std::mutex> lock(mutex_);
+  Reply reply;
+  while (true) {
+    if (auto it = replies_.find(request.request_id); it != replies_.end()) {
+      reply = it->second;
+      replies_.erase(it);
+      break;
+    }
+    if (cancel_ || (stop_ != nullptr && stop_->load())) {
+      reply.outcome = Outcome::kCancelled;
+      break;
+    }
+    if (std::chrono::steady_clock::now() >= deadline) {
+      reply.outcome = Outcome::kTimedOut;
+      break;
+    }
+    changed_.wait_for(lock, std::chrono::milliseconds(100));
+  }
+  waiting_for_.clear();
+  return reply;
+}
+
+void WorkerNode::RunJob(const idl::JobAssignment& job) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_id_ = job.job_id;
+  }
+  cancel_ = false;
+  spdlog::info("{}: job {} ({} guidance, {})", options_.robot_id, job.job_id, job.guidance,
+               job.planner);
+  auto publish = [&](const std::string& result_json) {
+    idl::JobResult result;
+    result.job_id = job.job_id;
+    result.result_json = result_json;
+    bus_->Publish(result);
+  };
+  auto refuse = [&](const std::string& why) {
+    spdlog::error("{}: job {}: {}", options_.robot_id, job.job_id, why);
+    publish(nlohmann::json{{"success", false}, {"failure", "invalid_job"}, {"failure_detail", why}}
+                .dump());
+  };
+  [&] {
+    sim::SceneParse parse = sim::ParseSceneJson(job.scene_json);
+    if (!parse.scene)
+      return refuse("the job's scene is invalid: " + sim::FormatProblems(parse.problems, "scene"));
+    const core::Scene& scene = *parse.scene;
+    const auto planner = planning::ParsePlanner(job.planner);
+    if (!planner) return refuse("unknown planner '" + job.planner + "'");
+    const auto clock = core::ParseBudgetClock(job.budget_clock);
+    if (!clock) return refuse("unknown budget clock '" + job.budget_clock + "'");
+    auto model = sim::WorldModel::Create(scene, sim::PhysicsSettings::Fast());
+    if (!model.ok()) return refuse(model.message());
+    std::unique_ptr<guidance::GuidanceSource> source;
+    if (job.guidance == "operator") {
+      guidance::GuidanceChannel& channel = *this;
+      source = std::make_unique<guidance::RemoteGuidance>(channel, *clock);
+    } else {
+      auto made = guidance::MakeGuidance(job.guidance, scene, job.seed);
+      if (!made.ok()) return refuse(made.message());
+      source = std::move(made).value();
+    }
+    grtc::GrtcOptions o;
+    o.planner = *planner;
+    o.time_limit_s = job.time_limit_s;
+    o.push_time_limit_s = job.push_time_limit_s;
+    o.clock = *clock;
+    o.seed = job.seed;
+    o.max_iterations_per_call = job.max_iterations;
+    o.cancel = &cancel_;
+    JobObserver observer(*this, scene, job.guidance == "operator");
+    const grtc::RunResult result = grtc::RunGrtc(**model, *source, o, &observer);
+    spdlog::info("{}: job {}: {}", options_.robot_id, job.job_id,
+                 result.success ? "success" : std::string(grtc::RunFailureName(result.failure)));
+    publish(grtc::RunResultJson(result, scene));
+  }();
+  std::lock_guard<std::mutex> lock(mutex_);
+  job_id_.clear();
+}
+
+void WorkerNode::Run(const std::atomic<bool>& stop) {
+  stop_ = &stop;
+  idl::WorkerAnnouncement hello;
+  hello.backend = options_.backend;
+  hello.version = GUIDEFLEET_VERSION;
+  hello.pid = getpid();
+  bus_->Publish(hello);
+  PublishStatus("idle", "", 0.0, 0.0, 0);
+  while (!stop) {
+    idl::JobAssignment job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait_for(lock, std::chrono::milliseconds(100),
+                        [&] { return !jobs_.empty() || stop.load(); });
+      if (jobs_.empty()) continue;
+      job = jobs_.front();
+      jobs_.pop_front();
+    }
+    RunJob(job);
+    PublishStatus("idle", "", 0.0, 0.0, 0);
+  }
+}
+
+}  // namespace gf::worker::node

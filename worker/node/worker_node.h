@@ -1,0 +1,64 @@
+// WorkerNode: one robot on the fleet's DDS domain (`guidefleet worker`). It announces itself, takes
+// the jobs assigned to its robot id, runs Guided-RTC with each job's guidance - asking the
+// operators through the orchestrator when the guidance is "operator" - and publishes every state
+// change, its poses while executing, each action's outcome and the job's result. One job at a time.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+
+#include <idl/transport.h>
+#include <worker/guidance/remote_guidance.h>
+
+namespace gf::worker::node {
+
+struct WorkerOptions {
+  std::string robot_id;
+  std::string backend = "sim";
+  idl::DdsOptions dds;
+};
+
+class WorkerNode : private guidance::GuidanceChannel {
+ public:
+  static core::Result<std::unique_ptr<WorkerNode>> Create(const WorkerOptions& options);
+  ~WorkerNode() override;
+
+  // Serves jobs until `stop` reads true (checked at least every 100 ms).
+  void Run(const std::atomic<bool>& stop);
+
+  // For the GRTC observer.
+  void PublishStatus(const std::string& state, const std::string& phase, double used_s,
+                     double budget_s, uint32_t actions);
+  idl::Bus& bus() { return *bus_; }
+  const std::string& job_id() const { return job_id_; }
+  const std::string& last_request_id() const { return last_request_; }
+
+ private:
+  explicit WorkerNode(WorkerOptions options);
+  Reply Ask(const guidance::Observation& observation, const std::string& observation_json,
+            double timeout_s) override;
+  void RunJob(const idl::JobAssignment& job);
+
+  WorkerOptions options_;
+  std::unique_ptr<idl::Bus> bus_;
+  int64_t started_ns_ = 0;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<idl::JobAssignment> jobs_;
+  std::set<std::string> seen_jobs_;
+  std::string job_id_;  // the job running now (only the job thread writes it)
+  std::atomic<bool> cancel_{false};
+  const std::atomic<bool>* stop_ = nullptr;
+  std::string waiting_for_;  // the request id being waited on
+  std::map<std::string, Reply> replies_;
+  std::string last_request_;
+  uint64_t requests_ = 0;
+};
+
+}  // namespace gf::worker::node
