@@ -118,3 +118,17 @@ CREATE TABLE IF NOT EXISTS events (
 CREATE INDEX IF NOT EXISTS jobs_by_experiment ON jobs (experiment_id, status);
 CREATE INDEX IF NOT EXISTS requests_by_job ON guidance_requests (job_id);
 CREATE INDEX IF NOT EXISTS states_by_robot ON robot_states (robot_id, start_ns);
+-- Jobs handed to a running `guidefleet serve` by `guidefleet submit`.
+CREATE TABLE IF NOT EXISTS submissions (
+  id INTEGER PRIMARY KEY,
+  submitted_ns INTEGER NOT NULL,
+  scene_name TEXT NOT NULL,
+  scene_json TEXT NOT NULL,
+  guidance TEXT NOT NULL,
+  planner TEXT NOT NULL,
+  time_limit_s REAL NOT NULL,
+  push_time_limit_s REAL NOT NULL,
+  budget_clock TEXT NOT NULL,
+  seed INTEGER NOT NULL,
+  status TEXT NOT NULL,           -- queued, taken
+  job_id TEXT);

@@ -19,6 +19,8 @@
 #include <orchestrator/automatic_operator.h>
 #include <orchestrator/experiment_runner.h>
 #include <orchestrator/local_workers.h>
+#include <orchestrator/service.h>
+#include <sim/builtin_scenes.h>
 #include <worker/guidance/observation_json.h>
 #include <worker/guidance/synthetic_operator.h>
 #include <worker/node/worker_node.h>
@@ -135,6 +137,57 @@ void PrintSummary(analytics::Database& db, int64_t experiment_id) {
   }
 }
 
+// Everything an orchestrating command needs: the recorder and ledger on the database, the fleet on
+// the DDS domain, local workers (unless external), the synthetic operator.
+struct Session {
+  std::unique_ptr<analytics::Recorder> recorder;
+  std::unique_ptr<orchestrator::Ledger> ledger;
+  std::unique_ptr<orchestrator::Fleet> fleet;
+  std::optional<orchestrator::LocalWorkers> local;
+  std::unique_ptr<orchestrator::AutomaticOperator> synthetic;
+  std::mutex print;
+
+  void Progress(const std::string& line) {
+    const std::lock_guard<std::mutex> lock(print);
+    fmt::print(stderr, "{}\n", line);
+  }
+};
+
+// Opens a session, or prints why not and returns the exit code in `exit_code`.
+std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
+                                     const std::string& workers, int robots,
+                                     const std::string& log_level, uint64_t seed,
+                                     double switching_cost_s, int& exit_code) {
+  auto session = std::make_unique<Session>();
+  auto fail = [&](const std::string& message) {
+    fmt::print(stderr, "{}\n", message);
+    exit_code = 1;
+    return nullptr;
+  };
+  auto recorder = analytics::Recorder::Open(db);
+  if (!recorder.ok()) return fail(recorder.message());
+  session->recorder = std::move(recorder).value();
+  auto ledger = orchestrator::Ledger::Open(db);
+  if (!ledger.ok()) return fail(ledger.message());
+  session->ledger = std::move(ledger).value();
+  auto fleet = orchestrator::Fleet::Create(dds.Options(), *session->recorder);
+  if (!fleet.ok()) return fail(fleet.message());
+  session->fleet = std::move(fleet).value();
+  if (workers == "local") {
+    auto started = orchestrator::LocalWorkers::Start(robots, dds.Options(), log_level);
+    if (!started.ok()) return fail(started.message());
+    session->local.emplace(std::move(started).value());
+  }
+  fmt::print(stderr, "waiting for {} workers on DDS domain {}...\n", robots, dds.domain);
+  if (!session->fleet->WaitForWorkers(robots, workers == "local" ? 30.0 : 600.0)) {
+    return fail(
+        fmt::format("only {} of {} workers joined", session->fleet->IdleWorkers().size(), robots));
+  }
+  session->synthetic = std::make_unique<orchestrator::AutomaticOperator>(
+      *session->fleet, "synthetic", SyntheticDecide(seed), switching_cost_s);
+  return session;
+}
+
 int RunExperiment(const RunArgs& args) {
   auto experiment = args.experiment.empty()
                         ? core::Result<orchestrator::Experiment>(orchestrator::DefaultExperiment())
@@ -151,60 +204,94 @@ int RunExperiment(const RunArgs& args) {
     return 2;
   }
   CatchStopSignals();
-  auto recorder = analytics::Recorder::Open(args.db);
-  if (!recorder.ok()) {
-    fmt::print(stderr, "{}\n", recorder.message());
-    return 1;
-  }
-  auto ledger = orchestrator::Ledger::Open(args.db);
-  if (!ledger.ok()) {
-    fmt::print(stderr, "{}\n", ledger.message());
-    return 1;
-  }
-  auto fleet = orchestrator::Fleet::Create(args.dds.Options(), **recorder);
-  if (!fleet.ok()) {
-    fmt::print(stderr, "{}\n", fleet.message());
-    return 1;
-  }
   int robots = args.robots;
   for (const auto& c : experiment->conditions) robots = std::max(robots, c.robots);
-  std::optional<orchestrator::LocalWorkers> local;
-  if (args.workers == "local") {
-    auto started = orchestrator::LocalWorkers::Start(robots, args.dds.Options(), args.log_level);
-    if (!started.ok()) {
-      fmt::print(stderr, "{}\n", started.message());
-      return 1;
-    }
-    local.emplace(std::move(started).value());
-  }
-  fmt::print(stderr, "{}: waiting for {} workers on DDS domain {}...\n", experiment->name, robots,
-             args.dds.domain);
-  if (!(*fleet)->WaitForWorkers(robots, args.workers == "local" ? 30.0 : 600.0)) {
-    fmt::print(stderr, "guidefleet run: only {} of {} workers joined\n",
-               (*fleet)->IdleWorkers().size(), robots);
-    return 1;
-  }
-  orchestrator::AutomaticOperator synthetic(**fleet, "synthetic", SyntheticDecide(experiment->seed),
-                                            experiment->operator_switching_cost_s);
-  std::mutex print;
-  orchestrator::ExperimentRunner runner(**fleet, **ledger, [&](const std::string& line) {
-    const std::lock_guard<std::mutex> lock(print);
-    fmt::print(stderr, "{}\n", line);
-  });
+  int exit_code = 0;
+  fmt::print(stderr, "{}: {} conditions from {}\n", experiment->name, experiment->conditions.size(),
+             experiment->source);
+  auto session = OpenSession(args.db, args.dds, args.workers, robots, args.log_level,
+                             experiment->seed, experiment->operator_switching_cost_s, exit_code);
+  if (!session) return exit_code;
+  orchestrator::ExperimentRunner runner(*session->fleet, *session->ledger,
+                                        [&](const std::string& line) { session->Progress(line); });
   auto report = runner.Run(*experiment, args.resume, g_stop);
-  (*fleet)->BeginShutdown();
+  session->fleet->BeginShutdown();
   if (!report.ok()) {
     fmt::print(stderr, "guidefleet run: {}\n", report.message());
     return 1;
   }
-  (*recorder)->Flush();
+  session->recorder->Flush();
   fmt::print("{}: {} of {} jobs done in {:.0f} s ({} interrupted){}; recorded to {}\n",
              experiment->name, report->done, report->jobs, report->wall_s, report->interrupted,
              report->stopped ? ", stopped" : "", args.db);
-  fmt::print("operator: {} answers, busy {:.1f} s of {:.1f} s\n", synthetic.answered(),
-             synthetic.busy_s(), report->wall_s);
-  PrintSummary((*ledger)->db(), report->experiment_id);
+  fmt::print("operator: {} answers, busy {:.1f} s of {:.1f} s\n", session->synthetic->answered(),
+             session->synthetic->busy_s(), report->wall_s);
+  PrintSummary(session->ledger->db(), report->experiment_id);
   return report->stopped ? 130 : 0;
+}
+
+struct ServeArgs {
+  int robots = 4;
+  std::string workers = "local";
+  std::string db = "guidefleet.db";
+  DdsArgs dds;
+  std::string log_level = "warn";
+};
+
+int RunServe(const ServeArgs& args) {
+  CatchStopSignals();
+  int exit_code = 0;
+  auto session =
+      OpenSession(args.db, args.dds, args.workers, args.robots, args.log_level, 1, 0.0, exit_code);
+  if (!session) return exit_code;
+  fmt::print(stderr,
+             "serving: submit jobs with `guidefleet submit SCENE... --db {}`; Ctrl-C stops\n",
+             args.db);
+  auto report = orchestrator::RunService(*session->fleet, *session->ledger, g_stop,
+                                         [&](const std::string& line) { session->Progress(line); });
+  session->fleet->BeginShutdown();
+  session->recorder->Flush();
+  if (!report.ok()) {
+    fmt::print(stderr, "guidefleet serve: {}\n", report.message());
+    return 1;
+  }
+  fmt::print("served {} jobs ({} interrupted); recorded to {}\n", report->done, report->interrupted,
+             args.db);
+  return 0;
+}
+
+struct SubmitArgs {
+  std::vector<std::string> scenes;
+  std::string guidance = "operator";
+  std::string planner = "rrt";
+  double time_limit_s = 300.0;
+  double push_time_limit_s = 10.0;
+  std::string budget_clock = "wall";
+  uint64_t seed = 1;
+  std::string db = "guidefleet.db";
+};
+
+int RunSubmit(const SubmitArgs& args) {
+  auto db = analytics::Database::Open(args.db);
+  if (!db.ok()) {
+    fmt::print(stderr, "{}\n", db.message());
+    return 1;
+  }
+  for (const std::string& spec : args.scenes) {
+    auto scene = sim::LoadSceneSpec(spec);
+    if (!scene.ok()) {
+      fmt::print(stderr, "{}\n", scene.message());
+      return 2;
+    }
+    const orchestrator::JobOrderFields fields{args.guidance, args.planner, args.budget_clock,
+                                              args.time_limit_s, args.push_time_limit_s};
+    if (core::Status s = orchestrator::Submit(**db, *scene, fields, args.seed); !s.ok()) {
+      fmt::print(stderr, "{}\n", s.message());
+      return 1;
+    }
+    fmt::print("submitted {} ({} guidance, {})\n", scene->name, args.guidance, args.planner);
+  }
+  return 0;
 }
 
 }  // namespace
@@ -244,6 +331,54 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   run_args->dds.Register(*run);
   run->callback([run_args, &exit_code] { exit_code = RunExperiment(*run_args); });
+
+  auto serve_args = std::make_shared<ServeArgs>();
+  CLI::App* serve = root.add_subcommand("serve",
+                                        "The long-running fleet: jobs arrive with `guidefleet "
+                                        "submit` and run as workers free up; Ctrl-C "
+                                        "stops cleanly");
+  serve->add_option("--robots", serve_args->robots, "Local workers to start")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  serve
+      ->add_option("--workers", serve_args->workers,
+                   "local: start worker processes here; external: wait for workers")
+      ->check(CLI::IsMember({"local", "external"}))
+      ->capture_default_str();
+  serve
+      ->add_option("--db", serve_args->db, "SQLite database to record to and take submissions from")
+      ->capture_default_str();
+  serve->add_option("--worker-log-level", serve_args->log_level, "Log level of the local workers")
+      ->capture_default_str();
+  serve_args->dds.Register(*serve);
+  serve->callback([serve_args, &exit_code] { exit_code = RunServe(*serve_args); });
+
+  auto submit_args = std::make_shared<SubmitArgs>();
+  CLI::App* submit = root.add_subcommand(
+      "submit", "Queue jobs for a running `guidefleet serve` on the same database");
+  submit
+      ->add_option("scenes", submit_args->scenes,
+                   "Scene files, or builtin:paper-s1 ... builtin:paper-s10")
+      ->required();
+  submit->add_option("--guidance", submit_args->guidance, "operator, heuristic, namo or none")
+      ->check(CLI::IsMember({"operator", "heuristic", "namo", "none"}))
+      ->capture_default_str();
+  submit->add_option("--planner", submit_args->planner, "rrt or kpiece")
+      ->check(CLI::IsMember({"rrt", "kpiece"}))
+      ->capture_default_str();
+  submit->add_option("--time-limit", submit_args->time_limit_s, "T_overall (s)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  submit->add_option("--push-time-limit", submit_args->push_time_limit_s, "T_pushing (s)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  submit->add_option("--budget-clock", submit_args->budget_clock, "wall or cpu")
+      ->check(CLI::IsMember({"wall", "cpu"}))
+      ->capture_default_str();
+  submit->add_option("--seed", submit_args->seed, "Seed of the jobs")->capture_default_str();
+  submit->add_option("--db", submit_args->db, "The database `guidefleet serve` uses")
+      ->capture_default_str();
+  submit->callback([submit_args, &exit_code] { exit_code = RunSubmit(*submit_args); });
 }
 
 }  // namespace gf::cli

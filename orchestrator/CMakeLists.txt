@@ -9,6 +9,7 @@ add_library(gf_orchestrator
   fleet.cc
   ledger.cc
   local_workers.cc
+  service.cc
 )
 target_link_libraries(gf_orchestrator
   PUBLIC gf_operator_queue gf_analytics gf_idl gf_sim gf_core

@@ -178,6 +178,69 @@ core::Status Ledger::Finish(int64_t experiment_id, const std::string& status) {
                       {status, idl::NowNs(), experiment_id});
 }
 
+core::Status Submit(analytics::Database& db, const core::Scene& scene, const JobOrderFields& f,
+                    uint64_t seed) {
+  return db.Execute(
+      "INSERT INTO submissions (submitted_ns, scene_name, scene_json, guidance, planner, "
+      "time_limit_s, "
+      "push_time_limit_s, budget_clock, seed, status) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 'queued')",
+      {idl::NowNs(), scene.name, sim::WriteSceneJson(scene), f.guidance, f.planner, f.time_limit_s,
+       f.push_time_limit_s, f.budget_clock, static_cast<int64_t>(seed)});
+}
+
+core::Result<int64_t> Ledger::BeginService(const std::string& name) {
+  analytics::Database& db = *db_;
+  db.Begin();
+  db.Execute(
+      "INSERT INTO experiments (name, file, config, seed, started_ns, status) VALUES (?, 'serve', "
+      "'', 0, ?, 'running')",
+      {name, idl::NowNs()});
+  experiment_id_ = db.LastInsertId();
+  db.Execute(
+      "INSERT INTO conditions (experiment_id, name, robots, guidance, planner, time_limit_s, "
+      "push_time_limit_s, "
+      "budget_clock, operator_kind, policy) VALUES (?, 'submitted', 1, 'various', 'various', 0, 0, "
+      "'various', "
+      "'synthetic', 'fifo')",
+      {experiment_id_});
+  condition_ids_[0] = db.LastInsertId();
+  if (core::Status s = db.Commit(); !s.ok()) return s;
+  return experiment_id_;
+}
+
+core::Status Ledger::TakeSubmissions(std::vector<JobSpec>& jobs,
+                                     std::vector<JobOrderFields>& orders) {
+  analytics::Database& db = *db_;
+  auto rows = db.Query(
+      "SELECT id, scene_name, scene_json, guidance, planner, time_limit_s, push_time_limit_s, "
+      "budget_clock, seed "
+      "FROM submissions WHERE status = 'queued' ORDER BY id");
+  if (!rows.ok()) return rows.status();
+  for (const Row& row : *rows) {
+    JobSpec job;
+    job.id = "serve" + std::to_string(experiment_id_) + "/" + std::to_string(AsInt(row[0])) + "-" +
+             AsText(row[1]);
+    job.scene_name = AsText(row[1]);
+    job.scene_json = AsText(row[2]);
+    job.seed = static_cast<uint64_t>(AsInt(row[8]));
+    JobOrderFields f{AsText(row[3]), AsText(row[4]), AsText(row[7]), analytics::AsDouble(row[5]),
+                     analytics::AsDouble(row[6])};
+    db.Begin();
+    db.Execute(
+        "INSERT INTO jobs (id, experiment_id, condition_id, group_index, repetition, scene_name, "
+        "scene_json, "
+        "seed, status) VALUES (?, ?, ?, 0, 0, ?, ?, ?, 'pending')",
+        {job.id, experiment_id_, condition_ids_[0], job.scene_name, job.scene_json,
+         static_cast<int64_t>(job.seed)});
+    db.Execute("UPDATE submissions SET status = 'taken', job_id = ? WHERE id = ?",
+               {job.id, AsInt(row[0])});
+    if (core::Status s = db.Commit(); !s.ok()) return s;
+    jobs.push_back(job);
+    orders.push_back(f);
+  }
+  return core::Status::Ok();
+}
+
 core::Result<std::vector<ConditionSummary>> Summarize(analytics::Database& db,
                                                       int64_t experiment_id) {
   auto rows = db.Query(

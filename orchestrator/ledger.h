@@ -33,6 +33,19 @@ struct JobSpec {
 // of `robots` that run together. Job k (over the whole experiment) gets seed `experiment.seed + k`.
 std::vector<JobSpec> ExpandJobs(const Experiment& experiment);
 
+// What a submitted job runs with (the per-job fields of a JobOrder).
+struct JobOrderFields {
+  std::string guidance;
+  std::string planner;
+  std::string budget_clock;
+  double time_limit_s = 0.0;
+  double push_time_limit_s = 0.0;
+};
+
+// Queues a job for a running `guidefleet serve` (the submission is picked up within a second).
+core::Status Submit(analytics::Database& db, const core::Scene& scene, const JobOrderFields& fields,
+                    uint64_t seed);
+
 class Ledger {
  public:
   static core::Result<std::unique_ptr<Ledger>> Open(const std::filesystem::path& db);
@@ -50,6 +63,12 @@ class Ledger {
   core::Status MarkInterrupted(const JobSpec& job, const std::string& robot_id,
                                const std::string& reason);
   core::Status Finish(int64_t experiment_id, const std::string& status);
+
+  // `guidefleet serve`: one experiment row for the session, and jobs taken from `submissions`.
+  core::Result<int64_t> BeginService(const std::string& name);
+  // Takes every queued submission, turning each into a pending job of the service; `orders` gets
+  // what the workers need to run them.
+  core::Status TakeSubmissions(std::vector<JobSpec>& jobs, std::vector<JobOrderFields>& orders);
 
   analytics::Database& db() { return *db_; }
 

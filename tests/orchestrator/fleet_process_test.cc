@@ -44,16 +44,22 @@ class FleetProcessTest : public ::testing::Test {
     fs::remove_all(dir_);
   }
 
-  // Starts `guidefleet run quick.toml` with extra arguments; output to files in the test directory.
+  // Starts `guidefleet run quick.toml` with extra arguments.
   pid_t StartRun(const std::vector<std::string>& extra) {
-    std::vector<std::string> args = {GUIDEFLEET_BINARY,
-                                     "run",
-                                     std::string(GUIDEFLEET_SOURCE_DIR) + "/experiments/quick.toml",
-                                     "--db",
-                                     db_,
-                                     "--domain",
-                                     std::to_string(domain_)};
+    std::vector<std::string> args = {
+        "run", std::string(GUIDEFLEET_SOURCE_DIR) + "/experiments/quick.toml"};
     args.insert(args.end(), extra.begin(), extra.end());
+    return Start(args);
+  }
+
+  // Starts guidefleet with `arguments` on this test's database (and DDS domain); output is appended
+  // to files in the test directory.
+  pid_t Start(const std::vector<std::string>& arguments) {
+    std::vector<std::string> args = {GUIDEFLEET_BINARY};
+    args.insert(args.end(), arguments.begin(), arguments.end());
+    args.insert(args.end(), {"--db", db_});
+    if (arguments.front() != "submit")
+      args.insert(args.end(), {"--domain", std::to_string(domain_)});
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -220,6 +226,32 @@ TEST_F(FleetProcessTest, ResumingAfterTheOrchestratorIsKilledRepeatsNoCompletedJ
   }
   auto status = d.Query("SELECT status FROM experiments");
   EXPECT_EQ(AsText((*status)[0][0]), "finished");
+}
+
+TEST_F(FleetProcessTest, ServeRunsSubmittedJobsAndStopsCleanlyOnCtrlC) {
+  pid_ = Start({"serve", "--robots", "1"});
+  // A job that plans for a long time: the paper's S1 without guidance, 300 s on the wall clock.
+  const pid_t submit =
+      Start({"submit", "builtin:paper-s1", "--guidance", "none", "--time-limit", "300"});
+  ASSERT_EQ(Wait(submit, 30.0), 0);
+  ASSERT_TRUE(WaitFor(
+      [&](analytics::Database& d) {
+        return Count(d, "SELECT COUNT(*) FROM jobs WHERE status = 'running'") == 1;
+      },
+      60.0));
+  ASSERT_EQ(kill(pid_, SIGINT), 0);
+  ASSERT_EQ(Wait(pid_, 30.0), 0) << "see " << (dir_ / "stderr");
+  auto db = analytics::Database::Open(db_);
+  analytics::Database& d = **db;
+  EXPECT_EQ(d.IntegrityCheck(), "ok");
+  EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM jobs WHERE status = 'interrupted'"), 1);
+  EXPECT_EQ(
+      Count(d, "SELECT COUNT(*) FROM job_interruptions WHERE reason = 'the service was stopped'"),
+      1);
+  EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM submissions WHERE status = 'taken'"), 1);
+  auto status = d.Query("SELECT status FROM experiments");
+  EXPECT_EQ(AsText((*status)[0][0]), "stopped");
+  EXPECT_GT(Count(d, "SELECT COUNT(*) FROM robot_states WHERE robot_id = 'r1'"), 0);
 }
 
 }  // namespace
