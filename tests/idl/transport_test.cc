@@ -13,17 +13,15 @@
 
 #include <idl/transport.h>
 
+#include "../support/dds_domain.h"
+
 extern char** environ;
 
 namespace gf::idl {
 namespace {
 
-// Each test on its own domain, so that tests running in parallel never see each other.
-uint32_t TestDomain() {
-  // Cyclone maps domain d to ports 7400 + 250 d + ...: stay below 200.
-  static uint32_t next = 10 + static_cast<uint32_t>(getpid() % 40) * 4;
-  return next++;
-}
+// Each test on a domain of its own, so that tests running in parallel never hear each other.
+uint32_t TestDomain() { return gf::testing::ExclusiveDomain(); }
 
 // Collects what a handler receives; waits on a condition, never by sleeping.
 template <typename T>

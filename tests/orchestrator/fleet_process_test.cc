@@ -14,6 +14,8 @@
 
 #include <analytics/database.h>
 
+#include "../support/dds_domain.h"
+
 extern char** environ;
 
 namespace gf {
@@ -33,8 +35,7 @@ class FleetProcessTest : public ::testing::Test {
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     db_ = (dir_ / "fleet.db").string();
-    static int next = 0;
-    domain_ = 120 + static_cast<int>(getpid() % 10) * 5 + next++;
+    domain_ = static_cast<int>(gf::testing::ExclusiveDomain());
   }
   void TearDown() override {
     if (pid_ > 0) {

@@ -5,6 +5,8 @@
 
 #include <orchestrator/fleet.h>
 
+#include "../support/dds_domain.h"
+
 namespace gf::orchestrator {
 namespace {
 
@@ -15,7 +17,7 @@ TEST(FleetTest, RequestsFromUnknownRobotsAreIgnored) {
   {
     auto recorder = analytics::Recorder::Open(db);
     ASSERT_TRUE(recorder.ok());
-    const idl::DdsOptions dds{static_cast<uint32_t>(180 + getpid() % 10), ""};
+    const idl::DdsOptions dds{gf::testing::ExclusiveDomain(), ""};
     auto fleet = Fleet::Create(dds, **recorder);
     ASSERT_TRUE(fleet.ok()) << fleet.message();
     auto ghost = idl::Bus::Create(dds, "ghost");
