@@ -1,6 +1,8 @@
 // guidefleet worker | run: the fleet over DDS.
 #include <atomic>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
@@ -8,6 +10,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <spdlog/spdlog.h>
 #include <sys/prctl.h>
@@ -262,6 +265,7 @@ int RunServe(const ServeArgs& args) {
 
 struct SubmitArgs {
   std::vector<std::string> scenes;
+  std::string jobs_file;
   std::string guidance = "operator";
   std::string planner = "rrt";
   double time_limit_s = 300.0;
@@ -271,25 +275,90 @@ struct SubmitArgs {
   std::string db = "guidefleet.db";
 };
 
+// One job to submit: a scene and what to run it with.
+struct Submission {
+  std::string scene;
+  orchestrator::JobOrderFields fields;
+  uint64_t seed = 1;
+};
+
+// A jobs file: [{"scene": "FILE or builtin:NAME", "guidance": "operator", "planner": "rrt",
+// "time_limit_s": 300, "push_time_limit_s": 10, "budget_clock": "wall", "seed": 1}, ...]; fields
+// other than "scene" default to the command line's. Relative scenes resolve against the file.
+core::Result<std::vector<Submission>> ReadJobsFile(const std::string& path,
+                                                   const Submission& defaults) {
+  std::ifstream in(path);
+  if (!in) return core::Status::Error(path + ": cannot read the jobs file");
+  const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+  if (!doc.is_array()) return core::Status::Error(path + ": expected a JSON list of jobs");
+  std::vector<Submission> out;
+  const std::filesystem::path base = std::filesystem::absolute(path).parent_path();
+  for (size_t i = 0; i < doc.size(); ++i) {
+    const nlohmann::json& j = doc[i];
+    const std::string at = path + ": [" + std::to_string(i) + "]";
+    if (!j.is_object() || !j.contains("scene") || !j["scene"].is_string()) {
+      return core::Status::Error(at + ": expected an object with \"scene\"");
+    }
+    Submission s = defaults;
+    s.scene = j["scene"].get<std::string>();
+    if (!s.scene.starts_with(sim::kBuiltinPrefix) && std::filesystem::path(s.scene).is_relative()) {
+      s.scene = (base / s.scene).string();
+    }
+    try {
+      s.fields.guidance = j.value("guidance", s.fields.guidance);
+      s.fields.planner = j.value("planner", s.fields.planner);
+      s.fields.budget_clock = j.value("budget_clock", s.fields.budget_clock);
+      s.fields.time_limit_s = j.value("time_limit_s", s.fields.time_limit_s);
+      s.fields.push_time_limit_s = j.value("push_time_limit_s", s.fields.push_time_limit_s);
+      s.seed = j.value("seed", s.seed);
+    } catch (const nlohmann::json::exception& e) {
+      return core::Status::Error(at + ": " + e.what());
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
 int RunSubmit(const SubmitArgs& args) {
+  const Submission defaults{
+      "",
+      {args.guidance, args.planner, args.budget_clock, args.time_limit_s, args.push_time_limit_s},
+      args.seed};
+  std::vector<Submission> submissions;
+  for (const std::string& scene : args.scenes) {
+    Submission s = defaults;
+    s.scene = scene;
+    submissions.push_back(s);
+  }
+  if (!args.jobs_file.empty()) {
+    auto more = ReadJobsFile(args.jobs_file, defaults);
+    if (!more.ok()) {
+      fmt::print(stderr, "{}\n", more.message());
+      return 2;
+    }
+    submissions.insert(submissions.end(), more->begin(), more->end());
+  }
+  if (submissions.empty()) {
+    fmt::print(stderr, "guidefleet submit: give scenes or --jobs FILE\n");
+    return 2;
+  }
   auto db = analytics::Database::Open(args.db);
   if (!db.ok()) {
     fmt::print(stderr, "{}\n", db.message());
     return 1;
   }
-  for (const std::string& spec : args.scenes) {
-    auto scene = sim::LoadSceneSpec(spec);
+  for (const Submission& s : submissions) {
+    auto scene = sim::LoadSceneSpec(s.scene);
     if (!scene.ok()) {
       fmt::print(stderr, "{}\n", scene.message());
       return 2;
     }
-    const orchestrator::JobOrderFields fields{args.guidance, args.planner, args.budget_clock,
-                                              args.time_limit_s, args.push_time_limit_s};
-    if (core::Status s = orchestrator::Submit(**db, *scene, fields, args.seed); !s.ok()) {
-      fmt::print(stderr, "{}\n", s.message());
+    if (core::Status st = orchestrator::Submit(**db, *scene, s.fields, s.seed); !st.ok()) {
+      fmt::print(stderr, "{}\n", st.message());
       return 1;
     }
-    fmt::print("submitted {} ({} guidance, {})\n", scene->name, args.guidance, args.planner);
+    fmt::print("submitted {} ({} guidance, {}, {:.0f} s)\n", scene->name, s.fields.guidance,
+               s.fields.planner, s.fields.time_limit_s);
   }
   return 0;
 }
@@ -356,10 +425,10 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
   auto submit_args = std::make_shared<SubmitArgs>();
   CLI::App* submit = root.add_subcommand(
       "submit", "Queue jobs for a running `guidefleet serve` on the same database");
-  submit
-      ->add_option("scenes", submit_args->scenes,
-                   "Scene files, or builtin:paper-s1 ... builtin:paper-s10")
-      ->required();
+  submit->add_option("scenes", submit_args->scenes,
+                     "Scene files, or builtin:paper-s1 ... builtin:paper-s10");
+  submit->add_option("--jobs", submit_args->jobs_file, "A JSON list of jobs (docs/experiments.md)")
+      ->check(CLI::ExistingFile);
   submit->add_option("--guidance", submit_args->guidance, "operator, heuristic, namo or none")
       ->check(CLI::IsMember({"operator", "heuristic", "namo", "none"}))
       ->capture_default_str();
