@@ -251,5 +251,17 @@ TEST_F(CliTest, PlanRefusesBadInputWithAReason) {
   EXPECT_EQ(clock.code, 2);
 }
 
+TEST_F(CliTest, RunRefusesABadExperimentFileNamingLineAndKey) {
+  Write("bad.toml", "name = \"bad\"\nrepetitions = \"many\"\n\n[[condition]]\nname = \"c\"\nscenes = \"nowhere\"\n");
+  const Outcome run = Guidefleet("run bad.toml --db bad.db");
+  EXPECT_EQ(run.code, 2);
+  EXPECT_THAT(run.err, HasSubstr("bad.toml:2: repetitions: expected a positive integer"));
+  EXPECT_THAT(run.err, HasSubstr("condition[0].scenes:"));
+  EXPECT_FALSE(fs::exists(dir_ / "bad.db"));  // nothing started, nothing recorded
+  const Outcome submit = Guidefleet("submit --db x.db");
+  EXPECT_EQ(submit.code, 2);
+  EXPECT_THAT(submit.err, HasSubstr("give scenes or --jobs FILE"));
+}
+
 }  // namespace
 }  // namespace gf
