@@ -1,5 +1,8 @@
 #include <core/robot_geometry.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace gf::core {
 
 std::vector<OrientedBox> RobotFootprint(const Pose2& ee) {
@@ -11,6 +14,13 @@ std::vector<OrientedBox> RobotFootprint(const Pose2& ee) {
                      0.5 * (part.y_max - part.y_min)});
   }
   return boxes;
+}
+
+double GraspDistance(const Pose2& ee, const Vec2& point) {
+  const Vec2 local = ToLocal(ee, point);
+  const double dx = std::max({kGraspXMin - local.x(), local.x() - kGraspXMax, 0.0});
+  const double dy = std::max(std::abs(local.y()) - kGraspHalfWidth, 0.0);
+  return std::hypot(dx, dy);
 }
 
 }  // namespace gf::core

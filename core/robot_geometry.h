@@ -22,6 +22,7 @@ struct RobotPart {
 // The palm's front face: where a forward push meets the object, 4 cm behind the end-effector point.
 inline constexpr double kPalmFaceX = -0.040;
 
+// The forearm is last: the hand is every part before it.
 inline constexpr std::array<RobotPart, 4> kRobotParts = {{
     {"palm", -0.070, kPalmFaceX, -0.055, 0.055},
     {"finger_left", kPalmFaceX, 0.045, 0.040, 0.055},
@@ -31,6 +32,17 @@ inline constexpr std::array<RobotPart, 4> kRobotParts = {{
 
 // The hand may turn at most this far either side of facing straight into the shelf (paper: pi/4).
 inline constexpr double kRobotYawLimit = std::numbers::pi / 4.0;
+
+// Where an object is "inside the gripper": its centre between the fingers - in front of the palm,
+// behind the finger tips, within the fingers' inner edges - in the end-effector frame. Every point
+// of it is within the prototype's 0.07 m of the end-effector point, but not every point within
+// 0.07 m is between the fingers (just past the tips, say, with another object between them).
+inline constexpr double kGraspXMin = kPalmFaceX;
+inline constexpr double kGraspXMax = 0.045;  // the finger tips
+inline constexpr double kGraspHalfWidth = 0.040;  // the fingers' inner edges
+
+// How far `point` (world) is from the grasp region of a hand at `ee`: 0 inside.
+double GraspDistance(const Pose2& ee, const Vec2& point);
 
 // The robot's parts placed at end-effector pose `ee`, in kRobotParts order.
 std::vector<OrientedBox> RobotFootprint(const Pose2& ee);

@@ -7,6 +7,7 @@
 
 #include <core/check.h>
 #include <core/format.h>
+#include <core/robot_geometry.h>
 #include <sim/world.h>
 
 namespace gf::sim {
@@ -253,7 +254,7 @@ bool World::GoalInGripper() const {
   if (!goal) return false;
   const core::Pose2 ee = RobotPose();
   const core::Pose2 g = ObjectPose(*goal);
-  return std::hypot(g.x - ee.x, g.y - ee.y) < kReachRadius;
+  return core::GraspDistance(ee, g.position()) == 0.0;
 }
 
 double World::time_s() const { return data_->time; }

@@ -51,8 +51,6 @@ enum class Violation {
 
 inline constexpr double kMaxShelfForce = 9.0;  // newtons
 inline constexpr double kMaxTilt = 0.1;        // radians
-// The goal object is in the gripper when its centre is this close to the end-effector point.
-inline constexpr double kReachRadius = 0.07;
 
 struct Validity {
   Violation violation = Violation::kNone;
@@ -101,6 +99,7 @@ class World {
   bool RobotTouchesShelf() const;
   double MaxShelfContactForce() const;  // newtons, over wall contacts
   std::vector<size_t> ObjectsTouchedByRobot() const;
+  // The goal object's centre between the fingers (core::GraspDistance == 0).
   bool GoalInGripper() const;
   double time_s() const;
 

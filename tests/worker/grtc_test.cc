@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <core/robot_geometry.h>
 #include <worker/grtc/grtc.h>
 #include <worker/grtc/run_result_json.h>
 #include <worker/guidance/no_guidance.h>
@@ -45,7 +46,7 @@ TEST(GrtcTest, SyntheticGuidedRunSolvesTheEasySceneAndRecordsEverything) {
   EXPECT_EQ(r.seed, 1u);
   // The executed state is valid with the goal in the gripper.
   const core::Pose2 goal = r.final_objects[0];
-  EXPECT_LT(std::hypot(goal.x - r.final_robot.x, goal.y - r.final_robot.y), sim::kReachRadius);
+  EXPECT_EQ(core::GraspDistance(r.final_robot, goal.position()), 0.0);
 
   const nlohmann::json j = nlohmann::json::parse(RunResultJson(r, scene));
   for (const char* key :

@@ -18,7 +18,12 @@ struct Corridor {
   double length_m = 0.0;
 };
 
-Corridor StraightReach(const core::Scene& scene, const core::Pose2& robot, const core::Vec2& goal);
+// What sweeps the corridor: the whole robot, or only the hand (palm and fingers), leaving out the
+// forearm, which pushes what it meets aside as it follows the hand in.
+enum class SweptParts { kWholeRobot, kHand };
+
+Corridor StraightReach(const core::Scene& scene, const core::Pose2& robot, const core::Vec2& goal,
+                       SweptParts parts = SweptParts::kWholeRobot);
 
 // The smallest gap between `shape` and the corridor (negative: they overlap).
 double GapToCorridor(const Corridor& corridor, const core::Shape2& shape);

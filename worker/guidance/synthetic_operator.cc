@@ -81,7 +81,7 @@ Decision SyntheticOperator::Next(const Observation& obs) {
   const auto goal = core::GoalIndex(scene);
   if (!goal) return {core::HighLevelAction::Reach(), time, "no goal object"};
   const geometry::Corridor corridor =
-      geometry::StraightReach(scene, obs.robot, obs.objects[*goal].position());
+      geometry::StraightReach(scene, obs.robot, obs.objects[*goal].position(), geometry::SweptParts::kHand);
   const std::vector<Blocker> blockers =
       Blockers(scene, obs.objects, corridor, options_.corridor_margin_m);
   if (blockers.empty())

@@ -30,7 +30,7 @@ class SyntheticOperator : public GuidanceSource {
     double sd_decision_s = 2.0;
     double switching_cost_s = 0.0;
     double clearance_m = 0.04;         // between the pushed object and the corridor
-    double corridor_margin_m = 0.005;  // an object closer than this to the sweep blocks it
+    double corridor_margin_m = 0.03;  // an object closer than this to the sweep blocks it
     int tries_per_object = 2;
     double max_push_m = 0.35;
   };

@@ -4,6 +4,8 @@
 
 #include <worker/planning/planning_problem.h>
 
+#include <core/robot_geometry.h>
+
 namespace gf::worker::planning {
 
 std::string_view GoalName(const Goal& goal) {
@@ -16,7 +18,7 @@ double GoalDistance(const Goal& goal, const core::Pose2& robot, std::optional<si
                     const std::function<core::Vec2(size_t)>& object_at) {
   if (std::holds_alternative<ReachGoal>(goal)) {
     if (!goal_object) return std::numeric_limits<double>::infinity();
-    return std::max(0.0, (object_at(*goal_object) - robot.position()).norm() - sim::kReachRadius);
+    return core::GraspDistance(robot, object_at(*goal_object));
   }
   if (const auto* a = std::get_if<ApproachGoal>(&goal)) {
     double best = std::numeric_limits<double>::infinity();
