@@ -4,6 +4,7 @@
 find_package(tomlplusplus REQUIRED)
 add_library(gf_orchestrator
   automatic_operator.cc
+  dispatcher.cc
   experiment.cc
   experiment_runner.cc
   fleet.cc

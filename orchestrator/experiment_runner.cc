@@ -1,11 +1,11 @@
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <map>
 
 #include <spdlog/spdlog.h>
 
 #include <core/clock.h>
+#include <orchestrator/dispatcher.h>
 #include <orchestrator/experiment_runner.h>
 
 namespace gf::orchestrator {
@@ -49,83 +49,33 @@ core::Result<RunReport> ExperimentRunner::Run(const Experiment& x, bool resume,
     groups[{jobs[i].condition, jobs[i].repetition, jobs[i].group}].push_back(i);
   for (const auto& [key, members] : groups) {
     const Condition& condition = x.conditions[std::get<0>(key)];
-    std::deque<size_t> pending;
+    Dispatcher dispatcher(fleet_, ledger_, x.rerun_on_worker_loss, progress_);
     for (size_t i : members) {
-      if (jobs[i].status != "done") pending.push_back(i);
+      const JobSpec& job = jobs[i];
+      if (job.status == "done") continue;
+      JobOrder order{job.id,
+                     condition.scenes[job.scene_index],
+                     job.scene_json,
+                     condition.planner,
+                     condition.guidance,
+                     condition.budget_clock,
+                     condition.time_limit_s,
+                     condition.push_time_limit_s,
+                     job.seed,
+                     x.max_iterations};
+      dispatcher.Add({job, std::move(order)});
     }
-    std::map<std::string, size_t> running;  // robot -> job index
-    while (!pending.empty() || !running.empty()) {
+    while (!dispatcher.idle()) {
       if (stop) {
-        for (const auto& [robot, i] : running) {
-          fleet_.Cancel(jobs[i].id, robot, "the orchestrator is stopping");
-          jobs[i].status = "interrupted";
-          ledger_.MarkInterrupted(jobs[i], robot, "the orchestrator was stopped");
-          ++report.interrupted;
-        }
+        dispatcher.CancelAll("the orchestrator was stopped");
         report.stopped = true;
-        report.done = done;
+        report.done = done + dispatcher.done();
+        report.interrupted += dispatcher.interrupted();
         report.wall_s = core::WallSeconds() - started;
         ledger_.Finish(*id, "interrupted");
         return report;
       }
-      for (const std::string& robot : fleet_.IdleWorkers()) {
-        if (pending.empty()) break;
-        if (running.count(robot) != 0) continue;
-        const size_t i = pending.front();
-        JobSpec& job = jobs[i];
-        JobOrder order;
-        order.job_id = job.id;
-        order.scene = condition.scenes[job.scene_index];
-        order.scene_json = job.scene_json;
-        order.planner = condition.planner;
-        order.guidance = condition.guidance;
-        order.budget_clock = condition.budget_clock;
-        order.time_limit_s = condition.time_limit_s;
-        order.push_time_limit_s = condition.push_time_limit_s;
-        order.seed = job.seed;
-        order.max_iterations = x.max_iterations;
-        if (core::Status s = fleet_.Assign(order, robot); !s.ok()) {
-          spdlog::warn("cannot assign {} to {}: {}", job.id, robot, s.message());
-          continue;
-        }
-        ++job.attempts;
-        job.status = "running";
-        ledger_.MarkRunning(job, robot);
-        running[robot] = i;
-        pending.pop_front();
-        progress_("started " + job.id + " on " + robot);
-      }
-      if (const auto event = fleet_.NextEvent(0.5)) {
-        if (const auto* finished = std::get_if<JobFinished>(&*event)) {
-          auto it = running.find(finished->robot_id);
-          if (it != running.end() && jobs[it->second].id == finished->job_id) {
-            JobSpec& job = jobs[it->second];
-            const bool by_operator = condition.guidance == "operator";
-            if (core::Status s = ledger_.MarkDone(
-                    job, finished->robot_id, finished->result_json,
-                    by_operator ? std::optional<double>(finished->operator_time_s) : std::nullopt);
-                !s.ok()) {
-              spdlog::error("{}", s.message());
-            }
-            job.status = "done";
-            ++done;
-            running.erase(it);
-            progress_("finished " + job.id + " on " + finished->robot_id);
-          }
-        } else if (const auto* lost = std::get_if<WorkerLost>(&*event)) {
-          auto it = running.find(lost->robot_id);
-          if (it != running.end()) {
-            JobSpec& job = jobs[it->second];
-            job.status = x.rerun_on_worker_loss ? "pending" : "interrupted";
-            ledger_.MarkInterrupted(job, lost->robot_id, "worker " + lost->robot_id + " lost");
-            ++report.interrupted;
-            if (x.rerun_on_worker_loss) pending.push_front(it->second);
-            progress_("worker " + lost->robot_id + " lost while running " + job.id +
-                      (x.rerun_on_worker_loss ? "; it will run again" : ""));
-            running.erase(it);
-          }
-        }
-      }
+      dispatcher.Step(0.5);
       const double now = core::WallSeconds();
       bool any_alive = false;
       for (const WorkerInfo& w : fleet_.Workers()) any_alive = any_alive || w.alive;
@@ -140,11 +90,13 @@ core::Result<RunReport> ExperimentRunner::Run(const Experiment& x, bool resume,
       }
       if (now - last_progress >= 2.0) {
         last_progress = now;
+        const int finished = done + dispatcher.done();
         const double elapsed = now - started;
-        std::string line = "[" + Duration(elapsed) + "] " + std::to_string(done) + "/" +
+        std::string line = "[" + Duration(elapsed) + "] " + std::to_string(finished) + "/" +
                            std::to_string(jobs.size()) + " jobs done";
-        if (done > 0 && done < static_cast<int>(jobs.size())) {
-          line += ", ~" + Duration(elapsed / done * (static_cast<double>(jobs.size()) - done)) +
+        if (finished > 0 && finished < static_cast<int>(jobs.size())) {
+          line += ", ~" +
+                  Duration(elapsed / finished * (static_cast<double>(jobs.size()) - finished)) +
                   " left";
         }
         line += " |";
@@ -157,6 +109,8 @@ core::Result<RunReport> ExperimentRunner::Run(const Experiment& x, bool resume,
         progress_(line);
       }
     }
+    done += dispatcher.done();
+    report.interrupted += dispatcher.interrupted();
   }
   report.done = done;
   report.wall_s = core::WallSeconds() - started;
