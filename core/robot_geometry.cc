@@ -18,9 +18,10 @@ std::vector<OrientedBox> RobotFootprint(const Pose2& ee) {
 
 double GraspDistance(const Pose2& ee, const Vec2& point) {
   const Vec2 local = ToLocal(ee, point);
-  const double dx = std::max({kGraspXMin - local.x(), local.x() - kGraspXMax, 0.0});
-  const double dy = std::max(std::abs(local.y()) - kGraspHalfWidth, 0.0);
-  return std::hypot(dx, dy);
+  const double behind_palm = std::max(kGraspXMin - local.x(), 0.0);
+  const double beside = std::max(std::abs(local.y()) - kGraspHalfWidth, 0.0);
+  const double too_far = std::max(local.norm() - kGraspRadius, 0.0);
+  return std::max({std::hypot(behind_palm, beside), too_far});
 }
 
 }  // namespace gf::core

@@ -33,15 +33,16 @@ inline constexpr std::array<RobotPart, 4> kRobotParts = {{
 // The hand may turn at most this far either side of facing straight into the shelf (paper: pi/4).
 inline constexpr double kRobotYawLimit = std::numbers::pi / 4.0;
 
-// Where an object is "inside the gripper": its centre between the fingers - in front of the palm,
-// behind the finger tips, within the fingers' inner edges - in the end-effector frame. Every point
-// of it is within the prototype's 0.07 m of the end-effector point, but not every point within
-// 0.07 m is between the fingers (just past the tips, say, with another object between them).
+// Where an object is "inside the gripper": its centre within the prototype's 0.07 m of the
+// end-effector point (docs/reference-numbers), and, tighter than the prototype, in front of the
+// palm face and within the fingers' inner edges. The prototype's disc alone also counts a goal
+// beside the hand, outside a finger, as grasped.
+inline constexpr double kGraspRadius = 0.07;
 inline constexpr double kGraspXMin = kPalmFaceX;
-inline constexpr double kGraspXMax = 0.045;  // the finger tips
 inline constexpr double kGraspHalfWidth = 0.040;  // the fingers' inner edges
 
-// How far `point` (world) is from the grasp region of a hand at `ee`: 0 inside.
+// How far `point` (world) is from the grasp region of a hand at `ee`: exactly 0 inside, positive
+// and growing with the distance outside.
 double GraspDistance(const Pose2& ee, const Vec2& point);
 
 // The robot's parts placed at end-effector pose `ee`, in kRobotParts order.

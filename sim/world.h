@@ -99,7 +99,7 @@ class World {
   bool RobotTouchesShelf() const;
   double MaxShelfContactForce() const;  // newtons, over wall contacts
   std::vector<size_t> ObjectsTouchedByRobot() const;
-  // The goal object's centre between the fingers (core::GraspDistance == 0).
+  // The goal object in the gripper (core::GraspDistance == 0).
   bool GoalInGripper() const;
   double time_s() const;
 

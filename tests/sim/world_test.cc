@@ -161,9 +161,9 @@ TEST(WorldTest, ReachingTheGoalPutsItInTheGripperWithoutTouchingIt) {
   World world(*model);
   world.SetRobotPose({1.30, 0.0, 0.0});
   EXPECT_FALSE(world.GoalInGripper());
-  world.Propagate({0.1, 0.0, 0.0}, 1.5);  // end-effector at 1.45: the goal 5 cm ahead, past the finger tips
+  world.Propagate({0.1, 0.0, 0.0}, 1.2);  // end-effector at 1.42: the goal 8 cm ahead
   EXPECT_FALSE(world.GoalInGripper());
-  world.Propagate({0.1, 0.0, 0.0}, 0.2);  // at 1.47: the goal's centre 3 cm ahead, between the fingers
+  world.Propagate({0.1, 0.0, 0.0}, 0.3);  // at 1.45: 5 cm ahead, at the finger tips
   EXPECT_TRUE(world.GoalInGripper());
   EXPECT_TRUE(world.ObjectsTouchedByRobot().empty());
   // Driving on, the palm meets the goal and pushes it; it stays between the fingers.

@@ -120,9 +120,11 @@ TEST(KinodynamicPlannerTest, ReplayRejectsADoctoredPlan) {
   EXPECT_THAT(ReplayProblem(*model, start.GetState(), doctored, ReachGoal{}, true),
               ::testing::HasSubstr("short of the reach goal"));
   Plan into_wall = r.plan;
-  into_wall.controls.push_back({{0.0, -0.1, 0.0}, 5.0});  // sideways into the y_min wall
+  // Sideways into the y_min wall: the robot, or an object it drags along, meets the shelf.
+  into_wall.controls.push_back({{0.0, -0.1, 0.0}, 5.0});
   EXPECT_THAT(ReplayProblem(*model, start.GetState(), into_wall, ReachGoal{}, false),
-              ::testing::HasSubstr("the robot touches the shelf"));
+              ::testing::AllOf(::testing::HasSubstr("replay: control"),
+                               ::testing::HasSubstr("shelf")));
 }
 
 TEST(KinodynamicPlannerTest, InvalidStartAndCancel) {

@@ -21,7 +21,7 @@ inline constexpr double kApproachTolerance =
     0.06;                                   // robot (x, y, yaw) distance to an approaching state
 inline constexpr double kPushRadius = 0.1;  // object centre to target centroid: d/2
 
-// The goal object in the gripper: its centre between the fingers (core::GraspDistance).
+// The goal object in the gripper: core::GraspDistance == 0.
 struct ReachGoal {};
 
 // The robot near any of the approaching states: sqrt(dx^2 + dy^2 + dyaw^2) <= tolerance.
