@@ -92,12 +92,7 @@ void Fleet::OnLost(const std::string& robot_id) {
                       {now, robot_id});
     recorder_.Execute("UPDATE robot_states SET end_ns = ? WHERE robot_id = ? AND end_ns IS NULL",
                       {now, robot_id});
-    for (const std::string& id : withdrawn) {
-      recorder_.Execute(
-          "UPDATE guidance_requests SET withdrawn_ns = ?, withdraw_reason = 'worker lost' WHERE "
-          "request_id = ?",
-          {now, id});
-    }
+    RecordWithdrawn(withdrawn, "worker lost", now);
     if (!stopping) events_.push_back(WorkerLost{robot_id, job});
   }
   if (stopping) {
@@ -197,12 +192,24 @@ void Fleet::OnResult(const idl::JobResult& m) {
     }
     job_robot_.erase(job);
     job_scenes_.erase(m.job_id);
-    queue_.WithdrawRobot(m.header.robot_id, "job finished");
+    // A request still open when its job ends (the robot's time ran out while it waited) is
+    // withdrawn, in the queue and in the record.
+    RecordWithdrawn(queue_.WithdrawRobot(m.header.robot_id, "job finished"), "job finished",
+                    idl::NowNs());
     events_.push_back(
         JobFinished{m.job_id, m.header.robot_id, m.result_json, operator_time_s_[m.job_id]});
     operator_time_s_.erase(m.job_id);
   }
   changed_.notify_all();
+}
+
+void Fleet::RecordWithdrawn(const std::vector<std::string>& request_ids, const std::string& reason,
+                            int64_t now_ns) {
+  for (const std::string& id : request_ids) {
+    recorder_.Execute(
+        "UPDATE guidance_requests SET withdrawn_ns = ?, withdraw_reason = ? WHERE request_id = ?",
+        {now_ns, reason, id});
+  }
 }
 
 std::vector<WorkerInfo> Fleet::Workers() {

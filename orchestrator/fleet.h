@@ -105,6 +105,9 @@ class Fleet : public OperatorClient {
   void OnRequest(const idl::GuidanceRequest& m);
   void OnAction(const idl::ActionReport& m);
   void OnResult(const idl::JobResult& m);
+  // Marks requests the queue withdrew as withdrawn in the record.
+  void RecordWithdrawn(const std::vector<std::string>& request_ids, const std::string& reason,
+                       int64_t now_ns);
   void Event(const std::string& kind, const std::string& robot, const std::string& job,
              const std::string& detail);
 
