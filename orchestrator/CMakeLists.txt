@@ -8,6 +8,7 @@ add_library(gf_orchestrator
   experiment.cc
   experiment_runner.cc
   fleet.cc
+  time_left.cc
   ledger.cc
   local_workers.cc
   service.cc

@@ -7,6 +7,7 @@
 #include <core/clock.h>
 #include <orchestrator/dispatcher.h>
 #include <orchestrator/experiment_runner.h>
+#include <orchestrator/time_left.h>
 
 namespace gf::orchestrator {
 namespace {
@@ -94,9 +95,18 @@ core::Result<RunReport> ExperimentRunner::Run(const Experiment& x, bool resume,
         const double elapsed = now - started;
         std::string line = "[" + Duration(elapsed) + "] " + std::to_string(finished) + "/" +
                            std::to_string(jobs.size()) + " jobs done";
-        if (finished > 0 && finished < static_cast<int>(jobs.size())) {
+        if (finished < static_cast<int>(jobs.size())) {
+          std::vector<RunningJob> running;
+          int alive = 0;
+          for (const WorkerInfo& w : fleet_.Workers()) {
+            alive += w.alive;
+            if (w.alive && !w.job_id.empty()) running.push_back({w.used_s, w.budget_s});
+          }
+          const int waiting = static_cast<int>(jobs.size()) - finished -
+                              static_cast<int>(running.size());
           line += ", ~" +
-                  Duration(elapsed / finished * (static_cast<double>(jobs.size()) - finished)) +
+                  Duration(EstimateTimeLeft(running, waiting, finished, alive, elapsed,
+                                            x.time_limit_s)) +
                   " left";
         }
         line += " |";
