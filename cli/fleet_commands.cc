@@ -18,6 +18,7 @@
 
 #include <analytics/recorder.h>
 #include <cli/commands.h>
+#include <cli/positive.h>
 #include <core/statistics.h>
 #include <orchestrator/automatic_operator.h>
 #include <orchestrator/experiment_runner.h>
@@ -436,10 +437,10 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
       ->check(CLI::IsMember({"rrt", "kpiece"}))
       ->capture_default_str();
   submit->add_option("--time-limit", submit_args->time_limit_s, "T_overall (s)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   submit->add_option("--push-time-limit", submit_args->push_time_limit_s, "T_pushing (s)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   submit->add_option("--budget-clock", submit_args->budget_clock, "wall or cpu")
       ->check(CLI::IsMember({"wall", "cpu"}))

@@ -1,3 +1,4 @@
+#include <cli/positive.h>
 #include <cli/run_options.h>
 #include <worker/planning/planning_problem.h>
 
@@ -11,11 +12,11 @@ void RunOptions::Register(CLI::App& app, bool with_planner) {
   }
   app.add_option("--time-limit", time_limit_s,
                  "T_overall: seconds for the whole run, guidance included")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   app.add_option("--push-time-limit", push_time_limit_s,
                  "T_pushing: seconds for each approach and push call")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   app.add_option("--budget-clock", budget_clock,
                  "Clock the budgets run on: wall, or the planning thread's cpu")
@@ -34,10 +35,10 @@ void RunOptions::Register(CLI::App& app, bool with_planner) {
       ->capture_default_str();
   app.add_option("--friction-scale", friction_scale,
                  "Reality gap: execution friction = scene friction x this")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   app.add_option("--mass-scale", mass_scale, "Reality gap: execution masses = scene masses x this")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   app.add_option("--pose-noise", pose_noise_m,
                  "Reality gap: observation noise on object positions (m, sd)")

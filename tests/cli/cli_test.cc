@@ -244,9 +244,10 @@ TEST_F(CliTest, PlanRefusesBadInputWithAReason) {
   EXPECT_THAT(guidance.err, HasSubstr("unknown guidance 'oracle'"));
   const Outcome limit = Guidefleet("plan easy.json --time-limit 0");
   EXPECT_EQ(limit.code, 2);
-  EXPECT_THAT(limit.err, HasSubstr("--time-limit"));
+  EXPECT_THAT(limit.err, HasSubstr("--time-limit: must be a positive number, got 0"));
   const Outcome push = Guidefleet("plan easy.json --push-time-limit -3");
   EXPECT_EQ(push.code, 2);
+  EXPECT_THAT(push.err, HasSubstr("--push-time-limit: must be a positive number, got -3"));
   const Outcome clock = Guidefleet("plan easy.json --budget-clock sundial");
   EXPECT_EQ(clock.code, 2);
 }
