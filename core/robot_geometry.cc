@@ -1,7 +1,7 @@
-#include <core/robot_geometry.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include <core/robot_geometry.h>
 
 namespace gf::core {
 

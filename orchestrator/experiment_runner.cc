@@ -102,8 +102,8 @@ core::Result<RunReport> ExperimentRunner::Run(const Experiment& x, bool resume,
             alive += w.alive;
             if (w.alive && !w.job_id.empty()) running.push_back({w.used_s, w.budget_s});
           }
-          const int waiting = static_cast<int>(jobs.size()) - finished -
-                              static_cast<int>(running.size());
+          const int waiting =
+              static_cast<int>(jobs.size()) - finished - static_cast<int>(running.size());
           line += ", ~" +
                   Duration(EstimateTimeLeft(running, waiting, finished, alive, elapsed,
                                             x.time_limit_s)) +

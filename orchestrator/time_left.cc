@@ -1,7 +1,7 @@
-#include <orchestrator/time_left.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include <orchestrator/time_left.h>
 
 namespace gf::orchestrator {
 

@@ -72,6 +72,21 @@ TEST(SyntheticOperatorTest, PushesTheFirstBlockerSidewaysIntoFreeSpace) {
   EXPECT_THAT(d.note, ::testing::HasSubstr("o2 blocks the corridor"));
 }
 
+TEST(SyntheticOperatorTest, ReachesWhenTheRunsTimeIsNearlyGone) {
+  const core::Scene scene =
+      testing::Cylinders({{1.70, 0.0}, {1.60, -0.04}, {1.45, -0.10}, {1.45, 0.15}});
+  SyntheticOperator::Options options;
+  options.sd_decision_s = 1e-9;  // every decision takes 2.8 s
+  SyntheticOperator op(3, options);
+  Observation obs = Observe(scene);
+  obs.time_left_s = 63.0;  // 60.2 s left once it has decided: still clearing
+  EXPECT_FALSE(op.Next(obs).action.is_reach());
+  obs.time_left_s = 62.5;  // 59.7 s left once it has decided
+  const Decision d = op.Next(obs);
+  EXPECT_TRUE(d.action.is_reach());
+  EXPECT_THAT(d.note, ::testing::HasSubstr("60 s left: reaching for the goal now"));
+}
+
 TEST(SyntheticOperatorTest, NeverTargetsOffTheShelfOrOnAnotherObject) {
   // Every paper scene, and after each proposal a failure, so that it works through its fallbacks.
   for (int n = 1; n <= 10; ++n) {

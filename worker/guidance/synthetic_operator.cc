@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -58,7 +59,8 @@ std::vector<std::pair<std::string, std::string>> SyntheticOperator::Parameters()
           {"clearance_m", core::FormatNumber(options_.clearance_m)},
           {"corridor_margin_m", core::FormatNumber(options_.corridor_margin_m)},
           {"tries_per_object", std::to_string(options_.tries_per_object)},
-          {"max_push_m", core::FormatNumber(options_.max_push_m)}};
+          {"max_push_m", core::FormatNumber(options_.max_push_m)},
+          {"reach_time_left_s", core::FormatNumber(options_.reach_time_left_s)}};
 }
 
 double SyntheticOperator::DrawDecisionTime() {
@@ -80,8 +82,14 @@ Decision SyntheticOperator::Next(const Observation& obs) {
   const core::Scene& scene = *obs.scene;
   const auto goal = core::GoalIndex(scene);
   if (!goal) return {core::HighLevelAction::Reach(), time, "no goal object"};
-  const geometry::Corridor corridor =
-      geometry::StraightReach(scene, obs.robot, obs.objects[*goal].position(), geometry::SweptParts::kHand);
+  if (obs.time_left_s - time < options_.reach_time_left_s) {
+    char note[96];
+    std::snprintf(note, sizeof note, "%.0f s left: reaching for the goal now",
+                  std::max(obs.time_left_s - time, 0.0));
+    return {core::HighLevelAction::Reach(), time, note};
+  }
+  const geometry::Corridor corridor = geometry::StraightReach(
+      scene, obs.robot, obs.objects[*goal].position(), geometry::SweptParts::kHand);
   const std::vector<Blocker> blockers =
       Blockers(scene, obs.objects, corridor, options_.corridor_margin_m);
   if (blockers.empty())

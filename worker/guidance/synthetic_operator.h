@@ -8,7 +8,10 @@
 // the object `clearance_m` clear of the corridor, touching nothing, wholly on the shelf; the
 // shortest such push wins. After a failed action, the next best target for that object (targets
 // within 5 cm of a failed one are not proposed again); after `tries_per_object` failures, the next
-// blocker; when every blocker has failed that often, reach.
+// blocker; when every blocker has failed that often, reach. And like a person watching the
+// robot's clock, reach once less than `reach_time_left_s` of the run's budget is left, cleared or
+// not: the reach planner pushes through what remains, and a run that is still clearing when its
+// time runs out has certainly failed.
 //
 // Timing. Each decision takes a seeded, log-normally distributed time, mean `mean_decision_s` and
 // standard deviation `sd_decision_s`: calibrated to the paper (13.6 s of guidance over 4.9 proposed
@@ -29,10 +32,11 @@ class SyntheticOperator : public GuidanceSource {
     double mean_decision_s = 2.8;
     double sd_decision_s = 2.0;
     double switching_cost_s = 0.0;
-    double clearance_m = 0.04;         // between the pushed object and the corridor
+    double clearance_m = 0.04;        // between the pushed object and the corridor
     double corridor_margin_m = 0.03;  // an object closer than this to the sweep blocks it
     int tries_per_object = 2;
     double max_push_m = 0.35;
+    double reach_time_left_s = 60.0;  // with less left than this, go for the goal
   };
 
   SyntheticOperator(uint64_t seed, Options options);
