@@ -72,19 +72,24 @@ TEST(SyntheticOperatorTest, PushesTheFirstBlockerSidewaysIntoFreeSpace) {
   EXPECT_THAT(d.note, ::testing::HasSubstr("o2 blocks the corridor"));
 }
 
-TEST(SyntheticOperatorTest, ReachesWhenTheRunsTimeIsNearlyGone) {
+TEST(SyntheticOperatorTest, ReachesWhenHalfTheRunsBudgetIsGone) {
   const core::Scene scene =
       testing::Cylinders({{1.70, 0.0}, {1.60, -0.04}, {1.45, -0.10}, {1.45, 0.15}});
   SyntheticOperator::Options options;
   options.sd_decision_s = 1e-9;  // every decision takes 2.8 s
   SyntheticOperator op(3, options);
   Observation obs = Observe(scene);
+  obs.time_left_s = 120.0;  // the run's first request: its budget
+  EXPECT_FALSE(op.Next(obs).action.is_reach());
   obs.time_left_s = 63.0;  // 60.2 s left once it has decided: still clearing
   EXPECT_FALSE(op.Next(obs).action.is_reach());
   obs.time_left_s = 62.5;  // 59.7 s left once it has decided
   const Decision d = op.Next(obs);
   EXPECT_TRUE(d.action.is_reach());
-  EXPECT_THAT(d.note, ::testing::HasSubstr("60 s left: reaching for the goal now"));
+  EXPECT_THAT(d.note, ::testing::HasSubstr("60 s of 120 s left: reaching for the goal now"));
+  // The next run, on a 100 s budget, starts clearing again.
+  obs.time_left_s = 100.0;
+  EXPECT_FALSE(op.Next(obs).action.is_reach());
 }
 
 TEST(SyntheticOperatorTest, NeverTargetsOffTheShelfOrOnAnotherObject) {

@@ -60,7 +60,7 @@ std::vector<std::pair<std::string, std::string>> SyntheticOperator::Parameters()
           {"corridor_margin_m", core::FormatNumber(options_.corridor_margin_m)},
           {"tries_per_object", std::to_string(options_.tries_per_object)},
           {"max_push_m", core::FormatNumber(options_.max_push_m)},
-          {"reach_time_left_s", core::FormatNumber(options_.reach_time_left_s)}};
+          {"reach_budget_fraction", core::FormatNumber(options_.reach_budget_fraction)}};
 }
 
 double SyntheticOperator::DrawDecisionTime() {
@@ -82,10 +82,13 @@ Decision SyntheticOperator::Next(const Observation& obs) {
   const core::Scene& scene = *obs.scene;
   const auto goal = core::GoalIndex(scene);
   if (!goal) return {core::HighLevelAction::Reach(), time, "no goal object"};
-  if (obs.time_left_s - time < options_.reach_time_left_s) {
+  if (obs.time_left_s > last_time_left_s_) run_budget_s_ = obs.time_left_s;
+  last_time_left_s_ = obs.time_left_s;
+  const double left_after = obs.time_left_s - time;
+  if (left_after < options_.reach_budget_fraction * run_budget_s_) {
     char note[96];
-    std::snprintf(note, sizeof note, "%.0f s left: reaching for the goal now",
-                  std::max(obs.time_left_s - time, 0.0));
+    std::snprintf(note, sizeof note, "%.0f s of %.0f s left: reaching for the goal now",
+                  std::max(left_after, 0.0), run_budget_s_);
     return {core::HighLevelAction::Reach(), time, note};
   }
   const geometry::Corridor corridor = geometry::StraightReach(

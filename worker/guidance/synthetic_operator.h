@@ -9,9 +9,10 @@
 // shortest such push wins. After a failed action, the next best target for that object (targets
 // within 5 cm of a failed one are not proposed again); after `tries_per_object` failures, the next
 // blocker; when every blocker has failed that often, reach. And like a person watching the
-// robot's clock, reach once less than `reach_time_left_s` of the run's budget is left, cleared or
-// not: the reach planner pushes through what remains, and a run that is still clearing when its
-// time runs out has certainly failed.
+// robot's clock, reach once less than `reach_budget_fraction` of the run's budget would be left
+// after deciding, cleared or not: the reach planner pushes through what remains, and a run still
+// clearing when its time runs out has certainly failed. The budget is the time left it saw at the
+// run's first request (a request with more time left than the last one starts a new run).
 //
 // Timing. Each decision takes a seeded, log-normally distributed time, mean `mean_decision_s` and
 // standard deviation `sd_decision_s`: calibrated to the paper (13.6 s of guidance over 4.9 proposed
@@ -36,7 +37,7 @@ class SyntheticOperator : public GuidanceSource {
     double corridor_margin_m = 0.03;  // an object closer than this to the sweep blocks it
     int tries_per_object = 2;
     double max_push_m = 0.35;
-    double reach_time_left_s = 60.0;  // with less left than this, go for the goal
+    double reach_budget_fraction = 0.5;  // with less of the budget left, go for the goal
   };
 
   SyntheticOperator(uint64_t seed, Options options);
@@ -55,6 +56,8 @@ class SyntheticOperator : public GuidanceSource {
   core::Rng rng_;
   double log_mu_, log_sigma_;
   std::string last_robot_;
+  double run_budget_s_ = 0.0;  // the time left at this run's first request
+  double last_time_left_s_ = 0.0;
   std::optional<size_t> last_object_;
   std::optional<core::Vec2> last_target_;
   std::map<size_t, int> failures_;
