@@ -8,10 +8,10 @@ add_library(gf_orchestrator
   experiment.cc
   experiment_runner.cc
   fleet.cc
-  time_left.cc
   ledger.cc
   local_workers.cc
   service.cc
+  time_left.cc
 )
 target_link_libraries(gf_orchestrator
   PUBLIC gf_operator_queue gf_analytics gf_idl gf_sim gf_core
