@@ -32,6 +32,7 @@ core::Result<std::unique_ptr<Fleet>> Fleet::Create(const idl::DdsOptions& dds,
   return fleet;
 }
 
+// The bus goes first: its thread runs the handlers, which use the members declared after it.
 Fleet::~Fleet() { bus_.reset(); }
 
 void Fleet::SetExperiment(int64_t experiment_id) {

@@ -75,7 +75,9 @@ class JobObserver : public grtc::ProgressObserver {
 
 WorkerNode::WorkerNode(WorkerOptions options) : options_(std::move(options)) {}
 
-WorkerNode::~WorkerNode() = default;
+// The bus goes first: its thread runs the handlers, which use the members declared after it and so
+// destroyed before it.
+WorkerNode::~WorkerNode() { bus_.reset(); }
 
 core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions& options) {
   if (options.robot_id.empty()) return core::Status::Error("a worker needs a robot id");
