@@ -43,10 +43,11 @@ class CliTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // Runs guidefleet with `args` (already shell-quoted where needed), bounded by a timeout.
+  // Runs guidefleet with `args` (already shell-quoted where needed), bounded by a timeout that
+  // only catches hangs: the slowest call takes ~20 s on an idle machine, 120 s on a loaded one.
   Outcome Guidefleet(const std::string& args) {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string command = "cd '" + dir_.string() + "' && timeout 120 '" + GUIDEFLEET_BINARY +
+    const std::string command = "cd '" + dir_.string() + "' && timeout 400 '" + GUIDEFLEET_BINARY +
                                 "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
     const int status = std::system(command.c_str());
     Outcome run;
