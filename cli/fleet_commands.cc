@@ -279,7 +279,7 @@ struct SubmitArgs {
 // One job to submit: a scene and what to run it with.
 struct Submission {
   std::string scene;
-  orchestrator::JobOrderFields fields;
+  orchestrator::JobSettings settings;
   uint64_t seed = 1;
 };
 
@@ -306,11 +306,11 @@ core::Result<std::vector<Submission>> ReadJobsFile(const std::string& path,
       s.scene = (base / s.scene).string();
     }
     try {
-      s.fields.guidance = j.value("guidance", s.fields.guidance);
-      s.fields.planner = j.value("planner", s.fields.planner);
-      s.fields.budget_clock = j.value("budget_clock", s.fields.budget_clock);
-      s.fields.time_limit_s = j.value("time_limit_s", s.fields.time_limit_s);
-      s.fields.push_time_limit_s = j.value("push_time_limit_s", s.fields.push_time_limit_s);
+      s.settings.guidance = j.value("guidance", s.settings.guidance);
+      s.settings.planner = j.value("planner", s.settings.planner);
+      s.settings.budget_clock = j.value("budget_clock", s.settings.budget_clock);
+      s.settings.time_limit_s = j.value("time_limit_s", s.settings.time_limit_s);
+      s.settings.push_time_limit_s = j.value("push_time_limit_s", s.settings.push_time_limit_s);
       s.seed = j.value("seed", s.seed);
     } catch (const nlohmann::json::exception& e) {
       return core::Status::Error(at + ": " + e.what());
@@ -354,12 +354,12 @@ int RunSubmit(const SubmitArgs& args) {
       fmt::print(stderr, "{}\n", scene.message());
       return 2;
     }
-    if (core::Status st = orchestrator::Submit(**db, *scene, s.fields, s.seed); !st.ok()) {
+    if (core::Status st = orchestrator::Submit(**db, *scene, s.settings, s.seed); !st.ok()) {
       fmt::print(stderr, "{}\n", st.message());
       return 1;
     }
-    fmt::print("submitted {} ({} guidance, {}, {:.0f} s)\n", scene->name, s.fields.guidance,
-               s.fields.planner, s.fields.time_limit_s);
+    fmt::print("submitted {} ({} guidance, {}, {:.0f} s)\n", scene->name, s.settings.guidance,
+               s.settings.planner, s.settings.time_limit_s);
   }
   return 0;
 }

@@ -25,6 +25,33 @@ std::string Duration(double s) {
   return buffer;
 }
 
+// "[elapsed] finished/total jobs done, ~T left | each robot's state, phase and time used".
+std::string ProgressLine(double elapsed_s, int finished, int total,
+                         const std::vector<WorkerInfo>& workers, double time_limit_s) {
+  std::string line = "[" + Duration(elapsed_s) + "] " + std::to_string(finished) + "/" +
+                     std::to_string(total) + " jobs done";
+  if (finished < total) {
+    std::vector<RunningJob> running;
+    int alive = 0;
+    for (const WorkerInfo& w : workers) {
+      alive += w.alive;
+      if (w.alive && !w.job_id.empty()) running.push_back({w.used_s, w.budget_s});
+    }
+    const int waiting = total - finished - static_cast<int>(running.size());
+    line += ", ~" +
+            Duration(EstimateTimeLeft(running, waiting, finished, alive, elapsed_s, time_limit_s)) +
+            " left";
+  }
+  line += " |";
+  for (const WorkerInfo& w : workers) {
+    char times[48];
+    std::snprintf(times, sizeof times, " %.0f/%.0f s", w.used_s, w.budget_s);
+    line += " " + w.robot_id + " " + (w.alive ? "" : "LOST ") + w.state +
+            (w.phase.empty() ? "" : ":" + w.phase) + times;
+  }
+  return line;
+}
+
 }  // namespace
 
 core::Result<RunReport> ExperimentRunner::Run(const Experiment& x, bool resume,
@@ -54,16 +81,11 @@ core::Result<RunReport> ExperimentRunner::Run(const Experiment& x, bool resume,
     for (size_t i : members) {
       const JobSpec& job = jobs[i];
       if (job.status == "done") continue;
-      JobOrder order{job.id,
-                     condition.scenes[job.scene_index],
-                     job.scene_json,
-                     condition.planner,
-                     condition.guidance,
-                     condition.budget_clock,
-                     condition.time_limit_s,
-                     condition.push_time_limit_s,
-                     job.seed,
-                     x.max_iterations};
+      const JobSettings settings{condition.guidance, condition.planner, condition.budget_clock,
+                                 condition.time_limit_s, condition.push_time_limit_s};
+      JobOrder order{job.id,         condition.scenes[job.scene_index],
+                     job.scene_json, settings,
+                     job.seed,       x.max_iterations};
       dispatcher.Add({job, std::move(order)});
     }
     while (!dispatcher.idle()) {
@@ -78,8 +100,9 @@ core::Result<RunReport> ExperimentRunner::Run(const Experiment& x, bool resume,
       }
       dispatcher.Step(0.5);
       const double now = core::WallSeconds();
+      const std::vector<WorkerInfo> workers = fleet_.Workers();
       bool any_alive = false;
-      for (const WorkerInfo& w : fleet_.Workers()) any_alive = any_alive || w.alive;
+      for (const WorkerInfo& w : workers) any_alive = any_alive || w.alive;
       if (any_alive) {
         no_workers_since = 0.0;
       } else if (no_workers_since == 0.0) {
@@ -91,32 +114,8 @@ core::Result<RunReport> ExperimentRunner::Run(const Experiment& x, bool resume,
       }
       if (now - last_progress >= 2.0) {
         last_progress = now;
-        const int finished = done + dispatcher.done();
-        const double elapsed = now - started;
-        std::string line = "[" + Duration(elapsed) + "] " + std::to_string(finished) + "/" +
-                           std::to_string(jobs.size()) + " jobs done";
-        if (finished < static_cast<int>(jobs.size())) {
-          std::vector<RunningJob> running;
-          int alive = 0;
-          for (const WorkerInfo& w : fleet_.Workers()) {
-            alive += w.alive;
-            if (w.alive && !w.job_id.empty()) running.push_back({w.used_s, w.budget_s});
-          }
-          const int waiting =
-              static_cast<int>(jobs.size()) - finished - static_cast<int>(running.size());
-          line += ", ~" +
-                  Duration(EstimateTimeLeft(running, waiting, finished, alive, elapsed,
-                                            x.time_limit_s)) +
-                  " left";
-        }
-        line += " |";
-        for (const WorkerInfo& w : fleet_.Workers()) {
-          char times[48];
-          std::snprintf(times, sizeof times, " %.0f/%.0f s", w.used_s, w.budget_s);
-          line += " " + w.robot_id + " " + (w.alive ? "" : "LOST ") + w.state +
-                  (w.phase.empty() ? "" : ":" + w.phase) + times;
-        }
-        progress_(line);
+        progress_(ProgressLine(now - started, done + dispatcher.done(),
+                               static_cast<int>(jobs.size()), workers, x.time_limit_s));
       }
     }
     done += dispatcher.done();

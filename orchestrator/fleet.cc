@@ -254,11 +254,11 @@ core::Status Fleet::Assign(const JobOrder& job, const std::string& robot_id) {
   m.header.robot_id = robot_id;
   m.job_id = job.job_id;
   m.scene_json = job.scene_json;
-  m.planner = job.planner;
-  m.guidance = job.guidance;
-  m.budget_clock = job.budget_clock;
-  m.time_limit_s = job.time_limit_s;
-  m.push_time_limit_s = job.push_time_limit_s;
+  m.planner = job.settings.planner;
+  m.guidance = job.settings.guidance;
+  m.budget_clock = job.settings.budget_clock;
+  m.time_limit_s = job.settings.time_limit_s;
+  m.push_time_limit_s = job.settings.push_time_limit_s;
   m.seed = job.seed;
   m.max_iterations = job.max_iterations;
   return bus_->Publish(m);

@@ -21,6 +21,7 @@
 #include <core/scene.h>
 #include <idl/transport.h>
 #include <operator_queue/operator_queue.h>
+#include <orchestrator/job_order.h>
 #include <orchestrator/operator_client.h>
 
 namespace gf::orchestrator {
@@ -51,19 +52,6 @@ struct WorkerLost {
 };
 
 using FleetEvent = std::variant<JobFinished, WorkerLost>;
-
-struct JobOrder {
-  std::string job_id;
-  core::Scene scene;
-  std::string scene_json;
-  std::string planner;
-  std::string guidance;
-  std::string budget_clock;
-  double time_limit_s = 0.0;
-  double push_time_limit_s = 0.0;
-  uint64_t seed = 0;
-  uint64_t max_iterations = 0;
-};
 
 class Fleet : public OperatorClient {
  public:

@@ -178,7 +178,7 @@ core::Status Ledger::Finish(int64_t experiment_id, const std::string& status) {
                       {status, idl::NowNs(), experiment_id});
 }
 
-core::Status Submit(analytics::Database& db, const core::Scene& scene, const JobOrderFields& f,
+core::Status Submit(analytics::Database& db, const core::Scene& scene, const JobSettings& f,
                     uint64_t seed) {
   return db.Execute(
       "INSERT INTO submissions (submitted_ns, scene_name, scene_json, guidance, planner, "
@@ -209,7 +209,7 @@ core::Result<int64_t> Ledger::BeginService(const std::string& name) {
 }
 
 core::Status Ledger::TakeSubmissions(std::vector<JobSpec>& jobs,
-                                     std::vector<JobOrderFields>& orders) {
+                                     std::vector<JobSettings>& settings) {
   analytics::Database& db = *db_;
   auto rows = db.Query(
       "SELECT id, scene_name, scene_json, guidance, planner, time_limit_s, push_time_limit_s, "
@@ -223,8 +223,8 @@ core::Status Ledger::TakeSubmissions(std::vector<JobSpec>& jobs,
     job.scene_name = AsText(row[1]);
     job.scene_json = AsText(row[2]);
     job.seed = static_cast<uint64_t>(AsInt(row[8]));
-    JobOrderFields f{AsText(row[3]), AsText(row[4]), AsText(row[7]), analytics::AsDouble(row[5]),
-                     analytics::AsDouble(row[6])};
+    JobSettings f{AsText(row[3]), AsText(row[4]), AsText(row[7]), analytics::AsDouble(row[5]),
+                  analytics::AsDouble(row[6])};
     db.Begin();
     db.Execute(
         "INSERT INTO jobs (id, experiment_id, condition_id, group_index, repetition, scene_name, "
@@ -236,7 +236,7 @@ core::Status Ledger::TakeSubmissions(std::vector<JobSpec>& jobs,
                {job.id, AsInt(row[0])});
     if (core::Status s = db.Commit(); !s.ok()) return s;
     jobs.push_back(job);
-    orders.push_back(f);
+    settings.push_back(f);
   }
   return core::Status::Ok();
 }

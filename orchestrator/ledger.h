@@ -13,6 +13,7 @@
 
 #include <analytics/database.h>
 #include <orchestrator/experiment.h>
+#include <orchestrator/job_order.h>
 
 namespace gf::orchestrator {
 
@@ -33,17 +34,8 @@ struct JobSpec {
 // of `robots` that run together. Job k (over the whole experiment) gets seed `experiment.seed + k`.
 std::vector<JobSpec> ExpandJobs(const Experiment& experiment);
 
-// What a submitted job runs with (the per-job fields of a JobOrder).
-struct JobOrderFields {
-  std::string guidance;
-  std::string planner;
-  std::string budget_clock;
-  double time_limit_s = 0.0;
-  double push_time_limit_s = 0.0;
-};
-
 // Queues a job for a running `guidefleet serve` (the submission is picked up within a second).
-core::Status Submit(analytics::Database& db, const core::Scene& scene, const JobOrderFields& fields,
+core::Status Submit(analytics::Database& db, const core::Scene& scene, const JobSettings& settings,
                     uint64_t seed);
 
 class Ledger {
@@ -68,7 +60,7 @@ class Ledger {
   core::Result<int64_t> BeginService(const std::string& name);
   // Takes every queued submission, turning each into a pending job of the service; `orders` gets
   // what the workers need to run them.
-  core::Status TakeSubmissions(std::vector<JobSpec>& jobs, std::vector<JobOrderFields>& orders);
+  core::Status TakeSubmissions(std::vector<JobSpec>& jobs, std::vector<JobSettings>& settings);
 
   analytics::Database& db() { return *db_; }
 

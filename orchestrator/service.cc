@@ -21,8 +21,8 @@ core::Result<ServiceReport> RunService(Fleet& fleet, Ledger& ledger, const std::
     if (core::WallSeconds() - last_poll >= 0.5) {
       last_poll = core::WallSeconds();
       std::vector<JobSpec> jobs;
-      std::vector<JobOrderFields> fields;
-      if (core::Status s = ledger.TakeSubmissions(jobs, fields); !s.ok())
+      std::vector<JobSettings> settings;
+      if (core::Status s = ledger.TakeSubmissions(jobs, settings); !s.ok())
         spdlog::error("{}", s.message());
       for (size_t i = 0; i < jobs.size(); ++i) {
         sim::SceneParse scene = sim::ParseSceneJson(jobs[i].scene_json);
@@ -30,11 +30,9 @@ core::Result<ServiceReport> RunService(Fleet& fleet, Ledger& ledger, const std::
           spdlog::error("submission {} has an invalid scene", jobs[i].id);
           continue;
         }
-        const JobOrderFields& f = fields[i];
         progress("queued " + jobs[i].id);
-        dispatcher.Add({jobs[i],
-                        {jobs[i].id, *scene.scene, jobs[i].scene_json, f.planner, f.guidance,
-                         f.budget_clock, f.time_limit_s, f.push_time_limit_s, jobs[i].seed, 0}});
+        dispatcher.Add(
+            {jobs[i], {jobs[i].id, *scene.scene, jobs[i].scene_json, settings[i], jobs[i].seed}});
       }
     }
     dispatcher.Step(0.25);

@@ -110,29 +110,30 @@ core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions
   });
   node->bus_->Subscribe([self, me](const idl::GuidanceAnswer& answer) {
     if (answer.header.robot_id != me) return;
-    std::lock_guard<std::mutex> lock(self->mutex_);
-    if (answer.request_id != self->waiting_for_) return;
     Reply reply;
     reply.outcome = Outcome::kAnswered;
     reply.reach = answer.reach;
     reply.object = answer.object;
     reply.target = {answer.x, answer.y};
     reply.operator_id = answer.operator_id;
-    self->replies_[answer.request_id] = reply;
-    self->changed_.notify_all();
+    self->Deliver(answer.request_id, std::move(reply));
   });
   node->bus_->Subscribe([self, me](const idl::RequestWithdrawal& w) {
     if (w.header.robot_id != me) return;
-    std::lock_guard<std::mutex> lock(self->mutex_);
-    if (w.request_id != self->waiting_for_) return;
     Reply reply;
     reply.outcome = Outcome::kWithdrawn;
     reply.reason = w.reason;
-    self->replies_[w.request_id] = reply;
-    self->changed_.notify_all();
+    self->Deliver(w.request_id, std::move(reply));
   });
   if (core::Status s = node->bus_->Start(); !s.ok()) return s;
   return node;
+}
+
+void WorkerNode::Deliver(const std::string& request_id, Reply reply) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (request_id != waiting_for_) return;
+  replies_[request_id] = std::move(reply);
+  changed_.notify_all();
 }
 
 void WorkerNode::PublishStatus(const std::string& state, const std::string& phase, double used_s,

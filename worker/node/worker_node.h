@@ -44,6 +44,9 @@ class WorkerNode : private guidance::GuidanceChannel {
   Reply Ask(const guidance::Observation& observation, const std::string& observation_json,
             double timeout_s) override;
   void RunJob(const idl::JobAssignment& job);
+  // Hands `reply` to Ask() if it is waiting for `request_id`; drops it otherwise (stale or not
+  // ours).
+  void Deliver(const std::string& request_id, Reply reply);
 
   WorkerOptions options_;
   std::unique_ptr<idl::Bus> bus_;

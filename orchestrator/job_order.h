@@ -1,0 +1,30 @@
+// What the orchestrator hands a worker: one job and the settings it runs with.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <core/scene.h>
+
+namespace gf::orchestrator {
+
+// How a job runs, whoever ordered it (an experiment's condition or a `guidefleet submit`).
+struct JobSettings {
+  std::string guidance;
+  std::string planner;
+  std::string budget_clock;
+  double time_limit_s = 0.0;
+  double push_time_limit_s = 0.0;
+};
+
+// One job for one worker (Fleet::Assign puts it on the wire).
+struct JobOrder {
+  std::string job_id;
+  core::Scene scene;
+  std::string scene_json;
+  JobSettings settings;
+  uint64_t seed = 0;
+  uint64_t max_iterations = 0;  // 0: limited by time only
+};
+
+}  // namespace gf::orchestrator
