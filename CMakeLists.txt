@@ -29,6 +29,7 @@ add_subdirectory(hardware)
 add_subdirectory(operator_queue)
 add_subdirectory(analytics)
 add_subdirectory(orchestrator)
+add_subdirectory(terminal)
 add_subdirectory(cli)
 add_subdirectory(bench)
 

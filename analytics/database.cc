@@ -47,7 +47,18 @@ core::Result<std::unique_ptr<Database>> Database::Open(const std::filesystem::pa
   }
   auto version = db->Query("SELECT value FROM meta WHERE key = 'schema_version'");
   if (version.ok() && !version->empty()) {
-    const std::string found = AsText((*version)[0][0]);
+    std::string found = AsText((*version)[0][0]);
+    if (found == "1") {  // version 2 added guidance_requests.drawn_ns
+      if (auto s = db->Execute("ALTER TABLE guidance_requests ADD COLUMN drawn_ns INTEGER");
+          !s.ok()) {
+        return core::Status::Error(path.string() + ": cannot upgrade the schema: " + s.message());
+      }
+      if (auto s = db->Execute("UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+          !s.ok()) {
+        return s;
+      }
+      found = "2";
+    }
     if (found != std::to_string(kSchemaVersion)) {
       return core::Status::Error(path.string() + ": schema version " + found +
                                  "; this guidefleet reads version " +

@@ -81,7 +81,8 @@ CREATE TABLE IF NOT EXISTS guidance_requests (
   time_left_s REAL,
   actions_so_far INTEGER,
   created_ns INTEGER NOT NULL,    -- the robot asked
-  shown_ns INTEGER,               -- reached the head of an operator's view
+  shown_ns INTEGER,               -- first offered to an operator (drawn or fetched)
+  drawn_ns INTEGER,               -- first drawn on a terminal page (the page's report)
   claimed_ns INTEGER,             -- an operator took it
   answered_ns INTEGER,            -- the operator decided
   delivered_ns INTEGER,           -- the answer was sent to the robot

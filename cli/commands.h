@@ -12,5 +12,6 @@ void RegisterSimCommands(CLI::App& root, int& exit_code);
 void RegisterPlanCommand(CLI::App& root, int& exit_code);
 void RegisterBenchCommands(CLI::App& root, int& exit_code);
 void RegisterFleetCommands(CLI::App& root, int& exit_code);
+void RegisterQueueCommands(CLI::App& root, int& exit_code);
 
 }  // namespace gf::cli

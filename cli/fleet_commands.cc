@@ -14,12 +14,14 @@
 #include <signal.h>
 #include <spdlog/spdlog.h>
 #include <sys/prctl.h>
+#include <terminal/server.h>
 #include <unistd.h>
 
 #include <analytics/recorder.h>
 #include <cli/commands.h>
 #include <cli/positive.h>
 #include <core/statistics.h>
+#include <operator_queue/policy.h>
 #include <orchestrator/automatic_operator.h>
 #include <orchestrator/experiment_runner.h>
 #include <orchestrator/local_workers.h>
@@ -57,6 +59,35 @@ struct DdsArgs {
         ->check(CLI::ExistingFile);
   }
   idl::DdsOptions Options() const { return {domain, config}; }
+};
+
+// Who answers the robots, how the queue orders them, and where the terminal listens.
+struct OperatorArgs {
+  std::string kind;    // synthetic | human; empty: the experiment's
+  std::string policy;  // empty: the experiment's (fifo)
+  std::string bind = "127.0.0.1";
+  uint16_t port = 8080;
+  double claim_timeout_s = 60.0;
+  void Register(CLI::App& app, const std::string& kind_help) {
+    app.add_option("--operator", kind, kind_help)->check(CLI::IsMember({"synthetic", "human"}));
+    app.add_option("--policy", policy,
+                   "Queue priority policy: " + operator_queue::PolicyNames() +
+                       " (switchable at the terminal)")
+        ->check([](const std::string& p) {
+          return operator_queue::ParsePolicy(p)
+                     ? std::string()
+                     : "expected one of " + operator_queue::PolicyNames();
+        });
+    app.add_option("--bind", bind, "Address the operator terminal listens on")
+        ->capture_default_str();
+    app.add_option("--port", port, "Port of the operator terminal (0: any free port)")
+        ->capture_default_str();
+    app.add_option("--claim-timeout", claim_timeout_s,
+                   "Seconds an operator may hold a request without answering before it goes back "
+                   "to the queue")
+        ->check(kPositive)
+        ->capture_default_str();
+  }
 };
 
 struct WorkerArgs {
@@ -115,6 +146,7 @@ orchestrator::DecideFn SyntheticDecide(uint64_t seed) {
 
 struct RunArgs {
   std::string experiment;
+  OperatorArgs op;
   std::string db = "guidefleet.db";
   int robots = 0;
   std::string workers = "local";
@@ -142,11 +174,13 @@ void PrintSummary(analytics::Database& db, int64_t experiment_id) {
 }
 
 // Everything an orchestrating command needs: the recorder and ledger on the database, the fleet on
-// the DDS domain, local workers (unless external), the synthetic operator.
+// the DDS domain, the operator terminal, local workers (unless external), the synthetic operator
+// (unless a person answers).
 struct Session {
   std::unique_ptr<analytics::Recorder> recorder;
   std::unique_ptr<orchestrator::Ledger> ledger;
   std::unique_ptr<orchestrator::Fleet> fleet;
+  std::unique_ptr<terminal::TerminalServer> terminal;
   std::optional<orchestrator::LocalWorkers> local;
   std::unique_ptr<orchestrator::AutomaticOperator> synthetic;
   std::mutex print;
@@ -158,10 +192,12 @@ struct Session {
 };
 
 // Opens a session, or prints why not and returns the exit code in `exit_code`.
+// `op.kind` and `op.policy` must be set.
 std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
                                      const std::string& workers, int robots,
                                      const std::string& log_level, uint64_t seed,
-                                     double switching_cost_s, int& exit_code) {
+                                     double switching_cost_s, const OperatorArgs& op,
+                                     int& exit_code) {
   auto session = std::make_unique<Session>();
   auto fail = [&](const std::string& message) {
     fmt::print(stderr, "{}\n", message);
@@ -174,9 +210,23 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
   auto ledger = orchestrator::Ledger::Open(db);
   if (!ledger.ok()) return fail(ledger.message());
   session->ledger = std::move(ledger).value();
-  auto fleet = orchestrator::Fleet::Create(dds.Options(), *session->recorder);
+  operator_queue::QueueOptions queue;
+  queue.policy = *operator_queue::ParsePolicy(op.policy);
+  queue.claim_timeout_ns = static_cast<int64_t>(op.claim_timeout_s * 1e9);
+  auto fleet = orchestrator::Fleet::Create(dds.Options(), *session->recorder, queue);
   if (!fleet.ok()) return fail(fleet.message());
   session->fleet = std::move(fleet).value();
+  auto terminal = terminal::TerminalServer::Start({op.bind, op.port, op.kind == "synthetic"},
+                                                  *session->fleet, *session->fleet);
+  if (terminal.ok()) {
+    session->terminal = std::move(terminal).value();
+    fmt::print(stderr, "operator terminal: {} (queue order: {})\n", session->terminal->url(),
+               op.policy);
+  } else if (op.kind == "human") {
+    return fail(terminal.message() + " (a human operator needs the terminal; try --port)");
+  } else {
+    fmt::print(stderr, "warning: {}; running without the terminal\n", terminal.message());
+  }
   if (workers == "local") {
     auto started = orchestrator::LocalWorkers::Start(robots, dds.Options(), log_level);
     if (!started.ok()) return fail(started.message());
@@ -187,8 +237,12 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
     return fail(
         fmt::format("only {} of {} workers joined", session->fleet->IdleWorkers().size(), robots));
   }
-  session->synthetic = std::make_unique<orchestrator::AutomaticOperator>(
-      *session->fleet, "synthetic", SyntheticDecide(seed), switching_cost_s);
+  if (op.kind == "synthetic") {
+    session->synthetic = std::make_unique<orchestrator::AutomaticOperator>(
+        *session->fleet, "synthetic", SyntheticDecide(seed), switching_cost_s);
+  } else {
+    fmt::print(stderr, "waiting for a person to answer at the operator terminal\n");
+  }
   return session;
 }
 
@@ -200,21 +254,20 @@ int RunExperiment(const RunArgs& args) {
     fmt::print(stderr, "{}\n", experiment.message());
     return 2;
   }
-  if (experiment->operator_kind == "human") {
-    fmt::print(stderr,
-               "guidefleet run: a human operator needs the queue terminal, which is not built yet; "
-               "use [operator] "
-               "kind = \"synthetic\"\n");
-    return 2;
-  }
+  if (!args.op.kind.empty()) experiment->operator_kind = args.op.kind;
+  if (!args.op.policy.empty()) experiment->policy = args.op.policy;
+  OperatorArgs op = args.op;
+  op.kind = experiment->operator_kind;
+  op.policy = experiment->policy;
   CatchStopSignals();
   int robots = args.robots;
   for (const auto& c : experiment->conditions) robots = std::max(robots, c.robots);
   int exit_code = 0;
   fmt::print(stderr, "{}: {} conditions from {}\n", experiment->name, experiment->conditions.size(),
              experiment->source);
-  auto session = OpenSession(args.db, args.dds, args.workers, robots, args.log_level,
-                             experiment->seed, experiment->operator_switching_cost_s, exit_code);
+  auto session =
+      OpenSession(args.db, args.dds, args.workers, robots, args.log_level, experiment->seed,
+                  experiment->operator_switching_cost_s, op, exit_code);
   if (!session) return exit_code;
   orchestrator::ExperimentRunner runner(*session->fleet, *session->ledger,
                                         [&](const std::string& line) { session->Progress(line); });
@@ -228,13 +281,16 @@ int RunExperiment(const RunArgs& args) {
   fmt::print("{}: {} of {} jobs done in {:.0f} s ({} interrupted){}; recorded to {}\n",
              experiment->name, report->done, report->jobs, report->wall_s, report->interrupted,
              report->stopped ? ", stopped" : "", args.db);
-  fmt::print("operator: {} answers, busy {:.1f} s of {:.1f} s\n", session->synthetic->answered(),
-             session->synthetic->busy_s(), report->wall_s);
+  if (session->synthetic) {
+    fmt::print("operator: {} answers, busy {:.1f} s of {:.1f} s\n", session->synthetic->answered(),
+               session->synthetic->busy_s(), report->wall_s);
+  }
   PrintSummary(session->ledger->db(), report->experiment_id);
   return report->stopped ? 130 : 0;
 }
 
 struct ServeArgs {
+  OperatorArgs op;
   int robots = 4;
   std::string workers = "local";
   std::string db = "guidefleet.db";
@@ -245,8 +301,11 @@ struct ServeArgs {
 int RunServe(const ServeArgs& args) {
   CatchStopSignals();
   int exit_code = 0;
-  auto session =
-      OpenSession(args.db, args.dds, args.workers, args.robots, args.log_level, 1, 0.0, exit_code);
+  OperatorArgs op = args.op;
+  if (op.kind.empty()) op.kind = "human";
+  if (op.policy.empty()) op.policy = "fifo";
+  auto session = OpenSession(args.db, args.dds, args.workers, args.robots, args.log_level, 1, 0.0,
+                             op, exit_code);
   if (!session) return exit_code;
   fmt::print(stderr,
              "serving: submit jobs with `guidefleet submit SCENE... --db {}`; Ctrl-C stops\n",
@@ -400,6 +459,9 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
   run->add_option("--worker-log-level", run_args->log_level, "Log level of the local workers")
       ->capture_default_str();
   run_args->dds.Register(*run);
+  run_args->op.Register(*run,
+                        "Who answers the robots: synthetic, or human at the terminal (default: the "
+                        "experiment's [operator] kind)");
   run->callback([run_args, &exit_code] { exit_code = RunExperiment(*run_args); });
 
   auto serve_args = std::make_shared<ServeArgs>();
@@ -421,6 +483,8 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
   serve->add_option("--worker-log-level", serve_args->log_level, "Log level of the local workers")
       ->capture_default_str();
   serve_args->dds.Register(*serve);
+  serve_args->op.Register(*serve,
+                          "Who answers the robots: human at the terminal (default) or synthetic");
   serve->callback([serve_args, &exit_code] { exit_code = RunServe(*serve_args); });
 
   auto submit_args = std::make_shared<SubmitArgs>();

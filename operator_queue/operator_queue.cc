@@ -1,8 +1,18 @@
 #include <algorithm>
+#include <numeric>
 
 #include <operator_queue/operator_queue.h>
 
 namespace gf::operator_queue {
+namespace {
+
+constexpr size_t kServiceMemory = 5;  // answers per robot that shortest-service averages
+
+double Mean(const std::deque<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+}  // namespace
 
 core::Status OperatorQueue::Add(Request request) {
   if (request.request_id.empty()) return core::Status::Error("a request needs an id");
@@ -15,91 +25,172 @@ core::Status OperatorQueue::Add(Request request) {
   return core::Status::Ok();
 }
 
-void OperatorQueue::ExpireClaims(int64_t now_ns) {
+void OperatorQueue::Close(Request& r, RequestState state, std::string reason, int64_t now_ns) {
+  r.state = state;
+  r.end_reason = std::move(reason);
+  r.ended_ns = now_ns;
+}
+
+void OperatorQueue::Advance(int64_t now_ns) {
+  std::erase_if(requests_, [&](const auto& kv) {
+    return !kv.second.open() && now_ns - kv.second.ended_ns > kKeepClosed_ns;
+  });
   for (auto& [id, r] : requests_) {
-    if (r.state == RequestState::kClaimed && now_ns - r.claimed_ns >= claim_timeout_ns_) {
-      r.state = RequestState::kPending;
+    if (!r.open()) continue;
+    if (r.deadline_ns != 0 && now_ns >= r.deadline_ns) {
+      Close(r, RequestState::kExpired, "the robot's time ran out", now_ns);
+      expired_.push_back(id);
+    } else if (r.state == RequestState::kClaimed &&
+               now_ns - r.renewed_ns >= options_.claim_timeout_ns) {
+      r.state = r.shown_ns != 0 ? RequestState::kShown : RequestState::kPending;
       r.operator_id.clear();
     }
   }
 }
 
-std::vector<Request> OperatorQueue::Pending(int64_t now_ns) {
-  ExpireClaims(now_ns);
-  std::vector<Request> pending;
-  for (const auto& [id, r] : requests_) {
-    if (r.state == RequestState::kPending) pending.push_back(r);
+PolicyContext OperatorQueue::Context(int64_t now_ns) const {
+  PolicyContext c;
+  c.now_ns = now_ns;
+  c.last_served_robot = last_served_robot_;
+  std::deque<double> all;
+  for (const auto& [robot, times] : service_s_) {
+    c.expected_service_s[robot] = Mean(times);
+    all.insert(all.end(), times.begin(), times.end());
   }
-  std::stable_sort(pending.begin(), pending.end(), [](const Request& a, const Request& b) {
-    return a.created_ns != b.created_ns ? a.created_ns < b.created_ns : a.request_id < b.request_id;
-  });
-  return pending;
+  c.default_service_s = all.empty() ? options_.prior_service_s : Mean(all);
+  return c;
+}
+
+std::vector<Request> OperatorQueue::Open(int64_t now_ns) {
+  Advance(now_ns);
+  std::vector<Request> open;
+  for (const auto& [id, r] : requests_) {
+    if (r.open()) open.push_back(r);
+  }
+  Order(options_.policy, Context(now_ns), open);
+  return open;
+}
+
+std::vector<Request> OperatorQueue::Claimable(int64_t now_ns) {
+  std::vector<Request> open = Open(now_ns);
+  std::erase_if(open, [](const Request& r) { return !r.claimable(); });
+  return open;
 }
 
 std::optional<Request> OperatorQueue::Head(int64_t now_ns) {
-  std::vector<Request> pending = Pending(now_ns);
-  if (pending.empty()) return std::nullopt;
-  return pending.front();
+  std::vector<Request> claimable = Claimable(now_ns);
+  if (claimable.empty()) return std::nullopt;
+  return claimable.front();
+}
+
+bool OperatorQueue::MarkShown(const std::string& request_id, int64_t now_ns) {
+  Advance(now_ns);
+  auto it = requests_.find(request_id);
+  if (it == requests_.end() || !it->second.open() || it->second.shown_ns != 0) return false;
+  it->second.shown_ns = now_ns;
+  if (it->second.state == RequestState::kPending) it->second.state = RequestState::kShown;
+  return true;
+}
+
+core::Status OperatorQueue::Refusal(const Request& r) const {
+  switch (r.state) {
+    case RequestState::kClaimed:
+      return core::Status::Error("request " + r.request_id + " is being answered by " +
+                                 r.operator_id);
+    case RequestState::kAnswered:
+      return core::Status::Error("request " + r.request_id + " is already answered");
+    case RequestState::kWithdrawn:
+      return core::Status::Error("request " + r.request_id + " was withdrawn: " + r.end_reason);
+    case RequestState::kExpired:
+      return core::Status::Error("request " + r.request_id + " expired: " + r.end_reason);
+    case RequestState::kPending:
+    case RequestState::kShown:
+      return core::Status::Error("request " + r.request_id + " is not claimed");
+  }
+  return core::Status::Error("request " + r.request_id + ": unknown state");
 }
 
 core::Result<Request> OperatorQueue::Claim(const std::string& request_id,
                                            const std::string& operator_id, int64_t now_ns) {
-  ExpireClaims(now_ns);
+  Advance(now_ns);
   auto it = requests_.find(request_id);
   if (it == requests_.end()) return core::Status::Error("no request " + request_id);
   Request& r = it->second;
-  switch (r.state) {
-    case RequestState::kPending:
-      r.state = RequestState::kClaimed;
-      r.operator_id = operator_id;
-      r.claimed_ns = now_ns;
-      return r;
-    case RequestState::kClaimed:
-      return core::Status::Error("request " + request_id + " is being answered by " +
-                                 r.operator_id);
-    case RequestState::kAnswered:
-      return core::Status::Error("request " + request_id + " is already answered");
-    case RequestState::kWithdrawn:
-      return core::Status::Error("request " + request_id + " was withdrawn: " + r.withdraw_reason);
+  const bool renewal = r.state == RequestState::kClaimed && r.operator_id == operator_id;
+  if (!r.claimable() && !renewal) return Refusal(r);
+  if (!renewal) {
+    r.state = RequestState::kClaimed;
+    r.operator_id = operator_id;
+    r.deferred = false;
+    r.claimed_ns = now_ns;
   }
-  return core::Status::Error("request " + request_id + ": unknown state");
+  r.renewed_ns = now_ns;
+  return r;
+}
+
+core::Status OperatorQueue::Defer(const std::string& request_id, const std::string& operator_id,
+                                  int64_t now_ns) {
+  Advance(now_ns);
+  auto it = requests_.find(request_id);
+  if (it == requests_.end()) return core::Status::Error("no request " + request_id);
+  Request& r = it->second;
+  const bool mine = r.state == RequestState::kClaimed && r.operator_id == operator_id;
+  if (!mine && !r.claimable()) return Refusal(r);
+  r.state = r.shown_ns != 0 ? RequestState::kShown : RequestState::kPending;
+  r.operator_id.clear();
+  r.deferred = true;
+  return core::Status::Ok();
 }
 
 core::Result<Request> OperatorQueue::Answer(const std::string& request_id,
                                             const std::string& operator_id, int64_t now_ns) {
-  ExpireClaims(now_ns);
+  Advance(now_ns);
   auto it = requests_.find(request_id);
   if (it == requests_.end()) return core::Status::Error("no request " + request_id);
   Request& r = it->second;
-  if (r.state == RequestState::kAnswered)
-    return core::Status::Error("request " + request_id + " is already answered");
-  if (r.state == RequestState::kWithdrawn) {
-    return core::Status::Error("request " + request_id + " was withdrawn: " + r.withdraw_reason);
-  }
-  if (r.state != RequestState::kClaimed || r.operator_id != operator_id) {
-    return core::Status::Error("request " + request_id + " is not claimed by " + operator_id);
-  }
-  r.state = RequestState::kAnswered;
+  if (r.state != RequestState::kClaimed) return Refusal(r);
+  if (r.operator_id != operator_id) return Refusal(r);
+  Close(r, RequestState::kAnswered, "answered by " + operator_id, now_ns);
+  std::deque<double>& times = service_s_[r.robot_id];
+  times.push_back(static_cast<double>(now_ns - r.claimed_ns) * 1e-9);
+  if (times.size() > kServiceMemory) times.pop_front();
+  last_served_robot_ = r.robot_id;
   return r;
 }
 
-bool OperatorQueue::Withdraw(const std::string& request_id, const std::string& reason) {
+bool OperatorQueue::Withdraw(const std::string& request_id, const std::string& reason,
+                             int64_t now_ns) {
   auto it = requests_.find(request_id);
-  if (it == requests_.end()) return false;
-  Request& r = it->second;
-  if (r.state == RequestState::kAnswered || r.state == RequestState::kWithdrawn) return false;
-  r.state = RequestState::kWithdrawn;
-  r.withdraw_reason = reason;
+  if (it == requests_.end() || !it->second.open()) return false;
+  Close(it->second, RequestState::kWithdrawn, reason, now_ns);
   return true;
 }
 
 std::vector<std::string> OperatorQueue::WithdrawRobot(const std::string& robot_id,
-                                                      const std::string& reason) {
+                                                      const std::string& reason, int64_t now_ns) {
   std::vector<std::string> ids;
   for (auto& [id, r] : requests_) {
-    if (r.robot_id == robot_id && Withdraw(id, reason)) ids.push_back(id);
+    if (r.robot_id == robot_id && Withdraw(id, reason, now_ns)) ids.push_back(id);
   }
   return ids;
+}
+
+std::vector<std::string> OperatorQueue::TakeExpired() {
+  std::vector<std::string> out;
+  out.swap(expired_);
+  return out;
+}
+
+std::vector<Request> OperatorQueue::RecentlyClosed(int64_t now_ns, int64_t window_ns) {
+  Advance(now_ns);
+  std::vector<Request> closed;
+  for (const auto& [id, r] : requests_) {
+    if (!r.open() && now_ns - r.ended_ns <= window_ns) closed.push_back(r);
+  }
+  std::sort(closed.begin(), closed.end(), [](const Request& a, const Request& b) {
+    return a.ended_ns != b.ended_ns ? a.ended_ns > b.ended_ns : a.request_id < b.request_id;
+  });
+  return closed;
 }
 
 std::optional<Request> OperatorQueue::Find(const std::string& request_id) const {
@@ -109,9 +200,8 @@ std::optional<Request> OperatorQueue::Find(const std::string& request_id) const 
 }
 
 size_t OperatorQueue::open() const {
-  return static_cast<size_t>(std::count_if(requests_.begin(), requests_.end(), [](const auto& kv) {
-    return kv.second.state == RequestState::kPending || kv.second.state == RequestState::kClaimed;
-  }));
+  return static_cast<size_t>(std::count_if(requests_.begin(), requests_.end(),
+                                           [](const auto& kv) { return kv.second.open(); }));
 }
 
 }  // namespace gf::operator_queue

@@ -1,70 +1,94 @@
-// OperatorQueue: the robots' requests for a high-level action, waiting for an operator. Pure logic:
+// OperatorQueue: the robots' requests for a high-level action, waiting for operators. Pure logic:
 // time is passed in (ns), no threads, no I/O; not thread-safe (its owner locks).
 //
-// A request is pending until an operator claims it; a claimed request is answered by that operator,
-// or goes back to pending when the claim sees no answer within `claim_timeout_ns`; it can be
-// withdrawn at any time before it is answered (the robot finished, died or ran out of time), and
-// then leaves every view with its reason. No request can be answered twice. This order is
-// FIFO: the oldest pending request first; ties (same time) by request id.
+// Requests follow the lifecycle in request.h. Several operators share the queue: an operator
+// claims a request before answering it, only the claiming operator can answer it, and a request is
+// answered at most once. A claim that sees no answer within `claim_timeout_ns` lapses and the
+// request is offered again. A withdrawn or expired request leaves every view; Find() still tells
+// its state and reason. Every call that takes `now_ns` first applies the time: lapsed claims go
+// back, requests past their deadline expire (their ids wait in TakeExpired()), and requests closed
+// longer than kKeepClosed_ns ago are forgotten (a very late answer then hears "no request").
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <core/status.h>
+#include <operator_queue/policy.h>
+#include <operator_queue/request.h>
 
 namespace gf::operator_queue {
 
-enum class RequestState { kPending, kClaimed, kAnswered, kWithdrawn };
-
-struct Request {
-  std::string request_id;
-  std::string robot_id;
-  std::string job_id;
-  std::string observation_json;  // what the operator must see
-  double time_left_s = 0.0;
-  uint32_t actions_so_far = 0;
-  std::string last_outcome;
-  int64_t created_ns = 0;
-
-  RequestState state = RequestState::kPending;
-  std::string operator_id;  // who claimed it
-  int64_t claimed_ns = 0;
-  std::string withdraw_reason;
+struct QueueOptions {
+  int64_t claim_timeout_ns = 60'000'000'000;
+  Policy policy = Policy::kFifo;
+  // Expected operator time for shortest-service before anyone has been served.
+  double prior_service_s = 10.0;
 };
 
 class OperatorQueue {
  public:
-  explicit OperatorQueue(int64_t claim_timeout_ns = 60'000'000'000)
-      : claim_timeout_ns_(claim_timeout_ns) {}
+  explicit OperatorQueue(QueueOptions options = {}) : options_(options) {}
 
   // Adds a pending request; a request id seen before is refused.
   core::Status Add(Request request);
-  // The pending requests in service order (FIFO), after expiring stale claims at `now_ns`.
-  std::vector<Request> Pending(int64_t now_ns);
+
+  // Takes effect for every later view; the requests keep their states.
+  void SetPolicy(Policy policy) { options_.policy = policy; }
+  Policy policy() const { return options_.policy; }
+
+  // Open requests (pending, shown and claimed) in the policy's order.
+  std::vector<Request> Open(int64_t now_ns);
+  // Requests an operator can take (pending and shown), in the policy's order.
+  std::vector<Request> Claimable(int64_t now_ns);
   std::optional<Request> Head(int64_t now_ns);
-  // `operator_id` takes the request: it must be pending.
+
+  // A pending request was drawn in an operator's view; true the first time.
+  bool MarkShown(const std::string& request_id, int64_t now_ns);
+  // `operator_id` takes the request: it must be claimable, or already claimed by the same operator
+  // (which renews the claim).
   core::Result<Request> Claim(const std::string& request_id, const std::string& operator_id,
                               int64_t now_ns);
+  // The claiming operator gives it back ("later"): offered again, after the requests not deferred.
+  core::Status Defer(const std::string& request_id, const std::string& operator_id, int64_t now_ns);
   // The claiming operator answers: the request leaves the queue. Refused if it is not claimed by
-  // that operator (someone else has it, it was answered, withdrawn or unknown).
+  // that operator (someone else has it, it was answered, withdrawn, expired or is unknown).
   core::Result<Request> Answer(const std::string& request_id, const std::string& operator_id,
                                int64_t now_ns);
-  // Withdraws a pending or claimed request; false if it is unknown or already answered.
-  bool Withdraw(const std::string& request_id, const std::string& reason);
-  // Withdraws every open request of a robot (it died); returns their ids.
-  std::vector<std::string> WithdrawRobot(const std::string& robot_id, const std::string& reason);
+  // Withdraws an open request; false if it is unknown or no longer open.
+  bool Withdraw(const std::string& request_id, const std::string& reason, int64_t now_ns);
+  // Withdraws every open request of a robot; returns their ids.
+  std::vector<std::string> WithdrawRobot(const std::string& robot_id, const std::string& reason,
+                                         int64_t now_ns);
+  // Ids of the requests that expired since the last call.
+  std::vector<std::string> TakeExpired();
 
+  // Requests that ended (answered, withdrawn, expired) within `window_ns` before `now_ns`, the
+  // latest first: how a view learns why a request left it.
+  std::vector<Request> RecentlyClosed(int64_t now_ns, int64_t window_ns);
+
+  // Known requests: open ones, and closed ones for `kKeepClosed_ns` after they ended.
   std::optional<Request> Find(const std::string& request_id) const;
-  size_t open() const;  // pending + claimed
+  size_t open() const;
+
+  static constexpr int64_t kKeepClosed_ns = 600'000'000'000;
 
  private:
-  void ExpireClaims(int64_t now_ns);
-  int64_t claim_timeout_ns_;
+  void Advance(int64_t now_ns);
+  void Close(Request& r, RequestState state, std::string reason, int64_t now_ns);
+  core::Status Refusal(const Request& r) const;
+  PolicyContext Context(int64_t now_ns) const;
+
+  QueueOptions options_;
   std::map<std::string, Request> requests_;
+  std::vector<std::string> expired_;
+  // Claim-to-answer times (s), per robot, the last few.
+  std::map<std::string, std::deque<double>> service_s_;
+  std::string last_served_robot_;
 };
 
 }  // namespace gf::operator_queue

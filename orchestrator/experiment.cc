@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include <core/check.h>
+#include <operator_queue/policy.h>
 #include <orchestrator/experiment.h>
 #include <sim/builtin_scenes.h>
 
@@ -212,7 +213,10 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
     Read(*op, "switching_cost_s", "operator.", x.operator_switching_cost_s, problems,
          "a number of seconds");
     OneOf(*op, "kind", "operator.", x.operator_kind, {"synthetic", "human"}, problems);
-    OneOf(*op, "policy", "operator.", x.policy, {"fifo"}, problems);
+    if (!operator_queue::ParsePolicy(x.policy)) {
+      problems.Add(op->get("policy"), "operator.policy",
+                   "\"" + x.policy + "\" is not one of " + operator_queue::PolicyNames());
+    }
   } else if (root.contains("operator")) {
     problems.Add(root.get("operator"), "operator", "expected a table [operator]");
   }

@@ -16,8 +16,9 @@ Value OrNull(int64_t v) { return v == 0 ? Value(nullptr) : Value(v); }
 }  // namespace
 
 core::Result<std::unique_ptr<Fleet>> Fleet::Create(const idl::DdsOptions& dds,
-                                                   analytics::Recorder& recorder) {
-  std::unique_ptr<Fleet> fleet(new Fleet(recorder));
+                                                   analytics::Recorder& recorder,
+                                                   const operator_queue::QueueOptions& queue) {
+  std::unique_ptr<Fleet> fleet(new Fleet(recorder, queue));
   auto bus = idl::Bus::Create(dds, "orchestrator");
   if (!bus.ok()) return bus.status();
   fleet->bus_ = std::move(bus).value();
@@ -28,6 +29,7 @@ core::Result<std::unique_ptr<Fleet>> Fleet::Create(const idl::DdsOptions& dds,
   fleet->bus_->Subscribe([f](const idl::GuidanceRequest& m) { f->OnRequest(m); });
   fleet->bus_->Subscribe([f](const idl::ActionReport& m) { f->OnAction(m); });
   fleet->bus_->Subscribe([f](const idl::JobResult& m) { f->OnResult(m); });
+  fleet->bus_->Subscribe([f](const idl::PoseSample& m) { f->OnPose(m); });
   if (core::Status s = fleet->bus_->Start(); !s.ok()) return s;
   return fleet;
 }
@@ -43,6 +45,20 @@ void Fleet::SetExperiment(int64_t experiment_id) {
 void Fleet::BeginShutdown() {
   std::lock_guard<std::mutex> lock(mutex_);
   shutting_down_ = true;
+}
+
+void Fleet::QueueChanged() {
+  ++version_.queue;
+  changed_.notify_all();
+}
+
+void Fleet::FleetChanged() {
+  ++version_.fleet;
+  changed_.notify_all();
+}
+
+void Fleet::RecordExpired(int64_t now_ns) {
+  RecordWithdrawn(queue_.TakeExpired(), "expired: the robot's time ran out", now_ns);
 }
 
 void Fleet::Event(const std::string& kind, const std::string& robot, const std::string& job,
@@ -69,6 +85,8 @@ void Fleet::OnAnnouncement(const idl::WorkerAnnouncement& m) {
         {OrNull(experiment_id_), m.header.robot_id, m.backend, m.version, m.pid,
          m.header.stamp_ns});
     if (rejoined) spdlog::info("worker {} rejoined", m.header.robot_id);
+    views_.erase(m.header.robot_id);
+    FleetChanged();
   }
   spdlog::info("worker {} joined ({} backend, pid {})", m.header.robot_id, m.backend, m.pid);
   Event("worker_joined", m.header.robot_id, "", m.backend);
@@ -87,14 +105,16 @@ void Fleet::OnLost(const std::string& robot_id) {
     it->second.alive = false;
     job = it->second.job_id;
     it->second.job_id.clear();
-    withdrawn = queue_.WithdrawRobot(robot_id, "worker lost");
     const int64_t now = idl::NowNs();
+    withdrawn = queue_.WithdrawRobot(robot_id, "worker lost", now);
     recorder_.Execute("UPDATE workers SET lost_ns = ? WHERE robot_id = ? AND lost_ns IS NULL",
                       {now, robot_id});
     recorder_.Execute("UPDATE robot_states SET end_ns = ? WHERE robot_id = ? AND end_ns IS NULL",
                       {now, robot_id});
     RecordWithdrawn(withdrawn, "worker lost", now);
     if (!stopping) events_.push_back(WorkerLost{robot_id, job});
+    QueueChanged();
+    FleetChanged();
   }
   if (stopping) {
     spdlog::info("worker {} stopped", robot_id);
@@ -120,6 +140,7 @@ void Fleet::OnStatus(const idl::RobotStatus& m) {
   w.used_s = m.used_s;
   w.budget_s = m.budget_s;
   w.actions = m.actions;
+  FleetChanged();
   if (!changed) return;
   recorder_.Execute("UPDATE robot_states SET end_ns = ? WHERE robot_id = ? AND end_ns IS NULL",
                     {m.header.stamp_ns, m.header.robot_id});
@@ -145,6 +166,10 @@ void Fleet::OnRequest(const idl::GuidanceRequest& m) {
     r.actions_so_far = m.actions_so_far;
     r.last_outcome = m.last_outcome;
     r.created_ns = m.header.stamp_ns;
+    auto order = job_orders_.find(m.job_id);
+    if (order != job_orders_.end() && order->second.settings.budget_clock == "wall") {
+      r.deadline_ns = r.created_ns + static_cast<int64_t>(m.time_left_s * 1e9);
+    }
     if (core::Status s = queue_.Add(r); !s.ok()) {
       spdlog::warn("{}", s.message());
       return;
@@ -155,8 +180,8 @@ void Fleet::OnRequest(const idl::GuidanceRequest& m) {
         "VALUES (?, ?, ?, ?, ?, ?)",
         {m.request_id, m.job_id, m.header.robot_id, m.time_left_s, int64_t{m.actions_so_far},
          m.header.stamp_ns});
+    QueueChanged();
   }
-  changed_.notify_all();
 }
 
 void Fleet::OnAction(const idl::ActionReport& m) {
@@ -178,6 +203,22 @@ void Fleet::OnAction(const idl::ActionReport& m) {
         "UPDATE guidance_requests SET resolved_ns = ?, outcome = ? WHERE request_id = ?",
         {m.header.stamp_ns, outcome.empty() ? std::string("reach") : outcome, m.request_id});
   }
+  std::lock_guard<std::mutex> lock(mutex_);
+  views_[m.header.robot_id].last_action_json = m.action_json;
+  FleetChanged();
+}
+
+void Fleet::OnPose(const idl::PoseSample& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto job = job_robot_.find(m.job_id);
+  if (job == job_robot_.end() || job->second != m.header.robot_id) return;  // stale
+  RobotView& v = views_[m.header.robot_id];
+  v.robot_x = m.robot_x;
+  v.robot_y = m.robot_y;
+  v.robot_yaw = m.robot_yaw;
+  v.objects_xy = m.objects_xy;
+  v.pose_ns = m.header.stamp_ns;
+  FleetChanged();
 }
 
 void Fleet::OnResult(const idl::JobResult& m) {
@@ -192,16 +233,18 @@ void Fleet::OnResult(const idl::JobResult& m) {
       return;
     }
     job_robot_.erase(job);
-    job_scenes_.erase(m.job_id);
+    job_orders_.erase(m.job_id);
     // A request still open when its job ends (the robot's time ran out while it waited) is
     // withdrawn, in the queue and in the record.
-    RecordWithdrawn(queue_.WithdrawRobot(m.header.robot_id, "job finished"), "job finished",
-                    idl::NowNs());
+    const int64_t now = idl::NowNs();
+    RecordWithdrawn(queue_.WithdrawRobot(m.header.robot_id, "job finished", now), "job finished",
+                    now);
     events_.push_back(
         JobFinished{m.job_id, m.header.robot_id, m.result_json, operator_time_s_[m.job_id]});
     operator_time_s_.erase(m.job_id);
+    QueueChanged();
+    FleetChanged();
   }
-  changed_.notify_all();
 }
 
 void Fleet::RecordWithdrawn(const std::vector<std::string>& request_ids, const std::string& reason,
@@ -247,8 +290,12 @@ core::Status Fleet::Assign(const JobOrder& job, const std::string& robot_id) {
     if (!it->second.job_id.empty())
       return core::Status::Error(robot_id + " is busy with " + it->second.job_id);
     it->second.job_id = job.job_id;
-    job_scenes_[job.job_id] = job.scene;
+    job_orders_[job.job_id] = job;
     job_robot_[job.job_id] = robot_id;
+    RobotView& v = views_[robot_id];
+    v = RobotView{};
+    v.scene_json = job.scene_json;
+    FleetChanged();
   }
   idl::JobAssignment m;
   m.header.robot_id = robot_id;
@@ -292,6 +339,7 @@ std::optional<operator_queue::Request> Fleet::NextRequest(const std::string& ope
     head = queue_.Head(idl::NowNs());
     return head.has_value();
   });
+  RecordExpired(idl::NowNs());
   if (head) {
     recorder_.Execute(
         "UPDATE guidance_requests SET shown_ns = COALESCE(shown_ns, ?) WHERE request_id = ?",
@@ -305,10 +353,12 @@ core::Status Fleet::Claim(const std::string& request_id, const std::string& oper
   std::lock_guard<std::mutex> lock(mutex_);
   const int64_t now = idl::NowNs();
   auto claimed = queue_.Claim(request_id, operator_id, now);
+  RecordExpired(now);
   if (!claimed.ok()) return claimed.status();
   recorder_.Execute(
       "UPDATE guidance_requests SET claimed_ns = ?, operator_id = ? WHERE request_id = ?",
       {now, operator_id, request_id});
+  QueueChanged();
   return core::Status::Ok();
 }
 
@@ -320,21 +370,32 @@ core::Status Fleet::Answer(const std::string& request_id, const std::string& ope
     const auto request = queue_.Find(request_id);
     if (!request) return core::Status::Error("no request " + request_id);
     if (!a.reach) {
-      auto scene = job_scenes_.find(request->job_id);
-      if (scene == job_scenes_.end())
+      auto order = job_orders_.find(request->job_id);
+      if (order == job_orders_.end())
         return core::Status::Error("request " + request_id + ": its job is not running");
-      const auto object = core::FindObject(scene->second, a.object);
+      const core::Scene& scene = order->second.scene;
+      const auto object = core::FindObject(scene, a.object);
       if (!object) return core::Status::Error("the scene has no object '" + a.object + "'");
-      if (scene->second.objects[*object].goal) {
+      if (scene.objects[*object].goal) {
         return core::Status::Error("'" + a.object + "' is the goal: answer \"reach\" to go for it");
       }
-      const core::AxisBox in = core::Interior(scene->second.shelf);
+      const core::AxisBox in = core::Interior(scene.shelf);
       if (!(a.x >= in.min.x() && a.x <= in.max.x() && a.y >= in.min.y() && a.y <= in.max.y())) {
         return core::Status::Error("the target is off the shelf");
       }
     }
     const int64_t now = idl::NowNs();
+    // A valid answer to a request nobody holds takes it on the way (one step for scripts); one
+    // this operator holds renews the claim; another's claim makes Answer refuse below.
+    const bool held = request->state == operator_queue::RequestState::kClaimed &&
+                      request->operator_id == operator_id;
+    if (queue_.Claim(request_id, operator_id, now).ok() && !held) {
+      recorder_.Execute(
+          "UPDATE guidance_requests SET claimed_ns = ?, operator_id = ? WHERE request_id = ?",
+          {now, operator_id, request_id});
+    }
     auto answered = queue_.Answer(request_id, operator_id, now);
+    RecordExpired(now);
     if (!answered.ok()) return answered.status();
     robot = answered->robot_id;
     operator_time_s_[answered->job_id] += static_cast<double>(now - answered->claimed_ns) * 1e-9;
@@ -344,6 +405,7 @@ core::Status Fleet::Answer(const std::string& request_id, const std::string& ope
     recorder_.Execute(
         "UPDATE guidance_requests SET answered_ns = ?, answer_json = ? WHERE request_id = ?",
         {now, json.dump(), request_id});
+    QueueChanged();
   }
   // Delivered when it is sent: the robot may act on it before Publish returns.
   recorder_.Execute("UPDATE guidance_requests SET delivered_ns = ? WHERE request_id = ?",
@@ -356,16 +418,91 @@ core::Status Fleet::Answer(const std::string& request_id, const std::string& ope
   m.x = a.x;
   m.y = a.y;
   m.operator_id = operator_id;
-  if (core::Status s = bus_->Publish(m); !s.ok()) return s;
-  changed_.notify_all();
-  return core::Status::Ok();
+  return bus_->Publish(m);
 }
 
 bool Fleet::IsOpen(const std::string& request_id) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto r = queue_.Find(request_id);
-  return r && (r->state == operator_queue::RequestState::kPending ||
-               r->state == operator_queue::RequestState::kClaimed);
+  return r && r->open();
+}
+
+std::vector<operator_queue::Request> Fleet::OpenRequests() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const int64_t now = idl::NowNs();
+  std::vector<operator_queue::Request> open = queue_.Open(now);
+  RecordExpired(now);
+  return open;
+}
+
+std::vector<operator_queue::Request> Fleet::RecentlyClosed() {
+  constexpr int64_t kWindow_ns = 30'000'000'000;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const int64_t now = idl::NowNs();
+  std::vector<operator_queue::Request> closed = queue_.RecentlyClosed(now, kWindow_ns);
+  RecordExpired(now);
+  return closed;
+}
+
+void Fleet::MarkDrawn(const std::string& request_id, const std::string& operator_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const int64_t now = idl::NowNs();
+  // Not a change of the queue's order: drawing must not make the pages draw again.
+  queue_.MarkShown(request_id, now);
+  recorder_.Execute(
+      "UPDATE guidance_requests SET drawn_ns = COALESCE(drawn_ns, ?), "
+      "shown_ns = COALESCE(shown_ns, ?) WHERE request_id = ?",
+      {now, now, request_id});
+  (void)operator_id;
+}
+
+core::Status Fleet::Defer(const std::string& request_id, const std::string& operator_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const int64_t now = idl::NowNs();
+  core::Status s = queue_.Defer(request_id, operator_id, now);
+  RecordExpired(now);
+  if (s.ok()) QueueChanged();
+  return s;
+}
+
+core::Status Fleet::SetPolicy(const std::string& name) {
+  const auto policy = operator_queue::ParsePolicy(name);
+  if (!policy) {
+    return core::Status::Error("unknown queue policy '" + name +
+                               "'; expected one of: " + operator_queue::PolicyNames());
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    queue_.SetPolicy(*policy);
+    QueueChanged();
+  }
+  Event("queue_policy", "", "", name);
+  return core::Status::Ok();
+}
+
+std::string Fleet::policy() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return std::string(operator_queue::PolicyName(queue_.policy()));
+}
+
+std::vector<RobotView> Fleet::Robots() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<RobotView> out;
+  for (const auto& [id, w] : workers_) {
+    auto v = views_.find(id);
+    RobotView view = v == views_.end() ? RobotView{} : v->second;
+    view.worker = w;
+    if (w.job_id.empty()) view.scene_json.clear();
+    out.push_back(std::move(view));
+  }
+  return out;
+}
+
+FleetVersion Fleet::WaitForChange(const FleetVersion& seen, double timeout_s) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                    [&] { return !(version_ == seen); });
+  return version_;
 }
 
 }  // namespace gf::orchestrator

@@ -1,7 +1,8 @@
 // Fleet: the orchestrator's view of the robots and its side of the wire. It keeps the worker
 // registry (announcements, liveliness), routes every guidance request into the operator queue and
-// delivers answers (it is the OperatorClient), assigns jobs, and records what happens - workers,
-// robot state intervals, every request's lifecycle, actions - through the Recorder.
+// delivers answers (it is the OperatorClient), keeps the live picture of every robot (it is the
+// FleetView), assigns jobs, and records what happens - workers, robot state intervals, every
+// request's lifecycle, actions - through the Recorder.
 //
 // What the experiment runner needs to react to comes out of NextEvent(): finished jobs and lost
 // workers. Thread-safe: bus handlers, the runner and operator threads all call in.
@@ -21,23 +22,11 @@
 #include <core/scene.h>
 #include <idl/transport.h>
 #include <operator_queue/operator_queue.h>
+#include <orchestrator/fleet_view.h>
 #include <orchestrator/job_order.h>
 #include <orchestrator/operator_client.h>
 
 namespace gf::orchestrator {
-
-struct WorkerInfo {
-  std::string robot_id;
-  std::string backend;
-  int64_t pid = 0;
-  bool alive = false;
-  std::string job_id;  // the job it runs, empty when idle
-  std::string state;   // its last reported state
-  std::string phase;
-  double used_s = 0.0;
-  double budget_s = 0.0;
-  uint32_t actions = 0;
-};
 
 struct JobFinished {
   std::string job_id;
@@ -53,11 +42,12 @@ struct WorkerLost {
 
 using FleetEvent = std::variant<JobFinished, WorkerLost>;
 
-class Fleet : public OperatorClient {
+class Fleet : public OperatorClient, public FleetView {
  public:
   // `recorder` must outlive the Fleet.
-  static core::Result<std::unique_ptr<Fleet>> Create(const idl::DdsOptions& dds,
-                                                     analytics::Recorder& recorder);
+  static core::Result<std::unique_ptr<Fleet>> Create(
+      const idl::DdsOptions& dds, analytics::Recorder& recorder,
+      const operator_queue::QueueOptions& queue = {});
   ~Fleet() override;
 
   void SetExperiment(int64_t experiment_id);
@@ -82,17 +72,34 @@ class Fleet : public OperatorClient {
   core::Status Answer(const std::string& request_id, const std::string& operator_id,
                       const OperatorAnswer& answer) override;
   bool IsOpen(const std::string& request_id) override;
+  std::vector<operator_queue::Request> OpenRequests() override;
+  std::vector<operator_queue::Request> RecentlyClosed() override;
+  void MarkDrawn(const std::string& request_id, const std::string& operator_id) override;
+  core::Status Defer(const std::string& request_id, const std::string& operator_id) override;
+  core::Status SetPolicy(const std::string& name) override;
+  std::string policy() override;
+
+  // FleetView
+  std::vector<RobotView> Robots() override;
+  FleetVersion WaitForChange(const FleetVersion& seen, double timeout_s) override;
 
   idl::BusStats bus_stats() const { return bus_->stats(); }
 
  private:
-  Fleet(analytics::Recorder& recorder) : recorder_(recorder) {}
+  Fleet(analytics::Recorder& recorder, const operator_queue::QueueOptions& queue)
+      : recorder_(recorder), queue_(queue) {}
   void OnAnnouncement(const idl::WorkerAnnouncement& m);
   void OnLost(const std::string& robot_id);
   void OnStatus(const idl::RobotStatus& m);
   void OnRequest(const idl::GuidanceRequest& m);
   void OnAction(const idl::ActionReport& m);
   void OnResult(const idl::JobResult& m);
+  void OnPose(const idl::PoseSample& m);
+  // Records the requests the queue expired (under mutex_).
+  void RecordExpired(int64_t now_ns);
+  // Bumps the change counters and wakes waiters (under mutex_).
+  void QueueChanged();
+  void FleetChanged();
   // Marks requests the queue withdrew as withdrawn in the record.
   void RecordWithdrawn(const std::vector<std::string>& request_ids, const std::string& reason,
                        int64_t now_ns);
@@ -104,13 +111,15 @@ class Fleet : public OperatorClient {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::map<std::string, WorkerInfo> workers_;
-  std::map<std::string, core::Scene> job_scenes_;  // job id -> its scene, to check answers
   std::map<std::string, std::string> job_robot_;   // job id -> robot running it
+  std::map<std::string, JobOrder> job_orders_;     // job id -> what it runs
+  std::map<std::string, RobotView> views_;         // robot id -> its live picture
   std::map<std::string, double> operator_time_s_;  // job id -> claim-to-answer time so far
   operator_queue::OperatorQueue queue_;
   std::deque<FleetEvent> events_;
   int64_t experiment_id_ = 0;
   bool shutting_down_ = false;
+  FleetVersion version_;
 };
 
 }  // namespace gf::orchestrator

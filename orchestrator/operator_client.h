@@ -1,10 +1,11 @@
-// OperatorClient: the one interface through which operators - the synthetic operator here, the web
-// terminal and the text client later - see and answer the robots' requests. An operator takes the
-// request at the head of its view, claims it, decides, and answers; the fleet delivers the answer.
+// OperatorClient: the one interface through which operators - the synthetic operator, the web
+// terminal and the text client - see and answer the robots' requests. An operator takes a request
+// (the head of the queue), claims it, decides, and answers; the fleet delivers the answer.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <core/status.h>
 #include <operator_queue/operator_queue.h>
@@ -24,14 +25,27 @@ class OperatorClient {
   // The request at the head of the queue for `operator_id`, waiting up to `timeout_s` for one.
   virtual std::optional<operator_queue::Request> NextRequest(const std::string& operator_id,
                                                              double timeout_s) = 0;
+  // Every open request (pending, shown and claimed), in the queue's service order.
+  virtual std::vector<operator_queue::Request> OpenRequests() = 0;
+  // Requests that left the queue in the last half minute, the latest first, with their reasons.
+  virtual std::vector<operator_queue::Request> RecentlyClosed() = 0;
+  // A terminal page drew the request for `operator_id`.
+  virtual void MarkDrawn(const std::string& request_id, const std::string& operator_id) = 0;
+  // Takes the request (or renews this operator's claim on it).
   virtual core::Status Claim(const std::string& request_id, const std::string& operator_id) = 0;
-  // Refused (with the reason) when the request is not this operator's to answer any more, or the
-  // action is invalid for the robot's scene (unknown or goal object for a push, target off the
-  // shelf).
+  // "Later": gives the request back, to be offered after the others.
+  virtual core::Status Defer(const std::string& request_id, const std::string& operator_id) = 0;
+  // Answers a request this operator holds, or one nobody holds (claiming it on the way). Refused
+  // (with the reason, and nothing claimed) when another operator holds it, it is no longer open,
+  // or the action is invalid for the robot's scene (unknown or goal object for a push, target off
+  // the shelf).
   virtual core::Status Answer(const std::string& request_id, const std::string& operator_id,
                               const OperatorAnswer& answer) = 0;
-  // Whether the request is still open (pending or claimed).
+  // Whether the request is still open (pending, shown or claimed).
   virtual bool IsOpen(const std::string& request_id) = 0;
+  // The queue's priority policy, by name (operator_queue/policy.h); switchable while running.
+  virtual core::Status SetPolicy(const std::string& name) = 0;
+  virtual std::string policy() = 0;
 };
 
 }  // namespace gf::orchestrator

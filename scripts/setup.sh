@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages guidefleet needs (only those missing), then configures and builds
-# it into build/. Run as root, or as a user with sudo. Used by both quick-start commands.
+# it into build/. Run as root, or as a user with sudo. Used by both quick-start commands;
+# `--tests` adds what only the test suite needs (a headless browser).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -15,6 +16,10 @@ packages=(
   librsvg2-dev fonts-dejavu-core
   libgtest-dev libgmock-dev
 )
+# The browser tests of the operator terminal: headless Chromium driven through chromedriver.
+if [ "${1:-}" = "--tests" ]; then
+  packages+=(chromium chromium-driver python3 python3-selenium)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

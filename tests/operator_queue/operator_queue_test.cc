@@ -16,24 +16,33 @@ Request Make(const std::string& id, const std::string& robot, int64_t at) {
   return r;
 }
 
-TEST(OperatorQueueTest, OldestPendingRequestIsServedFirstTiesById) {
+std::vector<std::string> Ids(const std::vector<Request>& requests) {
+  std::vector<std::string> ids;
+  for (const Request& r : requests) ids.push_back(r.request_id);
+  return ids;
+}
+
+QueueOptions ClaimTimeout(int64_t ns) {
+  QueueOptions o;
+  o.claim_timeout_ns = ns;
+  return o;
+}
+
+TEST(OperatorQueueTest, RefusesARequestIdSeenBefore) {
   OperatorQueue q;
-  ASSERT_TRUE(q.Add(Make("b", "r2", 5)).ok());
-  ASSERT_TRUE(q.Add(Make("c", "r3", 2)).ok());
   ASSERT_TRUE(q.Add(Make("a", "r1", 5)).ok());
-  const auto pending = q.Pending(10);
-  ASSERT_EQ(pending.size(), 3u);
-  EXPECT_EQ(pending[0].request_id, "c");
-  EXPECT_EQ(pending[1].request_id, "a");
-  EXPECT_EQ(pending[2].request_id, "b");
-  EXPECT_FALSE(q.Add(Make("a", "r1", 9)).ok());  // the same id twice
+  const auto again = q.Add(Make("a", "r1", 9));
+  ASSERT_FALSE(again.ok());
+  EXPECT_THAT(again.message(), ::testing::HasSubstr("already queued"));
+  EXPECT_FALSE(q.Add(Make("", "r1", 9)).ok());
 }
 
 TEST(OperatorQueueTest, ClaimThenAnswerOnceOnly) {
   OperatorQueue q;
   ASSERT_TRUE(q.Add(Make("a", "r1", 0)).ok());
   ASSERT_TRUE(q.Claim("a", "op1", 1).ok());
-  EXPECT_FALSE(q.Head(2).has_value());  // a claimed request is no longer pending
+  EXPECT_FALSE(q.Head(2).has_value());  // a claimed request is no longer claimable
+  EXPECT_EQ(Ids(q.Open(2)), std::vector<std::string>{"a"});  // but still open
   const auto other = q.Claim("a", "op2", 2);
   ASSERT_FALSE(other.ok());
   EXPECT_THAT(other.message(), ::testing::HasSubstr("being answered by op1"));
@@ -42,11 +51,33 @@ TEST(OperatorQueueTest, ClaimThenAnswerOnceOnly) {
   const auto twice = q.Answer("a", "op1", 4);
   ASSERT_FALSE(twice.ok());
   EXPECT_THAT(twice.message(), ::testing::HasSubstr("already answered"));
+  EXPECT_FALSE(q.Claim("a", "op2", 5).ok());
   EXPECT_EQ(q.open(), 0u);
 }
 
+TEST(OperatorQueueTest, AnsweringNeedsAClaim) {
+  OperatorQueue q;
+  ASSERT_TRUE(q.Add(Make("a", "r1", 0)).ok());
+  const auto unclaimed = q.Answer("a", "op1", 1);
+  ASSERT_FALSE(unclaimed.ok());
+  EXPECT_THAT(unclaimed.message(), ::testing::HasSubstr("not claimed"));
+  EXPECT_FALSE(q.Answer("zzz", "op1", 1).ok());
+}
+
+TEST(OperatorQueueTest, ClaimingAgainRenewsTheClaim) {
+  OperatorQueue q(ClaimTimeout(10 * kSecond));
+  ASSERT_TRUE(q.Add(Make("a", "r1", 0)).ok());
+  ASSERT_TRUE(q.Claim("a", "op1", 0).ok());
+  ASSERT_TRUE(q.Claim("a", "op1", 8 * kSecond).ok());
+  EXPECT_FALSE(q.Head(15 * kSecond).has_value());  // renewed at 8 s: lapses at 18 s
+  const auto answered = q.Answer("a", "op1", 17 * kSecond);
+  ASSERT_TRUE(answered.ok());
+  EXPECT_EQ(answered->claimed_ns, 0);  // the operator's time runs from the first claim
+  EXPECT_EQ(answered->renewed_ns, 8 * kSecond);
+}
+
 TEST(OperatorQueueTest, AClaimWithoutAnAnswerGoesBackToTheQueue) {
-  OperatorQueue q(10 * kSecond);
+  OperatorQueue q(ClaimTimeout(10 * kSecond));
   ASSERT_TRUE(q.Add(Make("a", "r1", 0)).ok());
   ASSERT_TRUE(q.Claim("a", "op1", kSecond).ok());
   EXPECT_FALSE(q.Head(5 * kSecond).has_value());
@@ -54,8 +85,18 @@ TEST(OperatorQueueTest, AClaimWithoutAnAnswerGoesBackToTheQueue) {
   ASSERT_TRUE(head.has_value());
   EXPECT_EQ(head->request_id, "a");
   EXPECT_TRUE(q.Claim("a", "op2", 12 * kSecond).ok());
-  EXPECT_FALSE(q.Answer("a", "op1", 13 * kSecond).ok());  // op1's claim expired
+  const auto late = q.Answer("a", "op1", 13 * kSecond);  // op1's claim lapsed
+  ASSERT_FALSE(late.ok());
+  EXPECT_THAT(late.message(), ::testing::HasSubstr("being answered by op2"));
   EXPECT_TRUE(q.Answer("a", "op2", 13 * kSecond).ok());
+}
+
+TEST(OperatorQueueTest, ALapsedClaimThatIsAnsweredExactlyAtTheTimeoutIsRefused) {
+  OperatorQueue q(ClaimTimeout(10 * kSecond));
+  ASSERT_TRUE(q.Add(Make("a", "r1", 0)).ok());
+  ASSERT_TRUE(q.Claim("a", "op1", 0).ok());
+  EXPECT_FALSE(q.Answer("a", "op1", 10 * kSecond).ok());
+  EXPECT_TRUE(q.Head(10 * kSecond).has_value());
 }
 
 TEST(OperatorQueueTest, WithdrawnRequestsLeaveEveryViewWithTheirReason) {
@@ -64,15 +105,150 @@ TEST(OperatorQueueTest, WithdrawnRequestsLeaveEveryViewWithTheirReason) {
   ASSERT_TRUE(q.Add(Make("b", "r1", 1)).ok());
   ASSERT_TRUE(q.Add(Make("c", "r2", 2)).ok());
   ASSERT_TRUE(q.Claim("b", "op1", 3).ok());
-  EXPECT_EQ(q.WithdrawRobot("r1", "worker lost"), (std::vector<std::string>{"a", "b"}));
-  ASSERT_EQ(q.Pending(4).size(), 1u);
+  EXPECT_EQ(q.WithdrawRobot("r1", "worker lost", 4), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(Ids(q.Open(4)), std::vector<std::string>{"c"});
   const auto late = q.Answer("b", "op1", 5);
   ASSERT_FALSE(late.ok());
   EXPECT_THAT(late.message(), ::testing::HasSubstr("withdrawn: worker lost"));
-  EXPECT_FALSE(q.Withdraw("zzz", "?"));
+  const auto claim = q.Claim("a", "op2", 5);
+  ASSERT_FALSE(claim.ok());
+  EXPECT_THAT(claim.message(), ::testing::HasSubstr("withdrawn: worker lost"));
+  EXPECT_EQ(q.Find("a")->state, RequestState::kWithdrawn);
+  EXPECT_EQ(q.Find("a")->end_reason, "worker lost");
+  EXPECT_FALSE(q.Withdraw("zzz", "?", 6));
+  EXPECT_FALSE(q.Withdraw("a", "twice", 6));
   ASSERT_TRUE(q.Claim("c", "op1", 6).ok());
   ASSERT_TRUE(q.Answer("c", "op1", 7).ok());
-  EXPECT_FALSE(q.Withdraw("c", "too late"));  // answered requests stay answered
+  EXPECT_FALSE(q.Withdraw("c", "too late", 8));  // answered requests stay answered
+  EXPECT_EQ(q.Find("c")->state, RequestState::kAnswered);
+}
+
+TEST(OperatorQueueTest, RequestsPastTheRobotsDeadlineExpire) {
+  OperatorQueue q;
+  Request a = Make("a", "r1", 0);
+  a.deadline_ns = 30 * kSecond;
+  Request b = Make("b", "r2", 0);  // CPU budget: no deadline
+  ASSERT_TRUE(q.Add(a).ok());
+  ASSERT_TRUE(q.Add(b).ok());
+  ASSERT_TRUE(q.Claim("a", "op1", 10 * kSecond).ok());
+  EXPECT_TRUE(q.TakeExpired().empty());
+  EXPECT_EQ(Ids(q.Open(30 * kSecond)), std::vector<std::string>{"b"});
+  EXPECT_EQ(q.TakeExpired(), std::vector<std::string>{"a"});
+  EXPECT_TRUE(q.TakeExpired().empty());  // reported once
+  const auto late = q.Answer("a", "op1", 31 * kSecond);
+  ASSERT_FALSE(late.ok());
+  EXPECT_THAT(late.message(), ::testing::HasSubstr("expired: the robot's time ran out"));
+  EXPECT_FALSE(q.Withdraw("a", "job finished", 32 * kSecond));  // it already ended
+}
+
+TEST(OperatorQueueTest, RecentlyClosedRequestsTellViewsWhyTheyLeftThenAreForgotten) {
+  OperatorQueue q;
+  ASSERT_TRUE(q.Add(Make("a", "r1", 0)).ok());
+  ASSERT_TRUE(q.Add(Make("b", "r2", 0)).ok());
+  ASSERT_TRUE(q.Add(Make("c", "r3", 0)).ok());
+  ASSERT_TRUE(q.Claim("a", "op1", kSecond).ok());
+  ASSERT_TRUE(q.Answer("a", "op1", 2 * kSecond).ok());
+  ASSERT_TRUE(q.Withdraw("b", "worker lost", 3 * kSecond));
+  const auto closed = q.RecentlyClosed(4 * kSecond, 10 * kSecond);
+  ASSERT_EQ(closed.size(), 2u);
+  EXPECT_EQ(closed[0].request_id, "b");  // the latest first
+  EXPECT_EQ(closed[0].end_reason, "worker lost");
+  EXPECT_EQ(closed[1].state, RequestState::kAnswered);
+  EXPECT_EQ(closed[1].end_reason, "answered by op1");
+  EXPECT_EQ(q.RecentlyClosed(12'500'000'000, 10 * kSecond).size(), 1u);
+  // Long after, closed requests are forgotten; open ones stay.
+  const int64_t later = 3 * kSecond + OperatorQueue::kKeepClosed_ns + 1;
+  EXPECT_EQ(q.Open(later).size(), 1u);
+  EXPECT_FALSE(q.Find("a").has_value());
+  EXPECT_FALSE(q.Find("b").has_value());
+  EXPECT_TRUE(q.Find("c").has_value());
+}
+
+TEST(OperatorQueueTest, ShownRequestsStayClaimableAndRememberWhenTheyWereFirstShown) {
+  OperatorQueue q;
+  ASSERT_TRUE(q.Add(Make("a", "r1", 0)).ok());
+  EXPECT_TRUE(q.MarkShown("a", 5));
+  EXPECT_FALSE(q.MarkShown("a", 6));
+  EXPECT_FALSE(q.MarkShown("zzz", 6));
+  EXPECT_EQ(q.Find("a")->state, RequestState::kShown);
+  EXPECT_EQ(q.Find("a")->shown_ns, 5);
+  ASSERT_TRUE(q.Head(7).has_value());
+  EXPECT_TRUE(q.Claim("a", "op1", 7).ok());
+}
+
+TEST(OperatorQueueTest, LaterSendsARequestBehindTheOthersUntilItIsClaimedAgain) {
+  OperatorQueue q;
+  ASSERT_TRUE(q.Add(Make("a", "r1", 0)).ok());
+  ASSERT_TRUE(q.Add(Make("b", "r2", 1)).ok());
+  ASSERT_TRUE(q.Add(Make("c", "r3", 2)).ok());
+  ASSERT_TRUE(q.Claim("a", "op1", 3).ok());
+  ASSERT_TRUE(q.Defer("a", "op1", 4).ok());
+  EXPECT_EQ(Ids(q.Claimable(5)), (std::vector<std::string>{"b", "c", "a"}));
+  ASSERT_TRUE(q.Defer("b", "op2", 5).ok());  // skipping an unclaimed request
+  EXPECT_EQ(Ids(q.Claimable(6)), (std::vector<std::string>{"c", "a", "b"}));
+  ASSERT_TRUE(q.Claim("a", "op1", 7).ok());
+  EXPECT_FALSE(q.Find("a")->deferred);
+  ASSERT_TRUE(q.Claim("c", "op2", 8).ok());
+  const auto theirs = q.Defer("c", "op1", 9);
+  ASSERT_FALSE(theirs.ok());
+  EXPECT_THAT(theirs.message(), ::testing::HasSubstr("being answered by op2"));
+}
+
+// Two operators racing for the head: whatever the interleaving, each request is answered once,
+// and by the operator holding the claim.
+TEST(OperatorQueueTest, TwoOperatorsRacingNeverAnswerTheSameRequestTwice) {
+  OperatorQueue q(ClaimTimeout(3));
+  for (int i = 0; i < 50; ++i) ASSERT_TRUE(q.Add(Make("r" + std::to_string(100 + i), "x", i)).ok());
+  std::map<std::string, int> answers;
+  int64_t now = 100;
+  // op1 claims and answers late every third time (its claim lapses); op2 takes over.
+  for (int step = 0; q.open() > 0 && step < 1000; ++step, ++now) {
+    for (const std::string op : {"op1", "op2"}) {
+      const auto head = q.Head(now);
+      if (!head) continue;
+      if (!q.Claim(head->request_id, op, now).ok()) continue;
+      const int64_t answer_at = (op == "op1" && step % 3 == 0) ? now + 5 : now;
+      if (q.Answer(head->request_id, op, answer_at).ok()) ++answers[head->request_id];
+      now = std::max(now, answer_at);
+    }
+  }
+  EXPECT_EQ(answers.size(), 50u);
+  for (const auto& [id, n] : answers) EXPECT_EQ(n, 1) << id;
+}
+
+TEST(OperatorQueueTest, ThePolicyCanBeSwitchedWhileRequestsWait) {
+  OperatorQueue q;
+  Request a = Make("a", "r1", 0);
+  a.time_left_s = 200;
+  Request b = Make("b", "r2", 1);
+  b.time_left_s = 50;
+  ASSERT_TRUE(q.Add(a).ok());
+  ASSERT_TRUE(q.Add(b).ok());
+  EXPECT_EQ(q.Head(2)->request_id, "a");
+  q.SetPolicy(Policy::kLeastSlack);
+  EXPECT_EQ(q.policy(), Policy::kLeastSlack);
+  EXPECT_EQ(q.Head(2)->request_id, "b");
+  q.SetPolicy(Policy::kFifo);
+  EXPECT_EQ(q.Head(2)->request_id, "a");
+}
+
+TEST(OperatorQueueTest, ShortestServiceLearnsEachRobotsAnsweringTime) {
+  QueueOptions options;
+  options.policy = Policy::kShortestService;
+  OperatorQueue q(options);
+  // r1's requests took 8 s, r2's 2 s.
+  int64_t t = 0;
+  for (const auto& [robot, took] : {std::pair{"r1", 8}, std::pair{"r2", 2}}) {
+    const std::string id = std::string("old-") + robot;
+    ASSERT_TRUE(q.Add(Make(id, robot, t)).ok());
+    ASSERT_TRUE(q.Claim(id, "op", t).ok());
+    t += took * kSecond;
+    ASSERT_TRUE(q.Answer(id, "op", t).ok());
+  }
+  ASSERT_TRUE(q.Add(Make("a", "r1", t)).ok());
+  ASSERT_TRUE(q.Add(Make("b", "r2", t + 1)).ok());
+  ASSERT_TRUE(q.Add(Make("c", "r3", t + 2)).ok());  // not served yet: the mean, 5 s
+  EXPECT_EQ(Ids(q.Claimable(t + 3)), (std::vector<std::string>{"b", "c", "a"}));
 }
 
 }  // namespace

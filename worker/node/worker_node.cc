@@ -1,4 +1,5 @@
 #include <chrono>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -38,6 +39,11 @@ class JobObserver : public grtc::ProgressObserver {
   }
 
   void OnAction(const grtc::ActionRecord& a) override {
+    // Where the executed action left things: the throttle below may have held the last sample.
+    if (latest_) {
+      node_.bus().Publish(*latest_);
+      latest_.reset();
+    }
     if (!a.action.is_reach()) ++actions_;
     idl::ActionReport report;
     report.job_id = node_.job_id();
@@ -46,10 +52,8 @@ class JobObserver : public grtc::ProgressObserver {
     node_.bus().Publish(report);
   }
 
+  // At most 20 samples a second; the one held back last goes out with the action's report.
   void OnPose(const core::Pose2& robot, const std::vector<core::Pose2>& objects) override {
-    const double now = core::WallSeconds();
-    if (now - last_pose_ < 0.05) return;  // at most 20 samples a second
-    last_pose_ = now;
     idl::PoseSample sample;
     sample.job_id = node_.job_id();
     sample.robot_x = robot.x;
@@ -59,6 +63,13 @@ class JobObserver : public grtc::ProgressObserver {
       sample.objects_xy.push_back(o.x);
       sample.objects_xy.push_back(o.y);
     }
+    const double now = core::WallSeconds();
+    if (now - last_pose_ < 0.05) {
+      latest_ = std::move(sample);
+      return;
+    }
+    last_pose_ = now;
+    latest_.reset();
     node_.bus().Publish(sample);
   }
 
@@ -68,6 +79,7 @@ class JobObserver : public grtc::ProgressObserver {
   bool remote_;
   std::string state_, phase_;
   double last_ = 0.0, last_pose_ = 0.0;
+  std::optional<idl::PoseSample> latest_;
   uint32_t actions_ = 0;
 };
 

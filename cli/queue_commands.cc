@@ -1,0 +1,181 @@
+// guidefleet queue | answer: the text client of the operator terminal, for scripts and SSH
+// sessions. Both talk to the orchestrator's terminal server over HTTP (terminal/http_client.h),
+// with the same command protocol as the web page (terminal/operator_commands.h).
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+#include <terminal/http_client.h>
+#include <unistd.h>
+
+#include <cli/commands.h>
+
+namespace gf::cli {
+namespace {
+
+std::atomic<bool> g_stop_watch{false};
+
+struct Endpoint {
+  std::string host = "127.0.0.1";
+  uint16_t port = 8080;
+  void Register(CLI::App& app) {
+    app.add_option("--host", host, "Where the orchestrator's terminal listens")
+        ->capture_default_str();
+    app.add_option("--port", port, "Its port")->capture_default_str();
+  }
+};
+
+core::Result<nlohmann::json> FetchSnapshot(const Endpoint& at) {
+  auto reply = terminal::HttpCall(at.host, at.port, "GET", "/api/snapshot");
+  if (!reply.ok()) return reply.status();
+  nlohmann::json doc = nlohmann::json::parse(reply->body, nullptr, false);
+  if (reply->status != 200 || !doc.is_object() || !doc.contains("requests")) {
+    return core::Status::Error(fmt::format("{}:{} is not a guidefleet terminal (HTTP {})", at.host,
+                                           at.port, reply->status));
+  }
+  return doc;
+}
+
+void PrintTable(const nlohmann::json& snapshot) {
+  const auto& requests = snapshot["requests"];
+  fmt::print("{} open requests, queue order {}\n", requests.size(),
+             snapshot.value("policy", std::string("?")));
+  if (requests.empty()) return;
+  fmt::print("{:<24} {:<10} {:<22} {:>9} {:>9} {:>8}  {}\n", "REQUEST", "ROBOT", "STATE", "WAITING",
+             "LEFT", "ACTIONS", "LAST OUTCOME");
+  for (const auto& r : requests) {
+    std::string st = r.value("state", "");
+    if (st == "claimed") st += " by " + r.value("operator", "");
+    if (r.value("deferred", false)) st += " (later)";
+    fmt::print("{:<24} {:<10} {:<22} {:>7.1f} s {:>7.0f} s {:>8}  {}\n", r.value("request_id", ""),
+               r.value("robot_id", ""), st, r.value("waiting_s", 0.0), r.value("time_left_s", 0.0),
+               r.value("actions_so_far", 0), r.value("last_outcome", ""));
+  }
+}
+
+struct QueueArgs {
+  Endpoint at;
+  bool watch = false;
+  bool json = false;
+  double interval_s = 1.0;
+};
+
+int RunQueue(const QueueArgs& args) {
+  struct sigaction action {};
+  action.sa_handler = [](int) { g_stop_watch = true; };
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  const bool tty = isatty(STDOUT_FILENO) != 0;
+  do {
+    auto snapshot = FetchSnapshot(args.at);
+    if (!snapshot.ok()) {
+      fmt::print(stderr, "guidefleet queue: {}\n", snapshot.message());
+      return 1;
+    }
+    if (args.json) {
+      // One document per refresh, on one line: a stream a script can read line by line.
+      fmt::print("{}\n", (*snapshot)["requests"].dump(args.watch ? -1 : 2));
+    } else {
+      if (args.watch && tty) fmt::print("\x1b[H\x1b[2J");
+      PrintTable(*snapshot);
+    }
+    std::fflush(stdout);
+    for (double waited = 0.0; args.watch && !g_stop_watch && waited < args.interval_s;
+         waited += 0.05) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  } while (args.watch && !g_stop_watch);
+  return 0;
+}
+
+struct AnswerArgs {
+  Endpoint at;
+  std::string request_id;
+  bool reach = false;
+  std::string object;
+  std::string target;
+  std::string operator_id = "cli";
+};
+
+int RunAnswer(const AnswerArgs& args) {
+  nlohmann::json command = {{"op", "answer"}, {"request_id", args.request_id}};
+  if (args.reach) {
+    command["reach"] = true;
+  } else {
+    double x = 0.0, y = 0.0;
+    char tail = 0;
+    if (std::sscanf(args.target.c_str(), "%lf,%lf%c", &x, &y, &tail) != 2) {
+      fmt::print(stderr, "guidefleet answer: --target must be X,Y in metres (got '{}')\n",
+                 args.target);
+      return 2;
+    }
+    command["object"] = args.object;
+    command["x"] = x;
+    command["y"] = y;
+  }
+  auto reply = terminal::HttpCall(args.at.host, args.at.port, "POST",
+                                  "/api/command?operator=" + args.operator_id, command.dump());
+  if (!reply.ok()) {
+    fmt::print(stderr, "guidefleet answer: {}\n", reply.message());
+    return 1;
+  }
+  const nlohmann::json result = nlohmann::json::parse(reply->body, nullptr, false);
+  if (!result.is_object()) {
+    fmt::print(stderr, "guidefleet answer: unexpected reply (HTTP {}): {}\n", reply->status,
+               reply->body);
+    return 1;
+  }
+  if (!result.value("ok", false)) {
+    fmt::print(stderr, "guidefleet answer: refused: {}\n", result.value("error", "no reason"));
+    return 1;
+  }
+  fmt::print("answered {}: {}\n", args.request_id,
+             args.reach ? std::string("reach the goal")
+                        : fmt::format("push {} to ({}, {})", args.object,
+                                      command["x"].get<double>(), command["y"].get<double>()));
+  return 0;
+}
+
+}  // namespace
+
+void RegisterQueueCommands(CLI::App& root, int& exit_code) {
+  auto queue_args = std::make_shared<QueueArgs>();
+  CLI::App* queue =
+      root.add_subcommand("queue", "List the requests waiting for an operator (text terminal)");
+  queue_args->at.Register(*queue);
+  queue->add_flag("--watch", queue_args->watch, "Refresh until Ctrl-C");
+  queue->add_flag("--json", queue_args->json, "Print the requests as JSON (docs/terminal.md)");
+  queue->add_option("--interval", queue_args->interval_s, "Seconds between refreshes with --watch")
+      ->check(CLI::Range(0.05, 3600.0))
+      ->capture_default_str();
+  queue->callback([queue_args, &exit_code] { exit_code = RunQueue(*queue_args); });
+
+  auto answer_args = std::make_shared<AnswerArgs>();
+  CLI::App* answer = root.add_subcommand(
+      "answer", "Answer one request: reach the goal, or push an object to a target point");
+  answer->add_option("request_id", answer_args->request_id, "The request (see `guidefleet queue`)")
+      ->required();
+  auto* reach = answer->add_flag("--reach", answer_args->reach, "Reach for the goal now");
+  auto* object = answer->add_option("--object", answer_args->object, "The object to push, by name");
+  auto* target = answer->add_option("--target", answer_args->target,
+                                    "Centre of the target region, X,Y in metres");
+  object->needs(target);
+  target->needs(object);
+  reach->excludes(object);
+  reach->excludes(target);
+  answer->add_option("--operator", answer_args->operator_id, "Your operator name")
+      ->capture_default_str();
+  answer_args->at.Register(*answer);
+  answer->callback([answer_args, &exit_code] {
+    if (!answer_args->reach && answer_args->object.empty()) {
+      throw CLI::ValidationError("answer", "give --reach, or --object NAME --target X,Y");
+    }
+    exit_code = RunAnswer(*answer_args);
+  });
+}
+
+}  // namespace gf::cli

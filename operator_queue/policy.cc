@@ -1,0 +1,90 @@
+#include <algorithm>
+#include <tuple>
+
+#include <operator_queue/policy.h>
+
+namespace gf::operator_queue {
+namespace {
+
+constexpr std::pair<Policy, std::string_view> kNames[] = {
+    {Policy::kFifo, "fifo"},
+    {Policy::kLeastSlack, "least-slack"},
+    {Policy::kShortestService, "shortest-service"},
+    {Policy::kRobotRoundRobin, "robot-rr"},
+};
+
+bool Older(const Request& a, const Request& b) {
+  return std::tie(a.created_ns, a.request_id) < std::tie(b.created_ns, b.request_id);
+}
+
+double ExpectedService(const PolicyContext& c, const std::string& robot) {
+  auto it = c.expected_service_s.find(robot);
+  return it == c.expected_service_s.end() ? c.default_service_s : it->second;
+}
+
+// Round robin: each robot's k-th oldest request forms round k; rounds in order; within a round the
+// robots follow robot id order, starting with the first robot after the one served last.
+void OrderRoundRobin(const PolicyContext& c, std::vector<Request>& requests) {
+  std::sort(requests.begin(), requests.end(), Older);
+  std::map<std::string, int> seen;
+  std::vector<std::tuple<int, bool, std::string, size_t>> keys;  // round, wraps, robot, index
+  for (size_t i = 0; i < requests.size(); ++i) {
+    const std::string& robot = requests[i].robot_id;
+    const bool wraps = !c.last_served_robot.empty() && robot <= c.last_served_robot;
+    keys.emplace_back(seen[robot]++, wraps, robot, i);
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<Request> ordered;
+  ordered.reserve(requests.size());
+  for (const auto& key : keys) ordered.push_back(std::move(requests[std::get<3>(key)]));
+  requests = std::move(ordered);
+}
+
+}  // namespace
+
+std::string_view PolicyName(Policy p) {
+  for (const auto& [policy, name] : kNames) {
+    if (policy == p) return name;
+  }
+  return "?";
+}
+
+std::optional<Policy> ParsePolicy(std::string_view name) {
+  for (const auto& [policy, n] : kNames) {
+    if (n == name) return policy;
+  }
+  return std::nullopt;
+}
+
+std::string PolicyNames() {
+  std::string out;
+  for (const auto& [policy, name] : kNames) out += (out.empty() ? "" : ", ") + std::string(name);
+  return out;
+}
+
+void Order(Policy policy, const PolicyContext& c, std::vector<Request>& requests) {
+  switch (policy) {
+    case Policy::kFifo:
+      std::sort(requests.begin(), requests.end(), Older);
+      break;
+    case Policy::kLeastSlack:
+      std::sort(requests.begin(), requests.end(), [&](const Request& a, const Request& b) {
+        const double sa = a.slack_s(c.now_ns), sb = b.slack_s(c.now_ns);
+        return sa != sb ? sa < sb : Older(a, b);
+      });
+      break;
+    case Policy::kShortestService:
+      std::sort(requests.begin(), requests.end(), [&](const Request& a, const Request& b) {
+        const double sa = ExpectedService(c, a.robot_id), sb = ExpectedService(c, b.robot_id);
+        return sa != sb ? sa < sb : Older(a, b);
+      });
+      break;
+    case Policy::kRobotRoundRobin:
+      OrderRoundRobin(c, requests);
+      break;
+  }
+  std::stable_partition(requests.begin(), requests.end(),
+                        [](const Request& r) { return !r.deferred; });
+}
+
+}  // namespace gf::operator_queue

@@ -1,0 +1,42 @@
+// Priority policies: the order in which the operator queue offers open requests.
+//   fifo              oldest request first
+//   least-slack       least of the robot's budget left first
+//   shortest-service  the request expected to take the operator least time first (the robot's
+//                     mean claim-to-answer time so far; the queue's overall mean for a robot not
+//                     served yet)
+//   robot-rr          round robin over robots, starting after the robot served last; each robot's
+//                     requests oldest first
+// Deferred requests come after all others, in the same policy's order. Every tie breaks by
+// creation time, then request id, so an order is a pure function of the queue's state and the
+// time.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <operator_queue/request.h>
+
+namespace gf::operator_queue {
+
+enum class Policy { kFifo, kLeastSlack, kShortestService, kRobotRoundRobin };
+
+std::string_view PolicyName(Policy p);
+std::optional<Policy> ParsePolicy(std::string_view name);
+// "fifo, least-slack, shortest-service, robot-rr", for help and error messages.
+std::string PolicyNames();
+
+// What the policies know beyond the requests themselves.
+struct PolicyContext {
+  int64_t now_ns = 0;
+  std::map<std::string, double> expected_service_s;  // per robot
+  double default_service_s = 0.0;                    // for robots not in the map
+  std::string last_served_robot;                     // for robot-rr
+};
+
+// Sorts `requests` into `policy`'s service order.
+void Order(Policy policy, const PolicyContext& context, std::vector<Request>& requests);
+
+}  // namespace gf::operator_queue

@@ -1,0 +1,54 @@
+// Request: one robot's request for a high-level action, as the operator queue keeps it.
+//
+// Lifecycle: pending -> shown (drawn in an operator's view; still claimable) -> claimed (an
+// operator took it) -> answered. A claim that sees no answer in time goes back to pending. Before
+// it is answered a request can end as withdrawn (from outside: the robot solved it, died or its job
+// ended) or expired (the queue's clock passed the robot's deadline).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace gf::operator_queue {
+
+enum class RequestState { kPending, kShown, kClaimed, kAnswered, kWithdrawn, kExpired };
+
+std::string_view RequestStateName(RequestState s);
+
+struct Request {
+  std::string request_id;
+  std::string robot_id;
+  std::string job_id;
+  std::string observation_json;  // what the operator must see
+  double time_left_s = 0.0;      // of the robot's budget, when it asked
+  uint32_t actions_so_far = 0;
+  std::string last_outcome;
+  int64_t created_ns = 0;
+  // When the robot's budget runs out on the queue's clock (wall-clock budgets); 0: no deadline
+  // (a CPU-time budget does not run while the robot waits).
+  int64_t deadline_ns = 0;
+
+  RequestState state = RequestState::kPending;
+  bool deferred = false;    // an operator said "later": served after the others until claimed
+  std::string operator_id;  // who claimed it
+  int64_t shown_ns = 0;
+  int64_t claimed_ns = 0;  // when this operator took it
+  int64_t renewed_ns = 0;  // its latest claim (the claim timeout runs from here)
+  std::string end_reason;  // why it was withdrawn or expired
+  int64_t ended_ns = 0;    // when it was answered, withdrawn or expired (on the queue's clock)
+
+  bool open() const {
+    return state == RequestState::kPending || state == RequestState::kShown ||
+           state == RequestState::kClaimed;
+  }
+  bool claimable() const {
+    return state == RequestState::kPending || state == RequestState::kShown;
+  }
+  // Seconds of budget left at `now_ns`.
+  double slack_s(int64_t now_ns) const {
+    return deadline_ns == 0 ? time_left_s : static_cast<double>(deadline_ns - now_ns) * 1e-9;
+  }
+};
+
+}  // namespace gf::operator_queue

@@ -1,0 +1,548 @@
+// The guidefleet operator terminal: the queue, the focused request's scene, the fleet.
+// It talks to the orchestrator over one WebSocket (/ws): snapshots arrive, commands go
+// (docs/terminal.md). No libraries: plain DOM and SVG.
+"use strict";
+
+const SVG_NS = "http://www.w3.org/2000/svg";
+// The gripper in the end-effector frame (core/robot_geometry.h): x_min, x_max, y_min, y_max.
+const GRIPPER_PARTS = [
+  [-0.070, -0.040, -0.055, 0.055],  // palm
+  [-0.040, 0.045, 0.040, 0.055],    // finger left
+  [-0.040, 0.045, -0.055, -0.040],  // finger right
+  [-0.620, -0.070, -0.030, 0.030],  // forearm
+];
+const NUDGE_M = 0.01;
+
+const params = new URLSearchParams(location.search);
+// A name from the address makes this page an operator; otherwise it keeps a name of its own (so a
+// reload keeps its claims) and, while the synthetic operator answers, only watches.
+const namedInAddress = params.has("operator");
+const operatorName = params.get("operator") || localStorage.getItem("gf-operator") ||
+  ("op-" + Math.random().toString(36).slice(2, 6));
+if (!namedInAddress) localStorage.setItem("gf-operator", operatorName);
+
+const state = {
+  socket: null,
+  snapshot: null,
+  receivedAt: 0,      // performance.now() when the snapshot arrived
+  focusedId: null,
+  selected: null,     // object name
+  target: null,       // {x, y}
+  reach: false,       // "reach the goal" staged
+  watch: false,       // this page only watches
+  claimRefused: new Set(),
+  reported: new Set(),  // request ids whose drawing we reported
+  sceneKey: null,       // what the scene panel shows now
+  seq: 0,
+};
+
+const $ = (id) => document.getElementById(id);
+
+function el(tag, attrs, parent) {
+  const e = document.createElementNS(SVG_NS, tag);
+  for (const [k, v] of Object.entries(attrs || {})) e.setAttribute(k, v);
+  if (parent) parent.appendChild(e);
+  return e;
+}
+
+function html(tag, cls, text, parent) {
+  const e = document.createElement(tag);
+  if (cls) e.className = cls;
+  if (text !== undefined) e.textContent = text;
+  if (parent) parent.appendChild(e);
+  return e;
+}
+
+function fmt(x, digits = 2) { return Number(x).toFixed(digits); }
+
+// ---- connection -------------------------------------------------------------------------
+
+function connect() {
+  const url = (location.protocol === "https:" ? "wss://" : "ws://") + location.host +
+    "/ws?operator=" + encodeURIComponent(operatorName) + (namedInAddress ? "" : "&auto=1") +
+    (params.get("watch") === "1" ? "&watch=1" : "");
+  const socket = new WebSocket(url);
+  state.socket = socket;
+  socket.onopen = () => { $("connection").textContent = "connected"; $("connection").className = ""; };
+  socket.onclose = () => {
+    $("connection").textContent = "disconnected, retrying…";
+    $("connection").className = "bad";
+    setTimeout(connect, 1000);
+  };
+  socket.onmessage = (event) => {
+    const message = JSON.parse(event.data);
+    if (message.type === "hello") onHello(message);
+    else if (message.type === "snapshot") onSnapshot(message);
+    else if (message.type === "result") onResult(message);
+  };
+}
+
+function onHello(hello) {
+  state.watch = hello.watch;
+  document.body.classList.toggle("watching", state.watch);
+  $("operator").textContent = state.watch ? "watching (the synthetic operator answers)"
+    : "operator " + operatorName;
+}
+
+function send(command) {
+  if (!state.socket || state.socket.readyState !== WebSocket.OPEN) {
+    showMessage("not connected to the orchestrator; the command was not sent", true);
+    return false;
+  }
+  command.seq = ++state.seq;
+  state.socket.send(JSON.stringify(command));
+  return true;
+}
+
+function onResult(r) {
+  if (r.ok) {
+    if (r.op === "answer") { showMessage("sent to " + robotOf(r.request_id), false); clearAction(); }
+    return;
+  }
+  if (r.op === "claim") {
+    state.claimRefused.add(r.request_id);
+    if (state.focusedId === r.request_id) { state.focusedId = null; render(); }
+    return;
+  }
+  showMessage("refused: " + r.error, true);
+}
+
+function robotOf(requestId) {
+  const r = (state.snapshot?.requests || []).find((q) => q.request_id === requestId);
+  return r ? r.robot_id : requestId;
+}
+
+// ---- snapshot and focus -----------------------------------------------------------------
+
+function onSnapshot(snapshot) {
+  // The focused request left the queue without our answer: say why.
+  const was = state.focusedId;
+  if (was && !snapshot.requests.some((r) => r.request_id === was)) {
+    const gone = (snapshot.closed || []).find((r) => r.request_id === was);
+    if (gone && !(gone.state === "answered" && gone.operator === operatorName)) {
+      showMessage(`${gone.robot_id}'s request was ${gone.state}: ${gone.reason}`, true);
+    }
+  }
+  state.snapshot = snapshot;
+  state.receivedAt = performance.now();
+  render();
+  // Report what was drawn once it is on screen.
+  requestAnimationFrame(() => {
+    const fresh = snapshot.requests.map((r) => r.request_id).filter((id) => !state.reported.has(id));
+    if (fresh.length === 0) return;
+    fresh.forEach((id) => state.reported.add(id));
+    send({ op: "drawn", request_ids: fresh });
+  });
+}
+
+function mine(r) {
+  return (r.state === "claimed" && r.operator === operatorName) ||
+    ((r.state === "pending" || r.state === "shown") && !state.claimRefused.has(r.request_id));
+}
+
+function focused() {
+  return (state.snapshot?.requests || []).find((r) => r.request_id === state.focusedId) || null;
+}
+
+// Keeps the focus on a request this operator holds or can take: ours first, else the head.
+function updateFocus() {
+  const requests = state.snapshot?.requests || [];
+  if (state.watch) {  // show what is being answered, else the head; claim nothing
+    const next = requests.find((r) => r.state === "claimed") || requests[0] || null;
+    state.focusedId = next ? next.request_id : null;
+    return;
+  }
+  const current = focused();
+  if (current && mine(current)) return;
+  const held = requests.find((r) => r.state === "claimed" && r.operator === operatorName);
+  const next = held || requests.find(mine) || null;
+  if ((next?.request_id || null) !== state.focusedId) clearAction();
+  state.focusedId = next ? next.request_id : null;
+  if (next && next.state !== "claimed") send({ op: "claim", request_id: next.request_id });
+}
+
+// ---- geometry ---------------------------------------------------------------------------
+
+// A view of the shelf from above with its open side at the bottom: world (x, y) -> screen (u, v).
+function makeView(shelf, widthPx, heightPx, marginPx) {
+  const side = shelf.open_side;
+  const axes = {
+    x_min: (x, y) => [-y, -x], x_max: (x, y) => [y, x],
+    y_min: (x, y) => [x, -y], y_max: (x, y) => [-x, y],
+  }[side] || ((x, y) => [-y, -x]);
+  const inverse = {
+    x_min: (u, v) => [-v, -u], x_max: (u, v) => [v, u],
+    y_min: (u, v) => [u, -v], y_max: (u, v) => [-v, -u],
+  }[side] || ((u, v) => [-v, -u]);
+  const t = shelf.wall_thickness || 0.01;
+  const corners = [[shelf.x_min - t, shelf.y_min - t], [shelf.x_max + t, shelf.y_max + t]]
+    .map(([x, y]) => axes(x, y));
+  const u0 = Math.min(corners[0][0], corners[1][0]), u1 = Math.max(corners[0][0], corners[1][0]);
+  const v0 = Math.min(corners[0][1], corners[1][1]);
+  let v1 = Math.max(corners[0][1], corners[1][1]);
+  v1 += 0.12;  // room for the hand in front of the open side
+  const scale = Math.min((widthPx - 2 * marginPx) / (u1 - u0), (heightPx - 2 * marginPx) / (v1 - v0));
+  const du = (widthPx - scale * (u1 - u0)) / 2, dv = (heightPx - scale * (v1 - v0)) / 2;
+  return {
+    scale,
+    toScreen(x, y) { const [u, v] = axes(x, y); return [du + (u - u0) * scale, dv + (v - v0) * scale]; },
+    toWorld(px, py) { return inverse((px - du) / scale + u0, (py - dv) / scale + v0); },
+  };
+}
+
+function inside(shelf, x, y) {
+  return x >= shelf.x_min && x <= shelf.x_max && y >= shelf.y_min && y <= shelf.y_max;
+}
+
+function polygon(view, points) {
+  return points.map(([x, y]) => view.toScreen(x, y).map((c) => fmt(c, 1)).join(",")).join(" ");
+}
+
+function rectangle(view, cx, cy, yaw, x0, x1, y0, y1) {
+  const c = Math.cos(yaw), s = Math.sin(yaw);
+  return polygon(view, [[x0, y0], [x1, y0], [x1, y1], [x0, y1]].map(
+    ([px, py]) => [cx + c * px - s * py, cy + s * px + c * py]));
+}
+
+// Draws the shelf, the objects at `poses` (name -> {x, y, yaw}), the gripper at `robot`.
+function drawScene(svg, scene, poses, robot, options) {
+  const box = svg.getBoundingClientRect();
+  const w = box.width || 400, h = box.height || 300;
+  svg.setAttribute("viewBox", `0 0 ${w} ${h}`);
+  svg.replaceChildren();
+  const shelf = scene.shelf;
+  const view = makeView(shelf, w, h, options.small ? 4 : 14);
+  const t = shelf.wall_thickness || 0.01;
+  el("polygon", { points: polygon(view, [[shelf.x_min, shelf.y_min], [shelf.x_max, shelf.y_min],
+    [shelf.x_max, shelf.y_max], [shelf.x_min, shelf.y_max]]), fill: "#fbf7ef", stroke: "none" }, svg);
+  const walls = {
+    x_min: [[shelf.x_min - t, shelf.x_min, shelf.y_min - t, shelf.y_max + t]],
+    x_max: [[shelf.x_max, shelf.x_max + t, shelf.y_min - t, shelf.y_max + t]],
+    y_min: [[shelf.x_min - t, shelf.x_max + t, shelf.y_min - t, shelf.y_min]],
+    y_max: [[shelf.x_min - t, shelf.x_max + t, shelf.y_max, shelf.y_max + t]],
+  };
+  for (const [side, rects] of Object.entries(walls)) {
+    if (side === shelf.open_side) continue;
+    for (const [x0, x1, y0, y1] of rects) {
+      el("polygon", { points: rectangle(view, 0, 0, 0, x0, x1, y0, y1), fill: "#5b6272" }, svg);
+    }
+  }
+  for (const o of scene.objects) {
+    const pose = poses[o.name] || o;
+    const g = el("g", { class: "object" + (o.goal ? " goal" : "") + (options.selected === o.name ? " selected" : ""),
+      "data-name": o.name }, svg);
+    const fill = o.goal ? "#22a35a" : "#93b4e8", stroke = o.goal ? "#14703c" : "#3b5b93";
+    if (o.shape === "box") {
+      el("polygon", { class: "body", points: rectangle(view, pose.x, pose.y, pose.yaw || 0,
+        -o.size_x / 2, o.size_x / 2, -o.size_y / 2, o.size_y / 2), fill, stroke, "stroke-width": 1.5 }, g);
+    } else {
+      const [cx, cy] = view.toScreen(pose.x, pose.y);
+      el("circle", { class: "body", cx: fmt(cx, 1), cy: fmt(cy, 1), r: fmt(o.radius * view.scale, 1),
+        fill, stroke, "stroke-width": 1.5 }, g);
+    }
+    if (!options.small) {
+      const [lx, ly] = view.toScreen(pose.x, pose.y);
+      const label = el("text", { class: "label", x: fmt(lx, 1), y: fmt(ly + 4, 1), "text-anchor": "middle",
+        fill: o.goal ? "#fff" : "#1d2330" }, g);
+      label.textContent = o.name;
+    }
+  }
+  if (robot) {
+    for (const [x0, x1, y0, y1] of GRIPPER_PARTS) {
+      el("polygon", { points: rectangle(view, robot.x, robot.y, robot.yaw, x0, x1, y0, y1),
+        fill: "#f59e0b", stroke: "#92400e", "stroke-width": 1, "pointer-events": "none" }, svg);
+    }
+  }
+  if (options.target) {
+    const [cx, cy] = view.toScreen(options.target.x, options.target.y);
+    const from = options.selected && poses[options.selected];
+    if (from) {
+      const [fx, fy] = view.toScreen(from.x, from.y);
+      el("line", { x1: fmt(fx, 1), y1: fmt(fy, 1), x2: fmt(cx, 1), y2: fmt(cy, 1), stroke: "#d97706",
+        "stroke-width": 2, "pointer-events": "none" }, svg);
+    }
+    el("circle", { class: "target", cx: fmt(cx, 1), cy: fmt(cy, 1),
+      r: fmt(options.diameter / 2 * view.scale, 1) }, svg);
+  }
+  return view;
+}
+
+// ---- rendering --------------------------------------------------------------------------
+
+function render() {
+  updateFocus();
+  renderHeader();
+  renderQueue();
+  renderScene();
+  renderFleet();
+}
+
+function renderHeader() {
+  const select = $("policy");
+  const snapshot = state.snapshot;
+  if (!snapshot) return;
+  if (select.options.length !== snapshot.policies.length) {
+    select.replaceChildren(...snapshot.policies.map((p) => new Option(p, p)));
+  }
+  if (document.activeElement !== select) select.value = snapshot.policy;
+}
+
+function elapsed() { return (performance.now() - state.receivedAt) / 1000; }
+
+function renderQueue() {
+  const list = $("queue");
+  const requests = state.snapshot?.requests || [];
+  $("queue-count").textContent = requests.length ? `(${requests.length})` : "";
+  list.replaceChildren();
+  if (requests.length === 0) { html("li", "empty", "No robot is waiting.", list); return; }
+  const dt = elapsed();
+  for (const r of requests) {
+    const theirs = r.state === "claimed" && r.operator !== operatorName;
+    const li = html("li", (r.request_id === state.focusedId ? "focused" : "") + (theirs ? " theirs" : ""), undefined, list);
+    li.dataset.id = r.request_id;
+    const top = html("div", "top", undefined, li);
+    html("span", "robot", r.robot_id, top);
+    const wait = r.waiting_s + dt;
+    html("span", "wait" + (wait > 30 ? " long" : ""), `waiting ${fmt(wait, 0)} s`, top);
+    const left = r.time_left_s - (r.budget_runs_while_waiting ? dt : 0);
+    html("div", "meta", `${fmt(Math.max(0, left), 0)} s of budget left · ${r.actions_so_far} actions` +
+      (r.last_outcome ? ` · last: ${r.last_outcome}` : ""), li);
+    if (theirs) html("div", "meta", `being answered by ${r.operator}`, li);
+    else if (r.deferred) html("div", "meta", "deferred (later)", li);
+  }
+}
+
+function currentPoses(request) {
+  const poses = {};
+  for (const o of request.observation.objects) poses[o.name] = o;
+  return poses;
+}
+
+function renderScene() {
+  const r = focused();
+  const svg = $("scene");
+  const buttons = ["send", "reach", "later", "cancel"].map($);
+  if (!r || !r.observation) {
+    $("scene-title").textContent = "No request waiting";
+    $("scene-info").textContent = "";
+    $("action").textContent = "";
+    svg.replaceChildren();
+    state.sceneKey = null;
+    buttons.forEach((b) => { b.disabled = true; });
+    return;
+  }
+  buttons.forEach((b) => { b.disabled = state.watch; });
+  // Redraw only when what is drawn changed: a click must not land on a replaced element.
+  const box = svg.getBoundingClientRect();
+  const key = JSON.stringify([r.request_id, state.selected, state.target, state.reach, box.width, box.height]);
+  if (key === state.sceneKey) return;
+  state.sceneKey = key;
+  $("scene-title").textContent = `${r.robot_id} asks for an action`;
+  $("scene-info").textContent = `${r.observation.scene.name} · request ${r.request_id} · ` +
+    `${r.actions_so_far} actions so far` + (r.last_outcome ? ` · last: ${r.last_outcome}` : "");
+  const view = drawScene(svg, r.observation.scene, currentPoses(r), r.observation.robot, {
+    selected: state.selected, target: state.target, diameter: state.snapshot.target_diameter_m,
+  });
+  svg.onclick = state.watch ? null : (event) => onSceneClick(event, r, view);
+  $("action").textContent = describeAction();
+}
+
+function describeAction() {
+  if (state.watch) return "Watching: the synthetic operator answers. Open ?operator=NAME to answer.";
+  if (state.reach) return "Reach for the goal — Enter to send";
+  if (state.selected && state.target)
+    return `Push ${state.selected} to (${fmt(state.target.x)}, ${fmt(state.target.y)}) — Enter to send`;
+  if (state.selected) return `Push ${state.selected}: click where it should go`;
+  return "Click an object to push, or the goal to reach for it.";
+}
+
+function renderFleet() {
+  const fleet = $("fleet");
+  const robots = state.snapshot?.robots || [];
+  const asking = new Set((state.snapshot?.requests || []).map((r) => r.robot_id));
+  const focus = focused();
+  fleet.replaceChildren();
+  const waiting = {};
+  for (const r of state.snapshot?.requests || []) waiting[r.robot_id] = r;
+  const dt = elapsed();
+  for (const robot of robots) {
+    // While it waits, a robot reports nothing: its time used comes from its request.
+    const request = waiting[robot.robot_id];
+    const usedS = request && request.budget_runs_while_waiting
+      ? robot.budget_s - (request.time_left_s - dt) : robot.used_s;
+    const tile = html("div", "tile" + (asking.has(robot.robot_id) ? " asking" : "") +
+      (focus && focus.robot_id === robot.robot_id ? " focused" : "") + (robot.alive ? "" : " lost"), undefined, fleet);
+    tile.dataset.robot = robot.robot_id;
+    html("span", "name", robot.robot_id, tile);
+    html("span", "state", robot.alive ? (robot.state + (robot.phase ? ": " + robot.phase : "")) : "lost", tile);
+    const svg = el("svg", { "data-robot": robot.robot_id }, tile);
+    const bar = html("div", "bar", undefined, tile);
+    const used = robot.budget_s > 0 ? Math.min(1, usedS / robot.budget_s) : 0;
+    html("div", "", undefined, bar).style.width = `${fmt(100 * used, 1)}%`;
+    html("div", "meta", `${fmt(usedS, 0)} / ${fmt(robot.budget_s, 0)} s used · ${robot.actions} actions`, tile);
+    const last = robot.last_action;
+    if (last) {
+      const outcome = last.outcome || "";
+      const what = last.object ? `${last.object} → (${fmt(last.x)}, ${fmt(last.y)})` : "reach";
+      html("div", "meta " + (outcome === "succeeded" ? "outcome-succeeded" : "outcome-failed"),
+        `last: ${what}: ${outcome}`, tile);
+    }
+    if (robot.scene) {
+      const poses = {};
+      if (robot.pose) robot.scene.objects.forEach((o, i) => {
+        const xy = robot.pose.objects[i];
+        if (xy) poses[o.name] = { x: xy[0], y: xy[1], yaw: o.yaw };
+      });
+      drawScene(svg, robot.scene, poses, robot.pose ? robot.pose.robot : robot.scene.robot, { small: true });
+    }
+  }
+}
+
+// ---- operator actions -------------------------------------------------------------------
+
+function showMessage(text, error) {
+  const m = $("message");
+  m.textContent = text;
+  m.className = error ? "error" : "ok";
+}
+
+function clearAction() {
+  state.selected = null;
+  state.target = null;
+  state.reach = false;
+}
+
+function objectAt(event) {
+  const g = event.target.closest && event.target.closest(".object");
+  return g ? g.dataset.name : null;
+}
+
+function onSceneClick(event, request, view) {
+  const scene = request.observation.scene;
+  const name = objectAt(event);
+  if (name) {
+    const object = scene.objects.find((o) => o.name === name);
+    if (object.goal) { stageReach(); return; }
+    state.selected = name;
+    state.reach = false;
+    state.target = null;
+    showMessage("", false);
+    renderScene();
+    return;
+  }
+  if (!state.selected) { showMessage("select an object to push first (click it, or press Tab)", true); return; }
+  const box = $("scene").getBoundingClientRect();
+  const [x, y] = view.toWorld(event.clientX - box.left, event.clientY - box.top);
+  placeTarget(scene, x, y);
+}
+
+function placeTarget(scene, x, y) {
+  const s = scene.shelf;
+  if (!inside(s, x, y)) {
+    showMessage(`the target (${fmt(x)}, ${fmt(y)}) is outside the shelf: x must be within ` +
+      `[${fmt(s.x_min)}, ${fmt(s.x_max)}] and y within [${fmt(s.y_min)}, ${fmt(s.y_max)}]`, true);
+    return;
+  }
+  state.target = { x, y };
+  showMessage("", false);
+  renderScene();
+}
+
+function stageReach() {
+  if (!focused()) return;
+  clearAction();
+  state.reach = true;
+  showMessage("", false);
+  renderScene();
+}
+
+function sendAction() {
+  const r = focused();
+  if (!r) return;
+  if (state.reach) {
+    send({ op: "answer", request_id: r.request_id, reach: true });
+    return;
+  }
+  if (!state.selected) { showMessage("nothing to send: select an object and a target, or reach (R)", true); return; }
+  if (!state.target) { showMessage(`choose where ${state.selected} should go: click a point on the shelf`, true); return; }
+  const scene = r.observation.scene;
+  const object = scene.objects.find((o) => o.name === state.selected);
+  if (!object || object.goal) { showMessage(`${state.selected} cannot be pushed: it is the goal`, true); return; }
+  if (!inside(scene.shelf, state.target.x, state.target.y)) { showMessage("the target is outside the shelf", true); return; }
+  send({ op: "answer", request_id: r.request_id, object: state.selected, x: state.target.x, y: state.target.y });
+}
+
+function later() {
+  const r = focused();
+  if (!r) return;
+  send({ op: "later", request_id: r.request_id });
+  state.claimRefused.add(r.request_id);  // not again until the queue changes
+  setTimeout(() => state.claimRefused.delete(r.request_id), 1000);
+  state.focusedId = null;
+  clearAction();
+  render();
+}
+
+function cycleObject(step) {
+  const r = focused();
+  if (!r) return;
+  const movable = r.observation.scene.objects.filter((o) => !o.goal).map((o) => o.name);
+  if (movable.length === 0) return;
+  const at = movable.indexOf(state.selected);
+  state.selected = movable[(at + step + movable.length) % movable.length];
+  state.reach = false;
+  state.target = null;
+  renderScene();
+}
+
+function nudge(dx, dy) {
+  const r = focused();
+  if (!r || !state.selected) return;
+  const poses = currentPoses(r);
+  const from = state.target || poses[state.selected];
+  placeTarget(r.observation.scene, from.x + dx, from.y + dy);
+}
+
+// Arrow keys move the target on screen: up is into the shelf.
+function arrowDelta(key, step, shelf) {
+  const screen = { ArrowUp: [0, -1], ArrowDown: [0, 1], ArrowLeft: [-1, 0], ArrowRight: [1, 0] }[key];
+  const view = makeView(shelf, 100, 100, 0);
+  const [x0, y0] = view.toWorld(50, 50);
+  const [x1, y1] = view.toWorld(50 + screen[0], 50 + screen[1]);
+  const n = Math.hypot(x1 - x0, y1 - y0);
+  return [(x1 - x0) / n * step, (y1 - y0) / n * step];
+}
+
+document.addEventListener("keydown", (event) => {
+  if (event.target.tagName === "SELECT" || state.watch) return;
+  const r = focused();
+  switch (event.key) {
+    case "Enter": sendAction(); break;
+    case "Escape": clearAction(); showMessage("", false); renderScene(); break;
+    case "r": case "R": stageReach(); break;
+    case "l": case "L": later(); break;
+    case "Tab": cycleObject(event.shiftKey ? -1 : 1); break;
+    case "P":
+      if (state.snapshot) {
+        const p = state.snapshot.policies;
+        send({ op: "policy", name: p[(p.indexOf(state.snapshot.policy) + 1) % p.length] });
+      }
+      break;
+    case "ArrowUp": case "ArrowDown": case "ArrowLeft": case "ArrowRight":
+      if (!r) return;
+      nudge(...arrowDelta(event.key, event.shiftKey ? 5 * NUDGE_M : NUDGE_M, r.observation.scene.shelf));
+      break;
+    default: return;
+  }
+  event.preventDefault();
+});
+
+$("send").onclick = sendAction;
+$("reach").onclick = stageReach;
+$("later").onclick = later;
+$("cancel").onclick = () => { clearAction(); showMessage("", false); renderScene(); };
+$("policy").onchange = (event) => send({ op: "policy", name: event.target.value });
+window.addEventListener("resize", () => render());
+setInterval(() => { renderQueue(); renderFleet(); }, 500);  // live waiting and used times
+
+connect();

@@ -1,0 +1,31 @@
+// OperatorCommands: the terminal's command protocol, one JSON object per command, the same over
+// the WebSocket (pages) and POST /api/command (the text client). Every command is carried out
+// through the OperatorClient, which refuses what is not this operator's to do.
+//
+//   {"op": "claim",  "request_id": ID}
+//   {"op": "answer", "request_id": ID, "reach": true}
+//   {"op": "answer", "request_id": ID, "object": NAME, "x": X, "y": Y}
+//   {"op": "later",  "request_id": ID}
+//   {"op": "drawn",  "request_ids": [ID, ...]}
+//   {"op": "policy", "name": POLICY}
+// Optional in each: "seq" (echoed in the reply). The reply is
+//   {"type": "result", "op": OP, "seq": SEQ, "request_id": ID, "ok": true|false, "error": WHY}.
+// An answer to a request nobody holds claims it on the way, so one command is enough from a
+// script; a request another operator holds is refused with that operator's name.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include <orchestrator/operator_client.h>
+
+namespace gf::terminal {
+
+// Parses and carries out one command for `operator_id`; never throws: malformed commands get a
+// reply with ok false and the reason.
+// A page that only watches may report what it drew and nothing else.
+nlohmann::json RunCommand(orchestrator::OperatorClient& client, const std::string& operator_id,
+                          const std::string& text, bool watch_only = false);
+
+}  // namespace gf::terminal

@@ -1,0 +1,126 @@
+#include <chrono>
+#include <utility>  // before Boost.Asio 1.74, whose awaitable.hpp uses std::exchange unincluded
+
+#include <boost/asio.hpp>
+#include <boost/beast.hpp>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <terminal/http_client.h>
+#include <terminal/server.h>
+
+#include "fake_fleet.h"
+
+namespace gf::terminal {
+namespace {
+
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+namespace net = boost::asio;
+using nlohmann::json;
+using ::testing::HasSubstr;
+
+class TerminalServerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fleet.AddRequest(MakeRequest("a", "r1", 1));
+    auto started = TerminalServer::Start({"127.0.0.1", 0}, fleet, fleet);
+    ASSERT_TRUE(started.ok()) << started.message();
+    server = std::move(started).value();
+  }
+  HttpReply Get(const std::string& target) {
+    auto r = HttpCall("127.0.0.1", server->port(), "GET", target);
+    EXPECT_TRUE(r.ok()) << r.message();
+    return r.ok() ? *r : HttpReply{};
+  }
+  FakeFleet fleet;
+  std::unique_ptr<TerminalServer> server;
+};
+
+TEST_F(TerminalServerTest, ServesThePageItsAssetsAndTheSnapshot) {
+  EXPECT_NE(server->port(), 0);
+  EXPECT_EQ(server->url(), "http://127.0.0.1:" + std::to_string(server->port()) + "/");
+  const HttpReply page = Get("/");
+  EXPECT_EQ(page.status, 200);
+  EXPECT_THAT(page.body, HasSubstr("<script src=\"/terminal.js\">"));
+  EXPECT_THAT(Get("/terminal.js").body, HasSubstr("new WebSocket"));
+  EXPECT_THAT(Get("/terminal.css").body, HasSubstr("#queue"));
+  const json snapshot = json::parse(Get("/api/snapshot").body);
+  ASSERT_EQ(snapshot["requests"].size(), 1u);
+  EXPECT_EQ(snapshot["requests"][0]["request_id"], "a");
+  const HttpReply missing = Get("/nothing-here");
+  EXPECT_EQ(missing.status, 404);
+  EXPECT_THAT(missing.body, HasSubstr("no such page: /nothing-here"));
+}
+
+TEST_F(TerminalServerTest, CommandsOverHttpAnswerOrSayWhyNot) {
+  auto refused = HttpCall("127.0.0.1", server->port(), "POST", "/api/command?operator=cli",
+                          R"({"op": "answer", "request_id": "zzz", "reach": true})");
+  ASSERT_TRUE(refused.ok()) << refused.message();
+  EXPECT_EQ(refused->status, 409);
+  EXPECT_THAT(refused->body, HasSubstr("no request zzz"));
+  auto answered = HttpCall("127.0.0.1", server->port(), "POST", "/api/command?operator=cli",
+                           R"({"op": "answer", "request_id": "a", "reach": true})");
+  ASSERT_TRUE(answered.ok());
+  EXPECT_EQ(answered->status, 200) << answered->body;
+  ASSERT_EQ(fleet.answers().size(), 1u);
+  EXPECT_TRUE(fleet.answers()[0].reach);
+}
+
+TEST_F(TerminalServerTest, APortInUseIsAClearError) {
+  auto second = TerminalServer::Start({"127.0.0.1", server->port()}, fleet, fleet);
+  ASSERT_FALSE(second.ok());
+  EXPECT_THAT(second.message(), HasSubstr("cannot listen on 127.0.0.1:"));
+  auto bad = TerminalServer::Start({"localhost-ish", 0}, fleet, fleet);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_THAT(bad.message(), HasSubstr("is not an IP address"));
+}
+
+TEST_F(TerminalServerTest, NobodyListeningIsAClearErrorForTheClient) {
+  const uint16_t port = server->port();
+  server.reset();
+  auto r = HttpCall("127.0.0.1", port, "GET", "/api/snapshot");
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.message(), HasSubstr("cannot reach the orchestrator's terminal at 127.0.0.1:"));
+}
+
+// A page's WebSocket: hello, the snapshot, a new snapshot when the queue changes, replies to
+// commands.
+TEST_F(TerminalServerTest, PagesGetSnapshotsPushedAndRepliesToCommands) {
+  net::io_context ioc;
+  net::ip::tcp::resolver resolver(ioc);
+  websocket::stream<beast::tcp_stream> ws(ioc);
+  beast::get_lowest_layer(ws).expires_after(std::chrono::seconds(10));
+  beast::get_lowest_layer(ws).connect(
+      resolver.resolve("127.0.0.1", std::to_string(server->port())));
+  ws.handshake("127.0.0.1", "/ws?operator=alice");
+  auto read = [&] {
+    beast::flat_buffer buffer;
+    ws.read(buffer);
+    return json::parse(beast::buffers_to_string(buffer.data()));
+  };
+  const json hello = read();
+  EXPECT_EQ(hello["type"], "hello");
+  EXPECT_EQ(hello["operator"], "alice");
+  const json first = read();
+  EXPECT_EQ(first["type"], "snapshot");
+  EXPECT_EQ(first["requests"].size(), 1u);
+
+  fleet.AddRequest(MakeRequest("b", "r2", 2));
+  json next = read();
+  while (next["type"] == "snapshot" && next["requests"].size() < 2) next = read();
+  EXPECT_EQ(next["requests"][1]["request_id"], "b");
+
+  ws.write(net::buffer(std::string(R"({"op": "claim", "request_id": "b", "seq": 7})")));
+  json reply = read();
+  while (reply["type"] != "result") reply = read();
+  EXPECT_TRUE(reply["ok"].get<bool>()) << reply.dump();
+  EXPECT_EQ(reply["seq"], 7);
+  const auto open = fleet.OpenRequests();
+  ASSERT_EQ(open.size(), 2u);
+  EXPECT_EQ(open[1].operator_id, "alice");
+  ws.close(websocket::close_code::normal);
+}
+
+}  // namespace
+}  // namespace gf::terminal

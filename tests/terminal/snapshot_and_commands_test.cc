@@ -1,0 +1,139 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <terminal/operator_commands.h>
+#include <terminal/snapshot.h>
+
+#include "fake_fleet.h"
+
+namespace gf::terminal {
+namespace {
+
+using nlohmann::json;
+using ::testing::HasSubstr;
+constexpr int64_t kSecond = 1'000'000'000;
+
+TEST(SnapshotTest, ListsRequestsInTheGivenOrderWithLiveTimes) {
+  operator_queue::Request a = MakeRequest("a", "r1", 10 * kSecond);
+  a.deadline_ns = a.created_ns + 100 * kSecond;  // wall budget: runs while waiting
+  a.state = operator_queue::RequestState::kClaimed;
+  a.operator_id = "web-1";
+  operator_queue::Request b = MakeRequest("b", "r2", 12 * kSecond);  // CPU budget
+  b.observation_json = "not json";
+  operator_queue::Request gone = MakeRequest("c", "r3", 5 * kSecond);
+  gone.state = operator_queue::RequestState::kWithdrawn;
+  gone.end_reason = "worker lost";
+  gone.ended_ns = 20 * kSecond;
+  const json s = Snapshot({b, a}, {gone}, {}, "least-slack", 40 * kSecond);
+  ASSERT_EQ(s["closed"].size(), 1u);
+  EXPECT_EQ(s["closed"][0]["state"], "withdrawn");
+  EXPECT_EQ(s["closed"][0]["reason"], "worker lost");
+  EXPECT_DOUBLE_EQ(s["closed"][0]["ended_ms"].get<double>(), 20'000.0);
+  ASSERT_EQ(s["requests"].size(), 2u);
+  EXPECT_EQ(s["requests"][0]["request_id"], "b");
+  EXPECT_TRUE(s["requests"][0]["observation"].is_null());
+  EXPECT_DOUBLE_EQ(s["requests"][0]["time_left_s"].get<double>(), 100.0);
+  EXPECT_FALSE(s["requests"][0]["budget_runs_while_waiting"].get<bool>());
+  const json& r = s["requests"][1];
+  EXPECT_EQ(r["state"], "claimed");
+  EXPECT_EQ(r["operator"], "web-1");
+  EXPECT_DOUBLE_EQ(r["waiting_s"].get<double>(), 30.0);
+  EXPECT_DOUBLE_EQ(r["time_left_s"].get<double>(), 70.0);
+  EXPECT_EQ(r["observation"]["scene"]["name"], "s");
+  EXPECT_EQ(s["policy"], "least-slack");
+  EXPECT_EQ(s["policies"].size(), 4u);
+  EXPECT_DOUBLE_EQ(s["target_diameter_m"].get<double>(), 0.2);
+}
+
+TEST(SnapshotTest, RobotsCarryTheirSceneAndLatestPoses) {
+  orchestrator::RobotView v;
+  v.worker.robot_id = "r1";
+  v.worker.alive = true;
+  v.worker.state = "executing";
+  v.scene_json = R"({"name": "paper-s1"})";
+  v.objects_xy = {1.0, 2.0, 3.0, 4.0};
+  v.robot_x = 1.2;
+  v.pose_ns = 5 * kSecond;
+  v.last_action_json = R"({"object": "o4", "outcome": "succeeded"})";
+  orchestrator::RobotView idle;
+  idle.worker.robot_id = "r2";
+  const json s = Snapshot({}, {}, {v, idle}, "fifo", 6 * kSecond);
+  ASSERT_EQ(s["robots"].size(), 2u);
+  const json& r = s["robots"][0];
+  EXPECT_EQ(r["scene"]["name"], "paper-s1");
+  EXPECT_EQ(r["pose"]["objects"], json::parse("[[1.0, 2.0], [3.0, 4.0]]"));
+  EXPECT_DOUBLE_EQ(r["pose"]["robot"]["x"].get<double>(), 1.2);
+  EXPECT_EQ(r["last_action"]["outcome"], "succeeded");
+  EXPECT_TRUE(s["robots"][1]["pose"].is_null());
+  EXPECT_TRUE(s["robots"][1]["scene"].is_null());
+}
+
+class CommandsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fleet.AddRequest(MakeRequest("a", "r1", 1));
+    fleet.AddRequest(MakeRequest("b", "r2", 2));
+  }
+  json Run(const std::string& op, const std::string& text) { return RunCommand(fleet, op, text); }
+  FakeFleet fleet;
+};
+
+TEST_F(CommandsTest, MalformedCommandsAreRefusedWithTheReason) {
+  auto error = [&](const std::string& text) {
+    const json reply = Run("op", text);
+    EXPECT_FALSE(reply["ok"].get<bool>()) << text;
+    return reply.value("error", std::string());
+  };
+  EXPECT_THAT(error("{nope"), HasSubstr("must be a JSON object"));
+  EXPECT_THAT(error("[1]"), HasSubstr("must be a JSON object"));
+  EXPECT_THAT(error(R"({"request_id": "a"})"), HasSubstr("needs \"op\""));
+  EXPECT_THAT(error(R"({"op": "fly", "request_id": "a"})"), HasSubstr("unknown command \"fly\""));
+  EXPECT_THAT(error(R"({"op": "claim"})"), HasSubstr("\"request_id\" must be"));
+  EXPECT_THAT(error(R"({"op": "answer", "request_id": "a", "object": "o1", "x": 1})"),
+              HasSubstr("\"y\" must be a number"));
+  EXPECT_THAT(error(R"({"op": "answer", "request_id": "a", "x": 1, "y": 2})"),
+              HasSubstr("a push needs \"object\""));
+  EXPECT_THAT(error(R"({"op": "answer", "request_id": "a", "reach": "yes"})"),
+              HasSubstr("\"reach\" must be true or false"));
+  EXPECT_THAT(error(R"({"op": "drawn", "request_ids": "a"})"), HasSubstr("must be an array"));
+  EXPECT_TRUE(fleet.answers().empty());
+}
+
+TEST_F(CommandsTest, RepliesEchoTheSequenceNumber) {
+  const json reply = Run("op", R"({"op": "claim", "request_id": "a", "seq": 42})");
+  EXPECT_TRUE(reply["ok"].get<bool>()) << reply.dump();
+  EXPECT_EQ(reply["seq"], 42);
+  EXPECT_EQ(reply["op"], "claim");
+  EXPECT_EQ(reply["request_id"], "a");
+}
+
+TEST_F(CommandsTest, AnswersReachTheClientAndAreRefusedForAnotherOperatorsRequest) {
+  ASSERT_TRUE(Run("web-1", R"({"op": "claim", "request_id": "a"})")["ok"].get<bool>());
+  const json theirs = Run("web-2", R"({"op": "answer", "request_id": "a", "reach": true})");
+  EXPECT_FALSE(theirs["ok"].get<bool>());
+  EXPECT_THAT(theirs["error"].get<std::string>(), HasSubstr("being answered by web-1"));
+  const json push =
+      Run("web-2", R"({"op": "answer", "request_id": "b", "object": "o4", "x": 1.5, "y": 0.1})");
+  EXPECT_TRUE(push["ok"].get<bool>()) << push.dump();
+  ASSERT_EQ(fleet.answers().size(), 1u);
+  EXPECT_EQ(fleet.answers()[0].object, "o4");
+  EXPECT_DOUBLE_EQ(fleet.answers()[0].x, 1.5);
+  EXPECT_DOUBLE_EQ(fleet.answers()[0].y, 0.1);
+  EXPECT_FALSE(fleet.answers()[0].reach);
+  const json invalid =
+      Run("web-1", R"({"op": "answer", "request_id": "a", "object": "goal", "x": 1, "y": 0})");
+  EXPECT_THAT(invalid["error"].get<std::string>(), HasSubstr("is the goal"));
+}
+
+TEST_F(CommandsTest, LaterDrawnAndPolicyGoThroughTheClient) {
+  EXPECT_TRUE(Run("web-1", R"({"op": "later", "request_id": "a"})")["ok"].get<bool>());
+  EXPECT_EQ(fleet.OpenRequests().front().request_id, "b");
+  EXPECT_TRUE(Run("web-1", R"({"op": "drawn", "request_ids": ["a", "b", 3]})")["ok"].get<bool>());
+  EXPECT_EQ(fleet.drawn(), (std::vector<std::string>{"a", "b"}));
+  EXPECT_TRUE(Run("web-1", R"({"op": "policy", "name": "robot-rr"})")["ok"].get<bool>());
+  EXPECT_EQ(fleet.policy(), "robot-rr");
+  EXPECT_THAT(Run("web-1", R"({"op": "policy", "name": "lifo"})")["error"].get<std::string>(),
+              HasSubstr("unknown queue policy 'lifo'"));
+}
+
+}  // namespace
+}  // namespace gf::terminal
