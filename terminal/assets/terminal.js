@@ -221,6 +221,17 @@ function drawScene(svg, scene, poses, robot, options) {
     y_min: [[shelf.x_min - t, shelf.x_max + t, shelf.y_min - t, shelf.y_min]],
     y_max: [[shelf.x_min - t, shelf.x_max + t, shelf.y_max, shelf.y_max + t]],
   };
+  const open = {  // the open side, dashed
+    x_min: [[shelf.x_min, shelf.y_min], [shelf.x_min, shelf.y_max]],
+    x_max: [[shelf.x_max, shelf.y_min], [shelf.x_max, shelf.y_max]],
+    y_min: [[shelf.x_min, shelf.y_min], [shelf.x_max, shelf.y_min]],
+    y_max: [[shelf.x_min, shelf.y_max], [shelf.x_max, shelf.y_max]],
+  }[shelf.open_side];
+  if (open) {
+    const [[ax, ay], [bx, by]] = open.map(([x, y]) => view.toScreen(x, y));
+    el("line", { x1: fmt(ax, 1), y1: fmt(ay, 1), x2: fmt(bx, 1), y2: fmt(by, 1), stroke: "#9aa1ae",
+      "stroke-width": 1.5, "stroke-dasharray": "6 5", "pointer-events": "none" }, svg);
+  }
   for (const [side, rects] of Object.entries(walls)) {
     if (side === shelf.open_side) continue;
     for (const [x0, x1, y0, y1] of rects) {

@@ -224,12 +224,12 @@ class TerminalInTheBrowser(unittest.TestCase):
         self.click_world(self.page, shelf, shelf["x_min"] - 0.05, (shelf["y_min"] + shelf["y_max"]) / 2)
         message = wait_for("the reason", lambda: self.message(self.page))
         self.assertIn("outside the shelf", message)
+        self.shot(self.page, "terminal-invalid-target")
         self.page.find_element(By.TAG_NAME, "body").send_keys(Keys.ENTER)
         time.sleep(1.0)
         still = [r for r in self.fetch_snapshot()["requests"] if r["request_id"] == request["request_id"]]
         self.assertEqual(len(still), 1, "the request must still be open: nothing was sent")
         self.assertEqual(still[0]["state"], "claimed")
-        self.shot(self.page, "terminal-invalid-target")
         # A client that sends it anyway is refused by the orchestrator, with the reason.
         self.page.execute_script(
             "send({op: 'answer', request_id: arguments[0], object: arguments[1], x: 9.0, y: 9.0});",
