@@ -53,7 +53,8 @@ class FleetProcessTest : public ::testing::Test {
     return Start(args);
   }
 
-  // Starts guidefleet with `arguments` on this test's database (and DDS domain); output is appended
+  // Starts guidefleet with `arguments` on this test's database (and DDS domain, and a free terminal
+  // port); output is appended
   // to files in the test directory.
   pid_t Start(const std::vector<std::string>& arguments) {
     std::vector<std::string> args = {GUIDEFLEET_BINARY};
@@ -61,6 +62,9 @@ class FleetProcessTest : public ::testing::Test {
     args.insert(args.end(), {"--db", db_});
     if (arguments.front() != "submit")
       args.insert(args.end(), {"--domain", std::to_string(domain_)});
+    // The operator terminal on a free port: tests run side by side.
+    if (arguments.front() == "run" || arguments.front() == "serve")
+      args.insert(args.end(), {"--port", "0"});
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
