@@ -13,5 +13,6 @@ void RegisterPlanCommand(CLI::App& root, int& exit_code);
 void RegisterBenchCommands(CLI::App& root, int& exit_code);
 void RegisterFleetCommands(CLI::App& root, int& exit_code);
 void RegisterQueueCommands(CLI::App& root, int& exit_code);
+void RegisterReportCommand(CLI::App& root, int& exit_code);
 
 }  // namespace gf::cli

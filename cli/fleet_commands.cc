@@ -11,6 +11,8 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <reports/report_html.h>
+#include <reports/report_json.h>
 #include <signal.h>
 #include <spdlog/spdlog.h>
 #include <sys/prctl.h>
@@ -20,6 +22,7 @@
 #include <analytics/recorder.h>
 #include <cli/commands.h>
 #include <cli/positive.h>
+#include <cli/report_source.h>
 #include <core/statistics.h>
 #include <operator_queue/policy.h>
 #include <orchestrator/automatic_operator.h>
@@ -68,6 +71,7 @@ struct OperatorArgs {
   std::string bind = "127.0.0.1";
   uint16_t port = 8080;
   double claim_timeout_s = 60.0;
+  std::string experiment;  // the reports at /reports cover this experiment (empty: all)
   void Register(CLI::App& app, const std::string& kind_help) {
     app.add_option("--operator", kind, kind_help)->check(CLI::IsMember({"synthetic", "human"}));
     app.add_option("--policy", policy,
@@ -216,8 +220,17 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
   auto fleet = orchestrator::Fleet::Create(dds.Options(), *session->recorder, queue);
   if (!fleet.ok()) return fail(fleet.message());
   session->fleet = std::move(fleet).value();
-  auto terminal = terminal::TerminalServer::Start({op.bind, op.port, op.kind == "synthetic"},
-                                                  *session->fleet, *session->fleet);
+  terminal::TerminalOptions options{op.bind, op.port, op.kind == "synthetic", {}};
+  options.reports =
+      [db, experiment = op.experiment](const std::string& format) -> core::Result<std::string> {
+    reports::ReportQuery query;
+    query.experiment = experiment;
+    auto report = BuildReportFrom(db, query);
+    if (!report.ok()) return report.status();
+    return format == "json" ? reports::ReportJson(*report).dump(2) + "\n"
+                            : reports::ReportHtml(*report, /*live=*/true);
+  };
+  auto terminal = terminal::TerminalServer::Start(options, *session->fleet, *session->fleet);
   if (terminal.ok()) {
     session->terminal = std::move(terminal).value();
     fmt::print(stderr, "operator terminal: {} (queue order: {})\n", session->terminal->url(),
@@ -259,6 +272,7 @@ int RunExperiment(const RunArgs& args) {
   OperatorArgs op = args.op;
   op.kind = experiment->operator_kind;
   op.policy = experiment->policy;
+  op.experiment = experiment->name;
   CatchStopSignals();
   int robots = args.robots;
   for (const auto& c : experiment->conditions) robots = std::max(robots, c.robots);
@@ -286,6 +300,8 @@ int RunExperiment(const RunArgs& args) {
                session->synthetic->busy_s(), report->wall_s);
   }
   PrintSummary(session->ledger->db(), report->experiment_id);
+  fmt::print("\nmore: guidefleet report {} --experiment {} [--format html --out report.html]\n",
+             args.db, experiment->name);
   return report->stopped ? 130 : 0;
 }
 

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   gf::cli::RegisterBenchCommands(app, exit_code);
   gf::cli::RegisterFleetCommands(app, exit_code);
   gf::cli::RegisterQueueCommands(app, exit_code);
+  gf::cli::RegisterReportCommand(app, exit_code);
 
   app.parse_complete_callback([&] {
     auto logger = spdlog::stderr_color_mt("guidefleet");

@@ -30,4 +30,56 @@ Interval WilsonInterval(int successes, int trials, double z) {
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
+double StudentT975(double df) {
+  // t_{0.975} for df = 1..30.
+  static constexpr double kTable[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
+                                      2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
+                                      2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+                                      2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
+  constexpr double kInfinity = 1.959964;
+  if (!(df > 0.0)) return kTable[0];
+  if (df <= 1.0) return kTable[0];
+  // Linear in 1/df between neighbours (and between df 30 and infinity).
+  auto at = [&](int d) { return d <= 30 ? kTable[d - 1] : kInfinity; };
+  const int lo = static_cast<int>(std::floor(df));
+  if (lo >= 30) {
+    return kInfinity + (kTable[29] - kInfinity) * (30.0 / df);
+  }
+  const double x = 1.0 / df, x0 = 1.0 / lo, x1 = 1.0 / (lo + 1);
+  return at(lo + 1) + (at(lo) - at(lo + 1)) * (x - x1) / (x0 - x1);
+}
+
+Interval MeanInterval(const std::vector<double>& values) {
+  const double mean = Mean(values);
+  if (values.size() < 2) return {std::nan(""), std::nan("")};
+  const double n = static_cast<double>(values.size());
+  const double half = StudentT975(n - 1.0) * SampleStdDev(values) / std::sqrt(n);
+  return {mean - half, mean + half};
+}
+
+Interval ProportionDifferenceInterval(int successes_a, int trials_a, int successes_b,
+                                      int trials_b) {
+  const double pa = trials_a > 0 ? static_cast<double>(successes_a) / trials_a : 0.0;
+  const double pb = trials_b > 0 ? static_cast<double>(successes_b) / trials_b : 0.0;
+  const Interval a = WilsonInterval(successes_a, trials_a);
+  const Interval b = WilsonInterval(successes_b, trials_b);
+  const double d = pa - pb;
+  return {d - std::sqrt((pa - a.low) * (pa - a.low) + (b.high - pb) * (b.high - pb)),
+          d + std::sqrt((a.high - pa) * (a.high - pa) + (pb - b.low) * (pb - b.low))};
+}
+
+Interval MeanDifferenceInterval(const std::vector<double>& a, const std::vector<double>& b) {
+  const double d = Mean(a) - Mean(b);
+  if (a.size() < 2 || b.size() < 2) return {std::nan(""), std::nan("")};
+  const double va = SampleStdDev(a) * SampleStdDev(a) / static_cast<double>(a.size());
+  const double vb = SampleStdDev(b) * SampleStdDev(b) / static_cast<double>(b.size());
+  const double se = std::sqrt(va + vb);
+  if (se == 0.0) return {d, d};
+  const double df =
+      (va + vb) * (va + vb) /
+      (va * va / static_cast<double>(a.size() - 1) + vb * vb / static_cast<double>(b.size() - 1));
+  const double half = StudentT975(df) * se;
+  return {d - half, d + half};
+}
+
 }  // namespace gf::core

@@ -110,6 +110,7 @@ class Server final : public TerminalServer {
   std::string bind_;
   uint16_t port_ = 0;
   bool pages_watch_ = false;
+  std::function<core::Result<std::string>(const std::string&)> reports_;
   std::atomic<int> pages_{0};
   std::set<std::shared_ptr<WsSession>> sessions_;
   std::atomic<bool> stop_{false};
@@ -237,6 +238,7 @@ core::Status Server::Listen(const TerminalOptions& options) {
   bind_ = options.bind;
   port_ = acceptor_.local_endpoint().port();
   pages_watch_ = options.pages_watch;
+  reports_ = options.reports;
   Accept();
   io_thread_ = std::thread([this] { ioc_.run(); });
   broadcaster_ = std::thread([this] { BroadcastLoop(); });
@@ -298,6 +300,16 @@ http::response<http::string_body> Server::Handle(const http::request<http::strin
     }
     if (path == "/api/snapshot") {
       return respond(http::status::ok, "application/json", *CurrentSnapshot());
+    }
+    if (path == "/reports" || path == "/reports.json") {
+      if (!reports_) return respond(http::status::not_found, "text/plain", "no reports here\n");
+      const bool json = path == "/reports.json";
+      auto body = reports_(json ? "json" : "html");
+      if (!body.ok()) {
+        return respond(http::status::service_unavailable, "text/plain", body.message() + "\n");
+      }
+      return respond(http::status::ok, json ? "application/json" : "text/html; charset=utf-8",
+                     std::move(body).value());
     }
   } else if (request.method() == http::verb::post && path == "/api/command") {
     std::string name = QueryValue(target, "operator");

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -22,6 +23,8 @@ struct TerminalOptions {
   uint16_t port = 8080;  // 0: any free port
   // A program answers (the synthetic operator): pages watch unless they name an operator.
   bool pages_watch = false;
+  // The reports (/reports: "html", /reports.json: "json"), built on each request; none if unset.
+  std::function<core::Result<std::string>(const std::string& format)> reports;
 };
 
 class TerminalServer {

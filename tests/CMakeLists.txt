@@ -20,6 +20,7 @@ add_subdirectory(orchestrator)
 add_subdirectory(worker)
 add_subdirectory(cli)
 add_subdirectory(terminal)
+add_subdirectory(reports)
 
 add_test(NAME architecture.DependencyRules
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_dependencies.sh ${PROJECT_SOURCE_DIR})

@@ -19,7 +19,7 @@ forbid() {
   fi
 }
 
-modules="core sim worker hardware idl operator_queue orchestrator analytics terminal cli bench"
+modules="core sim worker hardware idl operator_queue orchestrator analytics reports terminal cli bench"
 others() { for m in $modules; do [ "$m" != "$1" ] && [ -d "$m" ] && echo "$m"; done; }
 
 forbid "only sim/ calls MuJoCo" 'mujoco/' $(others sim)
@@ -37,7 +37,9 @@ forbid "worker does not include the modules above it" '(hardware|operator_queue|
 forbid "nothing includes the CLI" 'cli/' $(others cli)
 forbid "only terminal/ speaks HTTP and WebSocket (Boost.Beast, Asio)" 'boost/(beast|asio)' $(others terminal)
 forbid "terminal sits on the orchestrator's interfaces only" '(sim|worker|hardware|idl|analytics)/' terminal
-forbid "the modules below the terminal never include it" 'terminal/' core sim worker hardware idl operator_queue orchestrator analytics
+forbid "the modules below the terminal never include it" 'terminal/' core sim worker hardware idl operator_queue orchestrator analytics reports
+forbid "reports read the database only" '(sim|worker|hardware|idl|operator_queue|orchestrator|terminal)/' reports
+forbid "the modules below the reports never include them" 'reports/' core sim worker hardware idl operator_queue orchestrator analytics terminal
 # No source file includes another .cc file.
 if grep -rnE --include='*.h' --include='*.cc' '^#include [<"].*\.cc[>"]' $modules tests 2>/dev/null; then
   echo "violation: a .cc file is included"

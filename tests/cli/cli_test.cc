@@ -129,6 +129,21 @@ TEST_F(CliTest, SceneCheckPrintsEveryProblemWithFileAndPath) {
   EXPECT_THAT(missing.out, HasSubstr("nowhere.json: $: cannot read: no such file"));
 }
 
+TEST_F(CliTest, ReportRefusesWhatItCannotReadWithTheReason) {
+  const Outcome missing = Guidefleet("report nowhere.db");
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_THAT(missing.err, HasSubstr("nowhere.db: no such database file"));
+  ASSERT_EQ(Guidefleet("submit builtin:paper-s1 --db empty.db").code, 0);  // a schema, no runs
+  const Outcome empty = Guidefleet("report empty.db");
+  EXPECT_EQ(empty.code, 1);
+  EXPECT_THAT(empty.err, HasSubstr("the database has no experiments yet"));
+  const Outcome compare = Guidefleet("report empty.db --compare parallel");
+  EXPECT_EQ(compare.code, 2);
+  EXPECT_THAT(compare.err, HasSubstr("--compare takes two condition names, A,B"));
+  const Outcome format = Guidefleet("report empty.db --format pdf");
+  EXPECT_EQ(format.code, 2);
+}
+
 TEST_F(CliTest, SceneCheckSurvivesHundredsOfMutatedFiles) {
   constexpr int kFiles = 300;
   std::string files;
@@ -254,7 +269,9 @@ TEST_F(CliTest, PlanRefusesBadInputWithAReason) {
 }
 
 TEST_F(CliTest, RunRefusesABadExperimentFileNamingLineAndKey) {
-  Write("bad.toml", "name = \"bad\"\nrepetitions = \"many\"\n\n[[condition]]\nname = \"c\"\nscenes = \"nowhere\"\n");
+  Write("bad.toml",
+        "name = \"bad\"\nrepetitions = \"many\"\n\n[[condition]]\nname = \"c\"\nscenes = "
+        "\"nowhere\"\n");
   const Outcome run = Guidefleet("run bad.toml --db bad.db");
   EXPECT_EQ(run.code, 2);
   EXPECT_THAT(run.err, HasSubstr("bad.toml:2: repetitions: expected a positive integer"));

@@ -5,5 +5,5 @@ gf_add_test(NAME orchestrator_tests LABELS unit
 # Real processes: an orchestrator and its workers over DDS on loopback, recording to SQLite.
 gf_add_test(NAME fleet_process_tests LABELS integration slow
   SOURCES fleet_process_test.cc
-  LIBS gf_analytics)
+  LIBS gf_analytics gf_reports)
 add_dependencies(fleet_process_tests guidefleet)

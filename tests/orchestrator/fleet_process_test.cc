@@ -7,6 +7,7 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <reports/report.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -157,6 +158,30 @@ TEST_F(FleetProcessTest, QuickExperimentRecordsEveryJobAndEveryRequestsLifecycle
   EXPECT_GT(Count(d, "SELECT COUNT(*) FROM robot_states WHERE state = 'waiting'"), 0);
   EXPECT_GT(Count(d, "SELECT COUNT(*) FROM planning_calls"), 0);
   EXPECT_GT(Count(d, "SELECT COUNT(*) FROM actions"), 0);
+
+  // The report over this real run agrees with the raw tables.
+  reports::ReportQuery query;
+  query.compare_a = "parallel";
+  query.compare_b = "individual";
+  auto report = reports::BuildReport(d, query);
+  ASSERT_TRUE(report.ok()) << report.message();
+  ASSERT_EQ(report->conditions.size(), 2u);
+  for (const auto& c : report->conditions) EXPECT_EQ(c.success.trials, 2) << c.condition;
+  ASSERT_EQ(report->operators.size(), 1u);
+  EXPECT_EQ(report->operators[0].operator_id, "synthetic");
+  EXPECT_EQ(report->operators[0].answered,
+            Count(d, "SELECT COUNT(*) FROM guidance_requests WHERE answered_ns IS NOT NULL"));
+  EXPECT_GT(report->operators[0].utilisation, 0.0);
+  EXPECT_LE(report->operators[0].utilisation, 1.0);
+  for (const auto& r : report->robots) {
+    auto idle =
+        d.Query("SELECT SUM(idle_time_s) FROM job_results WHERE robot_id = ?", {r.robot_id});
+    EXPECT_NEAR(r.idle_s, AsDouble((*idle)[0][0]), 1e-6) << r.robot_id;
+    EXPECT_NEAR(r.planning_share + r.executing_share + r.waiting_share + r.no_work_share, 1.0,
+                1e-9);
+  }
+  EXPECT_FALSE(report->timelines.empty());
+  ASSERT_TRUE(report->comparison.has_value());
 }
 
 TEST_F(FleetProcessTest, AKilledWorkerIsNoticedItsRequestsWithdrawnAndItsJobRunElsewhere) {

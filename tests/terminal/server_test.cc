@@ -20,11 +20,23 @@ namespace net = boost::asio;
 using nlohmann::json;
 using ::testing::HasSubstr;
 
+TerminalOptions OnPort(uint16_t port, const std::string& bind = "127.0.0.1") {
+  TerminalOptions o;
+  o.bind = bind;
+  o.port = port;
+  return o;
+}
+
 class TerminalServerTest : public ::testing::Test {
  protected:
   void SetUp() override {
     fleet.AddRequest(MakeRequest("a", "r1", 1));
-    auto started = TerminalServer::Start({"127.0.0.1", 0}, fleet, fleet);
+    TerminalOptions options = OnPort(0);
+    options.reports = [this](const std::string& format) -> core::Result<std::string> {
+      if (fail_reports) return core::Status::Error("the database is busy");
+      return "report as " + format;
+    };
+    auto started = TerminalServer::Start(options, fleet, fleet);
     ASSERT_TRUE(started.ok()) << started.message();
     server = std::move(started).value();
   }
@@ -34,6 +46,7 @@ class TerminalServerTest : public ::testing::Test {
     return r.ok() ? *r : HttpReply{};
   }
   FakeFleet fleet;
+  bool fail_reports = false;
   std::unique_ptr<TerminalServer> server;
 };
 
@@ -53,6 +66,20 @@ TEST_F(TerminalServerTest, ServesThePageItsAssetsAndTheSnapshot) {
   EXPECT_THAT(missing.body, HasSubstr("no such page: /nothing-here"));
 }
 
+TEST_F(TerminalServerTest, ServesTheReportsOrSaysWhyNot) {
+  EXPECT_EQ(Get("/reports").body, "report as html");
+  EXPECT_EQ(Get("/reports.json").body, "report as json");
+  fail_reports = true;
+  const HttpReply busy = Get("/reports");
+  EXPECT_EQ(busy.status, 503);
+  EXPECT_THAT(busy.body, HasSubstr("the database is busy"));
+  auto bare = TerminalServer::Start(OnPort(0), fleet, fleet);
+  ASSERT_TRUE(bare.ok());
+  auto none = HttpCall("127.0.0.1", (*bare)->port(), "GET", "/reports");
+  ASSERT_TRUE(none.ok());
+  EXPECT_EQ(none->status, 404);
+}
+
 TEST_F(TerminalServerTest, CommandsOverHttpAnswerOrSayWhyNot) {
   auto refused = HttpCall("127.0.0.1", server->port(), "POST", "/api/command?operator=cli",
                           R"({"op": "answer", "request_id": "zzz", "reach": true})");
@@ -68,10 +95,10 @@ TEST_F(TerminalServerTest, CommandsOverHttpAnswerOrSayWhyNot) {
 }
 
 TEST_F(TerminalServerTest, APortInUseIsAClearError) {
-  auto second = TerminalServer::Start({"127.0.0.1", server->port()}, fleet, fleet);
+  auto second = TerminalServer::Start(OnPort(server->port()), fleet, fleet);
   ASSERT_FALSE(second.ok());
   EXPECT_THAT(second.message(), HasSubstr("cannot listen on 127.0.0.1:"));
-  auto bad = TerminalServer::Start({"localhost-ish", 0}, fleet, fleet);
+  auto bad = TerminalServer::Start(OnPort(0, "localhost-ish"), fleet, fleet);
   ASSERT_FALSE(bad.ok());
   EXPECT_THAT(bad.message(), HasSubstr("is not an IP address"));
 }

@@ -1,0 +1,480 @@
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include <reports/report.h>
+
+namespace gf::reports {
+namespace {
+
+using analytics::AsDouble;
+using analytics::AsInt;
+using analytics::AsText;
+using analytics::Row;
+using analytics::Value;
+
+constexpr double kNs = 1e-9;
+
+int64_t NowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// The selection every query shares: experiments by name (or all), conditions by name (or all).
+// `?1` is the experiment name, `?2` the condition name; both may be ''.
+constexpr const char* kSelectedJobs =
+    "SELECT j.id FROM jobs j JOIN experiments e ON e.id = j.experiment_id "
+    "JOIN conditions c ON c.id = j.condition_id "
+    "WHERE (?1 = '' OR e.name = ?1) AND (?2 = '' OR c.name = ?2)";
+
+struct Request {
+  std::string job_id, robot_id, operator_id;
+  int64_t created_ns = 0, claimed_ns = 0, answered_ns = 0, ended_ns = 0;  // 0: not (yet)
+};
+
+struct State {
+  std::string robot_id, job_id, state;
+  int64_t start_ns = 0, end_ns = 0;
+};
+
+std::string Source(const std::string& guidance, const std::string& operator_kind) {
+  return guidance == "operator" ? "operator:" + operator_kind : guidance;
+}
+
+core::Result<std::vector<Run>> LoadRuns(analytics::Database& db, const Row& selection) {
+  auto rows = db.Query(
+      "SELECT e.name, c.name, c.guidance, c.operator_kind, c.planner, j.scene_name, r.robot_id, "
+      "r.success, r.failure, r.guidance_time_s, r.planning_time_s, r.idle_time_s, "
+      "r.actions_proposed, r.actions_succeeded "
+      "FROM jobs j JOIN experiments e ON e.id = j.experiment_id "
+      "JOIN conditions c ON c.id = j.condition_id "
+      "JOIN job_results r ON r.job_id = j.id AND r.attempt = j.attempts "
+      "WHERE j.status = 'done' AND (?1 = '' OR e.name = ?1) AND (?2 = '' OR c.name = ?2) "
+      "ORDER BY e.id, c.id, j.id",
+      selection);
+  if (!rows.ok()) return rows.status();
+  std::vector<Run> runs;
+  runs.reserve(rows->size());
+  for (const Row& r : *rows) {
+    Run run;
+    run.experiment = AsText(r[0]);
+    run.condition = AsText(r[1]);
+    run.guidance = Source(AsText(r[2]), AsText(r[3]));
+    run.planner = AsText(r[4]);
+    run.scene = AsText(r[5]);
+    run.robot_id = AsText(r[6]);
+    run.success = AsInt(r[7]) != 0;
+    run.failure = AsText(r[8]);
+    run.guidance_s = AsDouble(r[9]);
+    run.planning_s = AsDouble(r[10]);
+    run.idle_s = AsDouble(r[11]);
+    run.proposed = static_cast<int>(AsInt(r[12]));
+    run.successful = static_cast<int>(AsInt(r[13]));
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
+core::Status AddConditions(analytics::Database& db, const Row& selection,
+                           const std::vector<Run>& runs, Report& report) {
+  auto rows = db.Query(
+      "SELECT e.name, c.name, c.guidance, c.operator_kind, c.planner, c.robots, "
+      "(SELECT COUNT(*) FROM jobs j WHERE j.condition_id = c.id AND j.status != 'done') "
+      "FROM conditions c JOIN experiments e ON e.id = c.experiment_id "
+      "WHERE (?1 = '' OR e.name = ?1) AND (?2 = '' OR c.name = ?2) ORDER BY e.id, c.id",
+      selection);
+  if (!rows.ok()) return rows.status();
+  // Repeated runs of one experiment pool into one row per (experiment, condition).
+  std::map<std::pair<std::string, std::string>, size_t> index;
+  for (const Row& r : *rows) {
+    const auto key = std::make_pair(AsText(r[0]), AsText(r[1]));
+    auto [it, fresh] = index.emplace(key, report.conditions.size());
+    if (fresh) {
+      ConditionRow c;
+      c.experiment = key.first;
+      c.condition = key.second;
+      c.guidance = Source(AsText(r[2]), AsText(r[3]));
+      c.planner = AsText(r[4]);
+      c.robots = static_cast<int>(AsInt(r[5]));
+      report.conditions.push_back(std::move(c));
+    }
+    report.conditions[it->second].interrupted += static_cast<int>(AsInt(r[6]));
+  }
+  std::vector<int> successes(report.conditions.size(), 0);
+  for (const Run& run : runs) {
+    auto it = index.find({run.experiment, run.condition});
+    if (it == index.end()) continue;
+    ConditionRow& c = report.conditions[it->second];
+    successes[it->second] += run.success;
+    c.guidance_values.push_back(run.guidance_s);
+    c.planning_values.push_back(run.planning_s);
+    c.idle_values.push_back(run.idle_s);
+    c.proposed_values.push_back(run.proposed);
+    c.successful_values.push_back(run.successful);
+    if (run.success) continue;
+    if (run.failure == "planning") {
+      ++c.planning_failures;
+    } else if (run.failure == "execution") {
+      ++c.execution_failures;
+    } else if (run.failure == "time_limit") {
+      ++c.time_outs;
+    } else {
+      ++c.other_failures;
+    }
+  }
+  for (size_t i = 0; i < report.conditions.size(); ++i) {
+    ConditionRow& c = report.conditions[i];
+    c.success = Proportion(successes[i], static_cast<int>(c.planning_values.size()));
+    c.guidance_s = Describe(c.guidance_values);
+    c.planning_s = Describe(c.planning_values);
+    c.idle_s = Describe(c.idle_values);
+  }
+  return core::Status::Ok();
+}
+
+void AddGuidanceAndScenes(const std::vector<Run>& runs, Report& report) {
+  std::map<std::string, std::vector<const Run*>> by_source;
+  std::map<std::tuple<std::string, std::string, std::string>, std::vector<const Run*>> by_scene;
+  for (const Run& run : runs) {
+    by_source[run.guidance].push_back(&run);
+    by_scene[{run.scene, run.planner, run.condition}].push_back(&run);
+  }
+  for (const auto& [source, group] : by_source) {
+    std::vector<double> proposed, successful, guidance;
+    for (const Run* r : group) {
+      proposed.push_back(r->proposed);
+      successful.push_back(r->successful);
+      guidance.push_back(r->guidance_s);
+    }
+    report.guidance.push_back({source, static_cast<int>(group.size()), Describe(proposed),
+                               Describe(successful), Describe(guidance)});
+  }
+  for (const auto& [key, group] : by_scene) {
+    std::vector<double> planning;
+    int successes = 0;
+    for (const Run* r : group) {
+      planning.push_back(r->planning_s);
+      successes += r->success;
+    }
+    report.scenes.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key),
+                             Proportion(successes, static_cast<int>(group.size())),
+                             Describe(planning)});
+  }
+  // Scenes in natural order (paper-s2 before paper-s10), then planner, then condition.
+  std::sort(report.scenes.begin(), report.scenes.end(), [](const SceneRow& a, const SceneRow& b) {
+    return std::make_tuple(a.scene.size(), a.scene, a.planner, a.condition) <
+           std::make_tuple(b.scene.size(), b.scene, b.planner, b.condition);
+  });
+}
+
+core::Result<std::vector<Request>> LoadRequests(analytics::Database& db, const Row& selection) {
+  auto rows = db.Query(
+      std::string("SELECT g.job_id, g.robot_id, COALESCE(g.operator_id, ''), g.created_ns, "
+                  "COALESCE(g.claimed_ns, 0), COALESCE(g.answered_ns, 0), "
+                  "COALESCE(g.delivered_ns, g.answered_ns, g.withdrawn_ns, 0) "
+                  "FROM guidance_requests g WHERE g.job_id IN (") +
+          kSelectedJobs + ") ORDER BY g.created_ns, g.request_id",
+      selection);
+  if (!rows.ok()) return rows.status();
+  std::vector<Request> out;
+  out.reserve(rows->size());
+  for (const Row& r : *rows) {
+    out.push_back({AsText(r[0]), AsText(r[1]), AsText(r[2]), AsInt(r[3]), AsInt(r[4]), AsInt(r[5]),
+                   AsInt(r[6])});
+  }
+  return out;
+}
+
+core::Result<std::vector<State>> LoadStates(analytics::Database& db, const Row& selection,
+                                            int64_t now_ns) {
+  Row args = selection;
+  args.push_back(now_ns);
+  auto rows = db.Query(
+      std::string("SELECT s.robot_id, s.job_id, s.state, s.start_ns, COALESCE(s.end_ns, ?3) "
+                  "FROM robot_states s WHERE s.job_id IN (") +
+          kSelectedJobs + ") ORDER BY s.robot_id, s.start_ns",
+      args);
+  if (!rows.ok()) return rows.status();
+  std::vector<State> out;
+  out.reserve(rows->size());
+  for (const Row& r : *rows) {
+    out.push_back({AsText(r[0]), AsText(r[1]), AsText(r[2]), AsInt(r[3]), AsInt(r[4])});
+  }
+  return out;
+}
+
+void AddRobots(const std::vector<Run>& runs, const std::vector<Request>& requests,
+               const std::vector<State>& states, Report& report) {
+  std::map<std::string, RobotRow> robots;
+  for (const Run& run : runs) {
+    RobotRow& r = robots[run.robot_id];
+    ++r.runs;
+    r.idle_s += run.idle_s;
+  }
+  std::map<std::string, double> wait_sum;
+  for (const Request& q : requests) {
+    RobotRow& r = robots[q.robot_id];
+    ++r.requests;
+    if (q.ended_ns == 0) continue;  // still open
+    const double wait = static_cast<double>(q.ended_ns - q.created_ns) * kNs;
+    wait_sum[q.robot_id] += wait;
+    r.longest_wait_s = std::max(r.longest_wait_s, wait);
+    report.waits_s.push_back(wait);
+  }
+  std::map<std::string, std::pair<int64_t, int64_t>> window;  // robot -> first start, last end
+  std::map<std::string, std::map<std::string, double>> in_state;
+  for (const State& s : states) {
+    auto [it, fresh] = window.emplace(s.robot_id, std::make_pair(s.start_ns, s.end_ns));
+    if (!fresh) {
+      it->second.first = std::min(it->second.first, s.start_ns);
+      it->second.second = std::max(it->second.second, s.end_ns);
+    }
+    in_state[s.robot_id][s.state] += static_cast<double>(s.end_ns - s.start_ns) * kNs;
+  }
+  for (auto& [id, r] : robots) {
+    r.robot_id = id;
+    int ended = 0;
+    for (const Request& q : requests) ended += q.robot_id == id && q.ended_ns != 0;
+    r.mean_wait_s = ended > 0 ? wait_sum[id] / ended : 0.0;
+    auto w = window.find(id);
+    if (w == window.end() || w->second.second <= w->second.first) continue;
+    r.observed_s = static_cast<double>(w->second.second - w->second.first) * kNs;
+    auto& t = in_state[id];
+    r.planning_share = t["planning"] / r.observed_s;
+    r.executing_share = t["executing"] / r.observed_s;
+    r.waiting_share = t["waiting"] / r.observed_s;
+    r.no_work_share = std::max(0.0, 1.0 - r.planning_share - r.executing_share - r.waiting_share);
+  }
+  for (auto& [id, r] : robots) report.robots.push_back(r);
+}
+
+core::Status AddOperators(analytics::Database& db, const Row& selection,
+                          const std::vector<Request>& requests, int64_t now_ns, Report& report) {
+  Row args = {selection[0], now_ns};
+  auto wall = db.Query(
+      "SELECT COALESCE(SUM(COALESCE(finished_ns, ?2) - started_ns), 0) FROM experiments "
+      "WHERE ?1 = '' OR name = ?1",
+      args);
+  if (!wall.ok()) return wall.status();
+  const double wall_s = static_cast<double>(AsInt((*wall)[0][0])) * kNs;
+  std::map<std::string, std::vector<const Request*>> answered;
+  for (const Request& q : requests) {
+    if (q.answered_ns != 0 && !q.operator_id.empty()) answered[q.operator_id].push_back(&q);
+  }
+  for (auto& [id, list] : answered) {
+    std::sort(list.begin(), list.end(),
+              [](const Request* a, const Request* b) { return a->answered_ns < b->answered_ns; });
+    OperatorRow o;
+    o.operator_id = id;
+    o.answered = static_cast<int>(list.size());
+    o.wall_s = wall_s;
+    double response = 0.0;
+    for (size_t i = 0; i < list.size(); ++i) {
+      const Request& q = *list[i];
+      const int64_t claimed = q.claimed_ns != 0 ? q.claimed_ns : q.answered_ns;
+      o.busy_s += static_cast<double>(q.answered_ns - claimed) * kNs;
+      response += static_cast<double>(q.answered_ns - q.created_ns) * kNs;
+      if (i > 0 && list[i - 1]->robot_id != q.robot_id) ++o.switches;
+    }
+    o.utilisation = wall_s > 0.0 ? o.busy_s / wall_s : 0.0;
+    o.mean_response_s = response / o.answered;
+    o.time_per_answer_s = o.busy_s / o.answered;
+    report.operators.push_back(o);
+  }
+  return core::Status::Ok();
+}
+
+core::Status AddTimelines(analytics::Database& db, const Row& selection,
+                          const std::vector<Request>& requests, const std::vector<State>& states,
+                          int max_timelines, Report& report) {
+  auto rows = db.Query(
+      "SELECT j.id, e.name, e.id, c.name, j.repetition, j.group_index FROM jobs j "
+      "JOIN experiments e ON e.id = j.experiment_id JOIN conditions c ON c.id = j.condition_id "
+      "WHERE (?1 = '' OR e.name = ?1) AND (?2 = '' OR c.name = ?2) "
+      "ORDER BY e.id, c.id, j.repetition, j.group_index, j.id",
+      selection);
+  if (!rows.ok()) return rows.status();
+  std::vector<std::string> titles;
+  std::map<std::string, size_t> group_of;  // job id -> group
+  std::string last_key;
+  for (const Row& r : *rows) {
+    const std::string key =
+        AsText(r[2]) + "/" + AsText(r[3]) + "/" + AsText(r[4]) + "/" + AsText(r[5]);
+    if (key != last_key) {
+      titles.push_back(AsText(r[1]) + " #" + AsText(r[2]) + " / " + AsText(r[3]) +
+                       " / repetition " + AsText(r[4]) + " / group " + AsText(r[5]));
+      last_key = key;
+    }
+    group_of[AsText(r[0])] = titles.size() - 1;
+  }
+  // One pass over states and requests, bucketed by group.
+  std::vector<std::vector<const State*>> group_states(titles.size());
+  std::vector<std::vector<const Request*>> group_requests(titles.size());
+  for (const State& st : states) {
+    if (auto g = group_of.find(st.job_id); g != group_of.end())
+      group_states[g->second].push_back(&st);
+  }
+  for (const Request& q : requests) {
+    if (q.answered_ns == 0) continue;
+    if (auto g = group_of.find(q.job_id); g != group_of.end())
+      group_requests[g->second].push_back(&q);
+  }
+  auto claimed = [](const Request* q) {
+    return q->claimed_ns != 0 ? q->claimed_ns : q->answered_ns;
+  };
+  for (size_t g = 0; g < titles.size(); ++g) {
+    if (group_states[g].empty() && group_requests[g].empty()) continue;  // nothing recorded
+    if (static_cast<int>(report.timelines.size()) >= max_timelines) {
+      ++report.timelines_left_out;
+      continue;
+    }
+    int64_t start = INT64_MAX, end = INT64_MIN;
+    std::set<std::string> lanes;
+    for (const State* st : group_states[g]) {
+      start = std::min(start, st->start_ns);
+      end = std::max(end, st->end_ns);
+      lanes.insert(st->robot_id);
+    }
+    for (const Request* q : group_requests[g]) {
+      start = std::min(start, claimed(q));
+      end = std::max(end, q->answered_ns);
+    }
+    auto at = [&](int64_t ns) { return static_cast<double>(ns - start) * kNs; };
+    Timeline t;
+    t.title = titles[g];
+    t.length_s = at(end);
+    t.lanes.assign(lanes.begin(), lanes.end());
+    for (const State* st : group_states[g]) {
+      if (st->state == "planning" || st->state == "executing" || st->state == "waiting")
+        t.segments.push_back({st->robot_id, st->state, at(st->start_ns), at(st->end_ns)});
+    }
+    for (const Request* q : group_requests[g]) {
+      t.segments.push_back({"operator", q->robot_id, at(claimed(q)), at(q->answered_ns)});
+    }
+    report.timelines.push_back(std::move(t));
+  }
+  return core::Status::Ok();
+}
+
+Difference Diff(const std::string& metric, const std::vector<double>& a,
+                const std::vector<double>& b) {
+  const double ma = core::Mean(a), mb = core::Mean(b);
+  return {metric, ma, mb, ma - mb, core::MeanDifferenceInterval(a, b)};
+}
+
+Difference RateDiff(const std::vector<const Run*>& a, const std::vector<const Run*>& b) {
+  int sa = 0, sb = 0;
+  for (const Run* r : a) sa += r->success;
+  for (const Run* r : b) sb += r->success;
+  const int na = static_cast<int>(a.size()), nb = static_cast<int>(b.size());
+  const double pa = na ? static_cast<double>(sa) / na : 0.0;
+  const double pb = nb ? static_cast<double>(sb) / nb : 0.0;
+  return {"success_rate", pa, pb, pa - pb, core::ProportionDifferenceInterval(sa, na, sb, nb)};
+}
+
+core::Result<Comparison> Compare(const std::vector<Run>& runs, const std::string& a_name,
+                                 const std::string& b_name) {
+  std::vector<const Run*> a, b;
+  for (const Run& r : runs) {
+    if (r.condition == a_name) a.push_back(&r);
+    if (r.condition == b_name) b.push_back(&r);
+  }
+  for (const auto& [name, list] : {std::pair{a_name, &a}, std::pair{b_name, &b}}) {
+    if (list->empty())
+      return core::Status::Error("--compare: condition '" + name + "' has no finished runs");
+  }
+  auto values = [](const std::vector<const Run*>& list, double Run::*field) {
+    std::vector<double> v;
+    for (const Run* r : list) v.push_back(r->*field);
+    return v;
+  };
+  auto counts = [](const std::vector<const Run*>& list, int Run::*field) {
+    std::vector<double> v;
+    for (const Run* r : list) v.push_back(r->*field);
+    return v;
+  };
+  Comparison c;
+  c.a = a_name;
+  c.b = b_name;
+  c.overall = {
+      RateDiff(a, b),
+      Diff("guidance_s", values(a, &Run::guidance_s), values(b, &Run::guidance_s)),
+      Diff("planning_s", values(a, &Run::planning_s), values(b, &Run::planning_s)),
+      Diff("idle_s", values(a, &Run::idle_s), values(b, &Run::idle_s)),
+      Diff("actions_proposed", counts(a, &Run::proposed), counts(b, &Run::proposed)),
+      Diff("actions_successful", counts(a, &Run::successful), counts(b, &Run::successful))};
+  std::map<std::string, std::pair<std::vector<const Run*>, std::vector<const Run*>>> scenes;
+  for (const Run* r : a) scenes[r->scene].first.push_back(r);
+  for (const Run* r : b) scenes[r->scene].second.push_back(r);
+  for (const auto& [scene, pair] : scenes) {
+    if (pair.first.empty() || pair.second.empty()) continue;
+    c.scenes.push_back({scene, RateDiff(pair.first, pair.second),
+                        Diff("planning_s", values(pair.first, &Run::planning_s),
+                             values(pair.second, &Run::planning_s))});
+  }
+  return c;
+}
+
+}  // namespace
+
+Stat Describe(const std::vector<double>& values) {
+  return {static_cast<int>(values.size()), core::Mean(values), core::SampleStdDev(values),
+          core::MeanInterval(values)};
+}
+
+Rate Proportion(int successes, int trials) {
+  return {successes, trials, trials > 0 ? static_cast<double>(successes) / trials : 0.0,
+          core::WilsonInterval(successes, trials)};
+}
+
+core::Result<Report> BuildReport(analytics::Database& db, const ReportQuery& query) {
+  const Row selection = {query.experiment, query.condition};
+  Report report;
+  auto experiments =
+      db.Query("SELECT id, name FROM experiments WHERE ?1 = '' OR name = ?1 ORDER BY id",
+               {query.experiment});
+  if (!experiments.ok()) return experiments.status();
+  if (experiments->empty()) {
+    auto names = db.Query("SELECT DISTINCT name FROM experiments ORDER BY name");
+    std::string known;
+    if (names.ok()) {
+      for (const Row& r : *names) known += (known.empty() ? "" : ", ") + AsText(r[0]);
+    }
+    if (query.experiment.empty()) return core::Status::Error("the database has no experiments yet");
+    return core::Status::Error("no experiment named '" + query.experiment + "'" +
+                               (known.empty() ? "" : "; the database has: " + known));
+  }
+  for (const Row& r : *experiments)
+    report.experiments.push_back(AsText(r[1]) + " #" + AsText(r[0]));
+  const int64_t now = NowNs();
+  auto runs = LoadRuns(db, selection);
+  if (!runs.ok()) return runs.status();
+  if (core::Status s = AddConditions(db, selection, *runs, report); !s.ok()) return s;
+  if (!query.condition.empty() && report.conditions.empty()) {
+    return core::Status::Error("no condition named '" + query.condition +
+                               "' in the selected experiments");
+  }
+  AddGuidanceAndScenes(*runs, report);
+  auto requests = LoadRequests(db, selection);
+  if (!requests.ok()) return requests.status();
+  auto states = LoadStates(db, selection, now);
+  if (!states.ok()) return states.status();
+  AddRobots(*runs, *requests, *states, report);
+  if (core::Status s = AddOperators(db, selection, *requests, now, report); !s.ok()) return s;
+  if (core::Status s = AddTimelines(db, selection, *requests, *states, query.max_timelines, report);
+      !s.ok()) {
+    return s;
+  }
+  if (!query.compare_a.empty()) {
+    auto c = Compare(*runs, query.compare_a, query.compare_b);
+    if (!c.ok()) return c.status();
+    report.comparison = std::move(c).value();
+  }
+  return report;
+}
+
+}  // namespace gf::reports

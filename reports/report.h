@@ -1,0 +1,155 @@
+// Report: what happened in the runs recorded in a guidefleet database, for fleet managers and
+// researchers (docs/metrics.md defines every figure). BuildReport reads it from the database;
+// report_json/text/csv/html write it. Times are seconds.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <analytics/database.h>
+#include <core/statistics.h>
+#include <core/status.h>
+
+namespace gf::reports {
+
+struct Stat {  // a sample: its size, mean, sample sd and the 95% interval of the mean
+  int n = 0;
+  double mean = 0.0;
+  double sd = 0.0;
+  core::Interval ci;
+};
+Stat Describe(const std::vector<double>& values);
+
+struct Rate {  // a proportion with its 95% Wilson interval
+  int successes = 0;
+  int trials = 0;
+  double rate = 0.0;
+  core::Interval ci;
+};
+Rate Proportion(int successes, int trials);
+
+// One finished run (a job's last attempt) as the report sees it.
+struct Run {
+  std::string experiment;
+  std::string condition;
+  std::string guidance;  // the condition's; "operator:synthetic" / "operator:human" for operators
+  std::string planner;
+  std::string scene;
+  std::string robot_id;
+  bool success = false;
+  std::string failure;  // planning, execution, time_limit, cancelled; empty on success
+  double guidance_s = 0.0;
+  double planning_s = 0.0;
+  double idle_s = 0.0;
+  int proposed = 0;
+  int successful = 0;
+};
+
+struct ConditionRow {
+  std::string experiment;
+  std::string condition;
+  std::string guidance;
+  std::string planner;
+  int robots = 0;
+  Rate success;
+  Stat guidance_s, planning_s, idle_s;
+  int planning_failures = 0, execution_failures = 0, time_outs = 0, other_failures = 0;
+  int interrupted = 0;  // jobs that never finished (their worker died, the run was stopped)
+  std::vector<double> guidance_values, planning_values, idle_values;  // for comparisons
+  std::vector<double> proposed_values, successful_values;
+};
+
+struct GuidanceRow {  // Table I, per guidance source
+  std::string source;
+  int runs = 0;
+  Stat proposed, successful, guidance_s;
+};
+
+struct SceneRow {  // Fig. 6, per scene, planner and condition
+  std::string scene;
+  std::string planner;
+  std::string condition;
+  Rate success;
+  Stat planning_s;
+};
+
+struct RobotRow {
+  std::string robot_id;
+  int runs = 0;
+  double idle_s = 0.0;  // summed planner idle time of its runs
+  int requests = 0;
+  double mean_wait_s = 0.0, longest_wait_s = 0.0;
+  // Shares of its observed time (from its first state to its last): planning, executing, waiting
+  // for the operator, and without work (idle, or between jobs).
+  double observed_s = 0.0;
+  double planning_share = 0.0, executing_share = 0.0, waiting_share = 0.0, no_work_share = 0.0;
+};
+
+struct OperatorRow {
+  std::string operator_id;
+  int answered = 0;
+  double busy_s = 0.0;  // claim to answer, summed
+  double wall_s = 0.0;  // the selected experiments' wall time
+  double utilisation = 0.0;
+  double mean_response_s = 0.0;  // request to answer
+  int switches = 0;              // consecutive answers to different robots
+  double time_per_answer_s = 0.0;
+};
+
+struct Difference {  // a - b with its 95% interval
+  std::string metric;
+  double a = 0.0, b = 0.0, difference = 0.0;
+  core::Interval ci;
+};
+
+struct Comparison {
+  std::string a, b;  // condition names
+  std::vector<Difference> overall;
+  struct PerScene {
+    std::string scene;
+    Difference success, planning_s;
+  };
+  std::vector<PerScene> scenes;
+};
+
+struct Segment {     // part of a timeline, seconds from the group's start
+  std::string lane;  // robot id, or "operator"
+  std::string kind;  // planning, executing, waiting, idle; for the operator: the robot served
+  double start_s = 0.0, end_s = 0.0;
+};
+
+struct Timeline {
+  std::string title;  // experiment / condition / repetition / group
+  double length_s = 0.0;
+  std::vector<std::string> lanes;
+  std::vector<Segment> segments;
+};
+
+struct Report {
+  std::string database;
+  std::vector<std::string> experiments;  // "name #id"
+  std::vector<ConditionRow> conditions;
+  std::vector<GuidanceRow> guidance;
+  std::vector<SceneRow> scenes;
+  std::vector<RobotRow> robots;
+  std::vector<OperatorRow> operators;
+  std::optional<Comparison> comparison;
+  std::vector<double> waits_s;  // every answered or withdrawn request's wait
+  std::vector<Timeline> timelines;
+  int timelines_left_out = 0;
+};
+
+struct ReportQuery {
+  std::string experiment;  // a name: every run of it; empty: every experiment
+  std::string condition;   // empty: every condition
+  std::string compare_a, compare_b;
+  int max_timelines = 8;
+};
+
+// Refused with the reason when the database cannot be read or a named experiment, condition or
+// compared condition has no runs.
+core::Result<Report> BuildReport(analytics::Database& db, const ReportQuery& query);
+
+}  // namespace gf::reports

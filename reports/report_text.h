@@ -1,0 +1,19 @@
+// The report as text (aligned tables, one per section) and as CSV (one table per section).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <reports/report.h>
+
+#include <core/status.h>
+
+namespace gf::reports {
+
+std::string ReportText(const Report& report);
+// Every section as CSV, each after a "# name" line, separated by blank lines.
+std::string ReportCsv(const Report& report);
+// One file per section: DIR/conditions.csv, DIR/scenes.csv, ...
+core::Status WriteCsvFiles(const Report& report, const std::filesystem::path& dir);
+
+}  // namespace gf::reports

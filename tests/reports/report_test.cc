@@ -1,0 +1,283 @@
+#include <cmath>
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <reports/report.h>
+#include <reports/report_html.h>
+#include <reports/report_json.h>
+#include <reports/report_text.h>
+
+namespace gf::reports {
+namespace {
+
+namespace fs = std::filesystem;
+using analytics::Database;
+using analytics::Row;
+using ::testing::HasSubstr;
+
+constexpr int64_t kT0 = 1'700'000'000'000'000'000;
+int64_t At(double s) { return kT0 + static_cast<int64_t>(std::llround(s * 1e9)); }
+constexpr double kMs = 5e-4;  // "to the millisecond"
+
+// A small database built by hand, with every time known (see each table's comment).
+class ReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("gf-report-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    auto db = Database::Open(dir_ / "hand.db");
+    ASSERT_TRUE(db.ok()) << db.message();
+    db_ = std::move(db).value();
+    Exec(
+        "INSERT INTO experiments (id, name, config, seed, started_ns, finished_ns, status) "
+        "VALUES (1, 'exp', '', 1, ?, ?, 'finished')",
+        {At(0), At(100)});
+    for (const auto& [id, name, robots] :
+         {std::tuple{1, "parallel", 2}, std::tuple{2, "individual", 1}}) {
+      Exec(
+          "INSERT INTO conditions (id, experiment_id, name, robots, guidance, planner, "
+          "time_limit_s, push_time_limit_s, budget_clock, operator_kind, policy) "
+          "VALUES (?, 1, ?, ?, 'operator', 'rrt', 300, 10, 'wall', 'synthetic', 'fifo')",
+          {int64_t{id}, std::string(name), int64_t{robots}});
+    }
+    // jobs: j1, j2 together (parallel, group 0); j3, j4 one at a time; j5 never finished.
+    for (const auto& [id, condition, group, scene, robot, status] :
+         {std::tuple{"j1", 1, 0, "s1", "r1", "done"}, std::tuple{"j2", 1, 0, "s2", "r2", "done"},
+          std::tuple{"j3", 2, 0, "s1", "r1", "done"}, std::tuple{"j4", 2, 1, "s2", "r1", "done"},
+          std::tuple{"j5", 2, 2, "s1", "r1", "interrupted"}}) {
+      Exec(
+          "INSERT INTO jobs (id, experiment_id, condition_id, group_index, repetition, "
+          "scene_name, scene_json, seed, status, robot_id, attempts) "
+          "VALUES (?, 1, ?, ?, 0, ?, '{}', 1, ?, ?, 1)",
+          {std::string(id), int64_t{condition}, int64_t{group}, std::string(scene),
+           std::string(status), std::string(robot)});
+    }
+    // results: success, failure, planning, guidance, idle, proposed, successful.
+    Result("j1", "r1", 1, "", 30, 10, 12, 3, 2);
+    Result("j2", "r2", 0, "planning", 40, 20, 25, 5, 1);
+    Result("j3", "r1", 1, "", 50, 5, 6, 2, 2);
+    Result("j4", "r1", 0, "time_limit", 60, 15, 18, 4, 0);
+    // requests (s from the start): created, claimed, answered, delivered | withdrawn.
+    Request("q1", "j1", "r1", 1, 2, 4, 4.001, 0);
+    Request("q2", "j2", "r2", 3, 4.5, 7.5, 7.5, 0);
+    Request("q3", "j1", "r1", 8, 8, 9, 9, 0);
+    Request("q4", "j2", "r2", 10, 0, 0, 0, 12);
+    // states: r1 plans 0-1, waits 1-4.001, plans -8, waits -9, executes -10; r2 plans 0-3,
+    // waits -7.5, plans -10, waits -12.
+    State("r1", "j1", "planning", 0, 1);
+    State("r1", "j1", "waiting", 1, 4.001);
+    State("r1", "j1", "planning", 4.001, 8);
+    State("r1", "j1", "waiting", 8, 9);
+    State("r1", "j1", "executing", 9, 10);
+    State("r2", "j2", "planning", 0, 3);
+    State("r2", "j2", "waiting", 3, 7.5);
+    State("r2", "j2", "planning", 7.5, 10);
+    State("r2", "j2", "waiting", 10, 12);
+  }
+  void TearDown() override {
+    db_.reset();
+    fs::remove_all(dir_);
+  }
+  void Exec(const std::string& sql, const Row& args) {
+    ASSERT_TRUE(db_->Execute(sql, args).ok()) << sql;
+  }
+  void Result(const char* job, const char* robot, int success, const char* failure, double planning,
+              double guidance, double idle, int proposed, int successful) {
+    Exec(
+        "INSERT INTO job_results (job_id, attempt, robot_id, success, failure, planning_time_s, "
+        "guidance_time_s, idle_time_s, actions_proposed, actions_succeeded, result_json, "
+        "recorded_ns) VALUES (?, 1, ?, ?, ?, ?, ?, ?, ?, ?, '{}', 0)",
+        {std::string(job), std::string(robot), int64_t{success},
+         *failure ? analytics::Value(std::string(failure)) : analytics::Value(nullptr), planning,
+         guidance, idle, int64_t{proposed}, int64_t{successful}});
+  }
+  void Request(const char* id, const char* job, const char* robot, double created, double claimed,
+               double answered, double delivered, double withdrawn) {
+    auto t = [](double s) { return s == 0 ? analytics::Value(nullptr) : analytics::Value(At(s)); };
+    Exec(
+        "INSERT INTO guidance_requests (request_id, job_id, robot_id, created_ns, claimed_ns, "
+        "answered_ns, delivered_ns, withdrawn_ns, operator_id) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
+        {std::string(id), std::string(job), std::string(robot), At(created), t(claimed),
+         t(answered), t(delivered), t(withdrawn),
+         answered == 0 ? analytics::Value(nullptr) : analytics::Value(std::string("op"))});
+  }
+  void State(const char* robot, const char* job, const char* state, double start, double end) {
+    Exec(
+        "INSERT INTO robot_states (robot_id, job_id, state, start_ns, end_ns) VALUES (?, ?, ?, "
+        "?, ?)",
+        {std::string(robot), std::string(job), std::string(state), At(start), At(end)});
+  }
+  Report Build(ReportQuery q = {}) {
+    auto r = BuildReport(*db_, q);
+    EXPECT_TRUE(r.ok()) << r.message();
+    return r.ok() ? *r : Report{};
+  }
+
+  fs::path dir_;
+  std::unique_ptr<Database> db_;
+};
+
+TEST_F(ReportTest, PerConditionSuccessTimesAndFailures) {
+  const nlohmann::ordered_json j = ReportJson(Build());
+  ASSERT_EQ(j["conditions"].size(), 2u);
+  const auto& p = j["conditions"][0];
+  EXPECT_EQ(p["condition"], "parallel");
+  EXPECT_EQ(p["guidance"], "operator:synthetic");
+  EXPECT_EQ(p["success"]["runs"], 2);
+  EXPECT_EQ(p["success"]["successes"], 1);
+  EXPECT_NEAR(p["success"]["ci95"][0].get<double>(), 0.0945, 1e-4);  // Wilson 1/2
+  EXPECT_NEAR(p["success"]["ci95"][1].get<double>(), 0.9055, 1e-4);
+  EXPECT_NEAR(p["guidance_s"]["mean"].get<double>(), 15.0, kMs);
+  EXPECT_NEAR(p["guidance_s"]["sd"].get<double>(), 7.0711, 1e-4);
+  EXPECT_NEAR(p["guidance_s"]["ci95"][0].get<double>(), 15.0 - 12.706 * 5.0, 1e-2);
+  EXPECT_NEAR(p["planning_s"]["mean"].get<double>(), 35.0, kMs);
+  EXPECT_NEAR(p["idle_s"]["mean"].get<double>(), 18.5, kMs);
+  EXPECT_EQ(p["failures"]["planning"], 1);
+  EXPECT_EQ(p["interrupted"], 0);
+  const auto& i = j["conditions"][1];
+  EXPECT_EQ(i["condition"], "individual");
+  EXPECT_EQ(i["failures"]["time_limit"], 1);
+  EXPECT_EQ(i["interrupted"], 1);
+  EXPECT_NEAR(i["planning_s"]["mean"].get<double>(), 55.0, kMs);
+}
+
+TEST_F(ReportTest, GuidanceAndScenes) {
+  const nlohmann::ordered_json j = ReportJson(Build());
+  ASSERT_EQ(j["guidance"].size(), 1u);
+  EXPECT_EQ(j["guidance"][0]["source"], "operator:synthetic");
+  EXPECT_EQ(j["guidance"][0]["runs"], 4);
+  EXPECT_NEAR(j["guidance"][0]["actions_proposed"]["mean"].get<double>(), 3.5, kMs);
+  EXPECT_NEAR(j["guidance"][0]["actions_successful"]["mean"].get<double>(), 1.25, kMs);
+  ASSERT_EQ(j["scenes"].size(), 4u);
+  EXPECT_EQ(j["scenes"][0]["scene"], "s1");
+  EXPECT_EQ(j["scenes"][0]["condition"], "individual");
+  EXPECT_NEAR(j["scenes"][0]["planning_s"]["mean"].get<double>(), 50.0, kMs);
+  EXPECT_TRUE(j["scenes"][0]["planning_s"]["ci95"][0].is_null());  // one run: unknown
+}
+
+TEST_F(ReportTest, PerRobotWaitsAndSharesToTheMillisecond) {
+  const nlohmann::ordered_json j = ReportJson(Build());
+  ASSERT_EQ(j["robots"].size(), 2u);
+  const auto& r1 = j["robots"][0];
+  EXPECT_EQ(r1["robot_id"], "r1");
+  EXPECT_EQ(r1["runs"], 3);
+  EXPECT_NEAR(r1["idle_s"].get<double>(), 36.0, kMs);
+  EXPECT_EQ(r1["requests"], 2);
+  EXPECT_NEAR(r1["mean_wait_s"].get<double>(), 2.0005, kMs);
+  EXPECT_NEAR(r1["longest_wait_s"].get<double>(), 3.001, kMs);
+  EXPECT_NEAR(r1["observed_s"].get<double>(), 10.0, kMs);
+  EXPECT_NEAR(r1["shares"]["planning"].get<double>(), 0.4999, 1e-4);
+  EXPECT_NEAR(r1["shares"]["waiting"].get<double>(), 0.4001, 1e-4);
+  EXPECT_NEAR(r1["shares"]["executing"].get<double>(), 0.1, 1e-4);
+  EXPECT_NEAR(r1["shares"]["no_work"].get<double>(), 0.0, 1e-4);
+  const auto& r2 = j["robots"][1];
+  EXPECT_NEAR(r2["mean_wait_s"].get<double>(), 3.25, kMs);  // 4.5 answered, 2.0 withdrawn
+  EXPECT_NEAR(r2["longest_wait_s"].get<double>(), 4.5, kMs);
+  EXPECT_NEAR(r2["shares"]["waiting"].get<double>(), 6.5 / 12.0, 1e-4);
+  EXPECT_EQ(j["waits_s"].size(), 4u);
+  EXPECT_NEAR(j["waits_s"][0].get<double>(), 3.001, kMs);
+}
+
+TEST_F(ReportTest, OperatorUtilisationResponseAndSwitches) {
+  const nlohmann::ordered_json j = ReportJson(Build());
+  ASSERT_EQ(j["operators"].size(), 1u);
+  const auto& o = j["operators"][0];
+  EXPECT_EQ(o["operator_id"], "op");
+  EXPECT_EQ(o["answered"], 3);
+  EXPECT_NEAR(o["busy_s"].get<double>(), 6.0, kMs);  // 2 + 3 + 1
+  EXPECT_NEAR(o["wall_s"].get<double>(), 100.0, kMs);
+  EXPECT_NEAR(o["utilisation"].get<double>(), 0.06, 1e-5);
+  EXPECT_NEAR(o["mean_response_s"].get<double>(), 8.5 / 3.0, kMs);  // 3, 4.5, 1
+  EXPECT_EQ(o["switches"], 2);                                      // r1, r2, r1
+  EXPECT_NEAR(o["time_per_answer_s"].get<double>(), 2.0, kMs);
+}
+
+TEST_F(ReportTest, TimelinesPerGroupWithTheOperatorsFocus) {
+  const nlohmann::ordered_json j = ReportJson(Build());
+  ASSERT_EQ(j["timelines"].size(), 1u);  // the other groups recorded no states
+  const auto& t = j["timelines"][0];
+  EXPECT_THAT(t["title"].get<std::string>(), HasSubstr("parallel / repetition 0 / group 0"));
+  EXPECT_NEAR(t["length_s"].get<double>(), 12.0, kMs);
+  EXPECT_EQ(t["lanes"], nlohmann::ordered_json::parse(R"(["r1", "r2"])"));
+  int operator_segments = 0;
+  for (const auto& s : t["segments"]) {
+    if (s["lane"] != "operator") continue;
+    ++operator_segments;
+    if (s["kind"] == "r2") {
+      EXPECT_NEAR(s["start_s"].get<double>(), 4.5, kMs);
+      EXPECT_NEAR(s["end_s"].get<double>(), 7.5, kMs);
+    }
+  }
+  EXPECT_EQ(operator_segments, 3);
+  ReportQuery none;
+  none.max_timelines = 0;
+  const Report r = Build(none);
+  EXPECT_TRUE(r.timelines.empty());
+  EXPECT_EQ(r.timelines_left_out, 1);
+}
+
+TEST_F(ReportTest, CompareGivesDifferencesWithIntervals) {
+  ReportQuery q;
+  q.compare_a = "parallel";
+  q.compare_b = "individual";
+  const nlohmann::ordered_json j = ReportJson(Build(q));
+  const auto& overall = j["comparison"]["overall"];
+  ASSERT_EQ(overall[0]["metric"], "success_rate");
+  EXPECT_NEAR(overall[0]["difference"].get<double>(), 0.0, 1e-9);
+  ASSERT_EQ(overall[2]["metric"], "planning_s");
+  EXPECT_NEAR(overall[2]["difference"].get<double>(), -20.0, kMs);
+  // Welch: se = sqrt(50 / 2 + 50 / 2) = 7.071, df = 2, t = 4.303.
+  EXPECT_NEAR(overall[2]["ci95"][0].get<double>(), -20.0 - 4.303 * 7.0711, 1e-2);
+  EXPECT_NEAR(overall[2]["ci95"][1].get<double>(), -20.0 + 4.303 * 7.0711, 1e-2);
+  ASSERT_EQ(j["comparison"]["scenes"].size(), 2u);
+  EXPECT_TRUE(j["comparison"]["scenes"][0]["planning_s"]["ci95"][0].is_null());
+}
+
+TEST_F(ReportTest, FiltersAndReadableRefusals) {
+  ReportQuery q;
+  q.condition = "individual";
+  const Report r = Build(q);
+  ASSERT_EQ(r.conditions.size(), 1u);
+  EXPECT_EQ(r.robots.size(), 1u);  // only r1 ran individual jobs
+  q.condition = "nope";
+  EXPECT_THAT(BuildReport(*db_, q).message(), HasSubstr("no condition named 'nope'"));
+  ReportQuery e;
+  e.experiment = "other";
+  EXPECT_THAT(BuildReport(*db_, e).message(),
+              HasSubstr("no experiment named 'other'; the database has: exp"));
+  ReportQuery c;
+  c.compare_a = "parallel";
+  c.compare_b = "missing";
+  EXPECT_THAT(BuildReport(*db_, c).message(), HasSubstr("'missing' has no finished runs"));
+}
+
+TEST_F(ReportTest, TextCsvAndHtmlCarryTheSameFigures) {
+  ReportQuery q;
+  q.compare_a = "parallel";
+  q.compare_b = "individual";
+  const Report r = Build(q);
+  const std::string text = ReportText(r);
+  EXPECT_THAT(text, HasSubstr("Per condition (the paper's Table II)"));
+  EXPECT_THAT(text, HasSubstr("50% [9%, 91%]"));
+  EXPECT_THAT(text, HasSubstr("15.0 (7.1)"));
+  const std::string csv = ReportCsv(r);
+  EXPECT_THAT(csv, HasSubstr("# conditions\n"));
+  EXPECT_THAT(csv, HasSubstr("success_rate,success_ci_low,success_ci_high"));
+  EXPECT_THAT(csv, HasSubstr("0.5000,0.0945,0.9055"));
+  ASSERT_TRUE(WriteCsvFiles(r, dir_ / "csv").ok());
+  for (const char* name : {"conditions", "guidance", "scenes", "robots", "operators", "comparison"})
+    EXPECT_TRUE(fs::exists(dir_ / "csv" / (std::string(name) + ".csv"))) << name;
+  const std::string html = ReportHtml(r);
+  EXPECT_THAT(html, HasSubstr("<svg"));
+  EXPECT_THAT(html, HasSubstr("Success rate per scene"));
+  EXPECT_THAT(html, ::testing::Not(HasSubstr("src=")));  // self-contained
+  EXPECT_THAT(html, ::testing::Not(HasSubstr("href=")));
+  EXPECT_THAT(ReportHtml(r, true), HasSubstr("http-equiv=\"refresh\""));
+}
+
+}  // namespace
+}  // namespace gf::reports
