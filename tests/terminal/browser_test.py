@@ -8,7 +8,8 @@ Checks, in order: the page shows four robot tiles; a request appears and is focu
 target shows the reason and sends nothing (and the orchestrator refuses it if sent anyway); a
 click on an object, a click on a target and Enter deliver the action and the worker executes it
 (the tile's objects move); a reload keeps the queue; two operator pages never answer the same
-request; the text client lists and answers. Saves screenshots into SCREENSHOT_DIR.
+request; the text client lists and answers; the reports are served live. Saves screenshots into
+SCREENSHOT_DIR.
 """
 import fcntl
 import json
@@ -336,6 +337,16 @@ class TerminalInTheBrowser(unittest.TestCase):
                                    "--port", str(self.port)], capture_output=True, text=True)
         self.assertEqual(answered.returncode, 0, answered.stderr)
         self.assertIn("reach the goal", answered.stdout)
+
+    def test_8_the_reports_are_served_live(self):
+        with urllib.request.urlopen(self.url + "reports.json", timeout=30) as r:
+            report = json.load(r)
+        self.assertEqual(len(report["robots"]), 4)  # every robot has states recorded by now
+        self.assertGreaterEqual(sum(o["answered"] for o in report["operators"]), 3)
+        self.page.get(self.url + "reports")
+        self.assertEqual(self.page.title, "guidefleet report")
+        self.assertTrue(self.page.find_elements(By.CSS_SELECTOR, "svg.chart"))
+        self.shot(self.page, "reports-live")
 
 
 if __name__ == "__main__":
