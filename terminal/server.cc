@@ -95,6 +95,15 @@ class Server final : public TerminalServer {
   std::shared_ptr<const std::string> CurrentSnapshot();
   http::response<http::string_body> Handle(const http::request<http::string_body>& request);
 
+  // Requests that take long (the reports) and run on their own thread.
+  static bool IsSlow(const http::request<http::string_body>& request) {
+    return request.target().starts_with("/reports");
+  }
+  template <typename Work>
+  void RunSlow(Work work) {
+    net::post(slow_, std::move(work));
+  }
+
   // On the io thread only.
   void Register(const std::shared_ptr<WsSession>& s) { sessions_.insert(s); }
   void Unregister(const std::shared_ptr<WsSession>& s) { sessions_.erase(s); }
@@ -116,6 +125,7 @@ class Server final : public TerminalServer {
   std::atomic<bool> stop_{false};
   std::thread io_thread_;
   std::thread broadcaster_;
+  net::thread_pool slow_{1};
 };
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
@@ -147,7 +157,19 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
           ->Run(std::move(request_));
       return;
     }
-    auto response = std::make_shared<http::response<http::string_body>>(server_.Handle(request_));
+    if (Server::IsSlow(request_)) {
+      // Reports read the database: off the io thread, so pages keep getting their snapshots.
+      server_.RunSlow([self = shared_from_this()] {
+        auto response =
+            std::make_shared<http::response<http::string_body>>(self->server_.Handle(self->request_));
+        net::post(self->stream_.get_executor(), [self, response] { self->Write(response); });
+      });
+      return;
+    }
+    Write(std::make_shared<http::response<http::string_body>>(server_.Handle(request_)));
+  }
+
+  void Write(std::shared_ptr<http::response<http::string_body>> response) {
     http::async_write(stream_, *response,
                       [self = shared_from_this(), response](beast::error_code e, size_t) {
                         if (e) return;
@@ -218,6 +240,7 @@ void WsSession::DoWrite() {
 Server::~Server() {
   stop_ = true;
   if (broadcaster_.joinable()) broadcaster_.join();
+  slow_.join();
   ioc_.stop();
   if (io_thread_.joinable()) io_thread_.join();
 }

@@ -125,6 +125,12 @@ function onSnapshot(snapshot) {
   }
   state.snapshot = snapshot;
   state.receivedAt = performance.now();
+  // A refused claim stands while another operator holds the request; once it is claimed or gone,
+  // forget it, so that a request whose claim lapsed can be taken again.
+  for (const id of [...state.claimRefused]) {
+    const r = snapshot.requests.find((q) => q.request_id === id);
+    if (!r || r.state === "claimed") state.claimRefused.delete(id);
+  }
   render();
   // Report what was drawn once it is on screen.
   requestAnimationFrame(() => {

@@ -11,11 +11,9 @@ click on an object, a click on a target and Enter deliver the action and the wor
 request; the text client lists and answers; the reports are served live. Saves screenshots into
 SCREENSHOT_DIR.
 """
-import fcntl
 import json
 import math
 import os
-import socket
 import subprocess
 import sys
 import tempfile
@@ -23,33 +21,16 @@ import time
 import unittest
 import urllib.request
 
-from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from chromium import Browser, free_port  # noqa: E402
+from dds_domain import exclusive_domain  # noqa: E402
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
 BINARY = None
 SHOTS = None
-
-
-def exclusive_domain():
-    """A DDS domain no other test process uses (as tests/support/dds_domain.h)."""
-    for domain in range(10, 200):
-        f = open(f"/tmp/guidefleet-test-domain-{domain}.lock", "a+")
-        try:
-            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            exclusive_domain.held = f  # keep the lock for the process's life
-            return domain
-        except OSError:
-            f.close()
-    raise RuntimeError("no free DDS domain")
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+DIRECT = urllib.request.build_opener(urllib.request.ProxyHandler({}))  # loopback, never a proxy
 
 
 def wait_for(what, predicate, timeout=60.0, interval=0.1):
@@ -62,13 +43,15 @@ def wait_for(what, predicate, timeout=60.0, interval=0.1):
     raise AssertionError(f"timed out after {timeout:.0f} s waiting for {what}")
 
 
-def browser(width=1500, height=950):
-    options = webdriver.ChromeOptions()
-    options.binary_location = "/usr/bin/chromium"
-    for arg in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                f"--window-size={width},{height}", "--no-proxy-server"]:
-        options.add_argument(arg)
-    return webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+def browser():
+    """A headless Chromium page; its chromedriver goes with it (see tests/support/chromium.py)."""
+    b = Browser()
+    b.driver.gf_browser = b
+    return b.driver
+
+
+def quit_browser(driver):
+    driver.gf_browser.quit()
 
 
 class TerminalInTheBrowser(unittest.TestCase):
@@ -96,7 +79,7 @@ class TerminalInTheBrowser(unittest.TestCase):
     def tearDownClass(cls):
         for b in (cls.page, cls.second):
             if b:
-                b.quit()
+                quit_browser(b)
         cls.serve.terminate()
         try:
             cls.serve.wait(30)
@@ -120,7 +103,7 @@ class TerminalInTheBrowser(unittest.TestCase):
     @classmethod
     def fetch_snapshot(cls):
         try:
-            with urllib.request.urlopen(cls.url + "api/snapshot", timeout=5) as r:
+            with DIRECT.open(cls.url + "api/snapshot", timeout=5) as r:
                 return json.load(r)
         except OSError:
             return None
@@ -339,7 +322,7 @@ class TerminalInTheBrowser(unittest.TestCase):
         self.assertIn("reach the goal", answered.stdout)
 
     def test_8_the_reports_are_served_live(self):
-        with urllib.request.urlopen(self.url + "reports.json", timeout=30) as r:
+        with DIRECT.open(self.url + "reports.json", timeout=30) as r:
             report = json.load(r)
         self.assertEqual(len(report["robots"]), 4)  # every robot has states recorded by now
         self.assertGreaterEqual(sum(o["answered"] for o in report["operators"]), 3)
@@ -353,7 +336,4 @@ if __name__ == "__main__":
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     BINARY, SHOTS = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-    for tool in ("/usr/bin/chromium", "/usr/bin/chromedriver"):
-        if not os.path.exists(tool):
-            sys.exit(f"{tool} is missing: scripts/setup.sh installs chromium and chromium-driver")
     unittest.main(argv=[sys.argv[0], "-v"], failfast=True)

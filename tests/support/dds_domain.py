@@ -1,0 +1,18 @@
+"""exclusive_domain(): a DDS domain id no other test process on this machine uses, as
+tests/support/dds_domain.h does: an advisory lock on /tmp/guidefleet-test-domain-N.lock, held for
+the rest of the process's life."""
+import fcntl
+
+_held = []
+
+
+def exclusive_domain(first=10, last=199):
+    for domain in range(first, last + 1):
+        f = open(f"/tmp/guidefleet-test-domain-{domain}.lock", "a+")
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            _held.append(f)
+            return domain
+        except OSError:
+            f.close()
+    raise RuntimeError("no free DDS domain")
