@@ -1,8 +1,9 @@
 """Headless Debian Chromium for the terminal's browser test and benchmark, through chromedriver.
 
-chromedriver is started here on 127.0.0.1 and driven with webdriver.Remote, so nothing depends on
-the name "localhost" resolving (Selenium's own service launcher assumes it does; minimal systems
-may have no /etc/hosts). Everything stays on loopback.
+chromedriver is started here on 127.0.0.1 and driven with webdriver.Remote (Selenium's own
+launcher polls "localhost"). chromedriver itself still reaches Chromium's DevTools as "localhost",
+so a system without that name (a bare debootstrap chroot has no /etc/hosts) gets a clear error.
+Everything stays on loopback.
 """
 import os
 import socket
@@ -29,6 +30,13 @@ class Browser:
             if not os.path.exists(tool):
                 raise RuntimeError(f"{tool} is missing: scripts/setup.sh --tests installs "
                                    "chromium and chromium-driver")
+        try:
+            socket.getaddrinfo("localhost", None)
+        except OSError:
+            # chromedriver reaches Chromium's DevTools by this name.
+            raise RuntimeError("'localhost' does not resolve here, and chromedriver needs it: add "
+                               "'127.0.0.1 localhost' to /etc/hosts (every installed Debian has it; "
+                               "a bare debootstrap chroot does not)")
         port = free_port()
         self.driver_process = subprocess.Popen(
             [CHROMEDRIVER, f"--port={port}", "--allowed-ips=127.0.0.1"],
