@@ -1,9 +1,14 @@
+#include <chrono>
 #include <filesystem>
+#include <map>
+#include <mutex>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <analytics/database.h>
+#include <orchestrator/automatic_operator.h>
 #include <orchestrator/fleet.h>
 
 #include "../support/dds_domain.h"
@@ -96,6 +101,93 @@ TEST_F(FleetTest, ARequestStillOpenWhenItsJobEndsIsRecordedAsWithdrawn) {
   ASSERT_TRUE(rows.ok());
   ASSERT_EQ(rows->size(), 1u);
   EXPECT_EQ(std::get<std::string>((*rows)[0][0]), "job finished");
+}
+
+TEST_F(FleetTest, ARequestPastTheRobotsWallClockBudgetExpiresAndIsRecorded) {
+  const auto robot = Robot("r1", idl::Topic::kWorkerAnnouncement);
+  ASSERT_TRUE(robot);
+  idl::WorkerAnnouncement hello;
+  hello.backend = "sim";
+  ASSERT_TRUE(robot->Publish(hello).ok());
+  ASSERT_TRUE(fleet_->WaitForWorkers(1, 10.0));
+  const std::string job_id = "j1", request_id = "r1/j1/1";
+  JobOrder job;
+  job.job_id = job_id;
+  job.settings.budget_clock = "wall";
+  ASSERT_TRUE(fleet_->Assign(job, "r1").ok());
+  idl::GuidanceRequest request{};
+  request.request_id = request_id;
+  request.job_id = job_id;
+  request.time_left_s = 0.3;  // the robot has 0.3 s of its budget left
+  ASSERT_TRUE(robot->Publish(request).ok());
+  ASSERT_TRUE(fleet_->NextRequest("op", 10.0).has_value());
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_TRUE(fleet_->OpenRequests().empty());
+  const auto closed = fleet_->RecentlyClosed();
+  ASSERT_EQ(closed.size(), 1u);
+  EXPECT_EQ(closed[0].state, operator_queue::RequestState::kExpired);
+  const auto late = fleet_->Answer(request_id, "op", OperatorAnswer{true, "", 0, 0});
+  EXPECT_FALSE(late.ok());
+  EXPECT_NE(late.message().find("expired"), std::string::npos) << late.message();
+  recorder_->Flush();
+  auto read = analytics::Database::Open(db_);
+  ASSERT_TRUE(read.ok());
+  const auto rows = (*read)->Query(
+      "SELECT withdraw_reason FROM guidance_requests WHERE request_id = 'r1/j1/1' AND "
+      "withdrawn_ns IS NOT NULL AND answered_ns IS NULL");
+  ASSERT_TRUE(rows.ok());
+  ASSERT_EQ(rows->size(), 1u);
+  EXPECT_EQ(std::get<std::string>((*rows)[0][0]), "expired: the robot's time ran out");
+}
+
+// Two automatic operators on one fleet, twelve requests from one robot: each request is answered
+// exactly once, over the real wire.
+TEST_F(FleetTest, TwoOperatorsSharingTheQueueAnswerEachRequestOnce) {
+  std::mutex mutex;
+  std::map<std::string, int> answers;
+  auto bus = idl::Bus::Create(dds_, "r1");
+  ASSERT_TRUE(bus.ok()) << bus.message();
+  std::unique_ptr<idl::Bus> robot = std::move(*bus);
+  robot->Subscribe([&](const idl::GuidanceAnswer& a) {  // handlers go before Start
+    std::lock_guard<std::mutex> lock(mutex);
+    ++answers[a.request_id];
+  });
+  ASSERT_TRUE(robot->Start().ok());
+  ASSERT_TRUE(robot->WaitForReaders(idl::Topic::kWorkerAnnouncement, 1, 10.0));
+  idl::WorkerAnnouncement hello;
+  hello.backend = "sim";
+  ASSERT_TRUE(robot->Publish(hello).ok());
+  ASSERT_TRUE(fleet_->WaitForWorkers(1, 10.0));
+  const std::string job_id = "j1";
+  JobOrder job;
+  job.job_id = job_id;
+  ASSERT_TRUE(fleet_->Assign(job, "r1").ok());
+  auto reach = [](const operator_queue::Request&) -> core::Result<AutomaticDecision> {
+    return AutomaticDecision{OperatorAnswer{true, "", 0, 0}, 0.05};
+  };
+  {
+    AutomaticOperator a(*fleet_, "op-a", reach, 0.0), b(*fleet_, "op-b", reach, 0.0);
+    for (int i = 0; i < 12; ++i) {
+      idl::GuidanceRequest request{};
+      request.request_id = "r1/j1/" + std::to_string(i);
+      request.job_id = job_id;
+      request.time_left_s = 100.0;
+      ASSERT_TRUE(robot->Publish(request).ok());
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (std::chrono::steady_clock::now() < deadline) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (answers.size() == 12) break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // room for a duplicate
+    EXPECT_EQ(a.answered() + b.answered(), 12);
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_EQ(answers.size(), 12u);
+  for (const auto& [id, n] : answers) EXPECT_EQ(n, 1) << id;
 }
 
 }  // namespace

@@ -66,20 +66,20 @@ class TerminalInTheBrowser(unittest.TestCase):
             [BINARY, "serve", "--robots", "4", "--operator", "human", "--port", str(cls.port),
              "--domain", str(exclusive_domain()), "--db", cls.db],
             stdout=cls.log, stderr=subprocess.STDOUT)
+        cls.addClassCleanup(cls.stop_serve)  # runs even when the rest of setUpClass fails
         wait_for("the terminal to listen", lambda: cls.fetch_snapshot() is not None, 60)
         wait_for("four workers", lambda: len(cls.fetch_snapshot()["robots"]) == 4, 60)
         subprocess.run([BINARY, "submit", "--db", cls.db] +
                        [f"builtin:paper-s{n}" for n in (1, 5, 8, 9)], check=True,
                        stdout=subprocess.DEVNULL)
         cls.page = browser()
+        cls.addClassCleanup(quit_browser, cls.page)
         cls.page.get(cls.url + "?operator=first")
         cls.second = None
+        cls.ready = True
 
     @classmethod
-    def tearDownClass(cls):
-        for b in (cls.page, cls.second):
-            if b:
-                quit_browser(b)
+    def stop_serve(cls):
         cls.serve.terminate()
         try:
             cls.serve.wait(30)
@@ -88,11 +88,12 @@ class TerminalInTheBrowser(unittest.TestCase):
         cls.log.close()
         with open(os.path.join(cls.tmp.name, "serve.log")) as f:
             tail = f.read()[-3000:]
-        if cls.failed:
+        if cls.failed or not cls.ready:
             print("---- guidefleet serve's output (tail) ----\n" + tail)
         cls.tmp.cleanup()
 
     failed = False
+    ready = False  # setUpClass finished
 
     def run(self, result=None):
         result = super().run(result)
@@ -276,6 +277,7 @@ class TerminalInTheBrowser(unittest.TestCase):
     def test_6_two_operator_pages_never_answer_the_same_request(self):
         wait_for("two requests waiting", lambda: len(self.fetch_snapshot()["requests"]) >= 2, 150, 0.5)
         type(self).second = browser()
+        type(self).addClassCleanup(quit_browser, self.second)
         self.second.get(self.url + "?operator=second")
         first = wait_for("the first page's focus", lambda: self.focused_id(self.page), 20)
         second = wait_for("the second page's focus", lambda: self.focused_id(self.second), 20)
@@ -322,10 +324,15 @@ class TerminalInTheBrowser(unittest.TestCase):
         self.assertIn("reach the goal", answered.stdout)
 
     def test_8_the_reports_are_served_live(self):
-        with DIRECT.open(self.url + "reports.json", timeout=30) as r:
-            report = json.load(r)
-        self.assertEqual(len(report["robots"]), 4)  # every robot has states recorded by now
-        self.assertGreaterEqual(sum(o["answered"] for o in report["operators"]), 3)
+        def report():
+            with DIRECT.open(self.url + "reports.json", timeout=30) as r:
+                return json.load(r)
+        # The recorder writes in batches: give the answers above a moment to land.
+        live = wait_for("the answers in the live report", lambda: (lambda r: (
+            sum(o["answered"] for o in r["operators"]) >= 3 and r))(report()), 10, 0.5)
+        self.assertEqual(len(live["robots"]), 4)  # every robot has states recorded by now
+        self.assertEqual({o["operator_id"] for o in live["operators"]} & {"first", "cli"},
+                         {"first", "cli"})
         self.page.get(self.url + "reports")
         self.assertEqual(self.page.title, "guidefleet report")
         self.assertTrue(self.page.find_elements(By.CSS_SELECTOR, "svg.chart"))
