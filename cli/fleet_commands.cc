@@ -72,6 +72,7 @@ struct OperatorArgs {
   uint16_t port = 8080;
   double claim_timeout_s = 60.0;
   std::string experiment;  // the reports at /reports cover this experiment (empty: all)
+  int count = 0;           // synthetic operators; 0: the experiment's (1)
   void Register(CLI::App& app, const std::string& kind_help) {
     app.add_option("--operator", kind, kind_help)->check(CLI::IsMember({"synthetic", "human"}));
     app.add_option("--policy", policy,
@@ -82,6 +83,10 @@ struct OperatorArgs {
                      ? std::string()
                      : "expected one of " + operator_queue::PolicyNames();
         });
+    app.add_option("--operators", count,
+                   "Synthetic operators sharing the queue (default: the experiment's [operator] "
+                   "count, 1)")
+        ->check(CLI::Range(1, 16));
     app.add_option("--bind", bind, "Address the operator terminal listens on")
         ->capture_default_str();
     app.add_option("--port", port, "Port of the operator terminal (0: any free port)")
@@ -122,16 +127,21 @@ int RunWorker(const WorkerArgs& args) {
   return 0;
 }
 
-// The synthetic operator as an automatic operator: one SyntheticOperator per robot (its memory of
-// failed pushes is per robot), seeded from the experiment.
+// The synthetic operator's decisions for automatic operators: one SyntheticOperator per robot
+// (its memory of failed pushes is the robot's, whichever operator serves it), seeded from the
+// experiment; thread-safe, so several automatic operators can share it.
 orchestrator::DecideFn SyntheticDecide(uint64_t seed) {
-  auto operators = std::make_shared<
-      std::map<std::string, std::unique_ptr<worker::guidance::SyntheticOperator>>>();
-  return [operators,
+  struct Shared {
+    std::mutex mutex;  // several automatic operators decide at once
+    std::map<std::string, std::unique_ptr<worker::guidance::SyntheticOperator>> by_robot;
+  };
+  auto shared = std::make_shared<Shared>();
+  return [shared,
           seed](const operator_queue::Request& r) -> core::Result<orchestrator::AutomaticDecision> {
     auto parsed = worker::guidance::ObservationFromJson(r.observation_json);
     if (!parsed.ok()) return parsed.status();
-    auto& op = (*operators)[r.robot_id];
+    const std::lock_guard<std::mutex> lock(shared->mutex);
+    auto& op = shared->by_robot[r.robot_id];
     if (!op)
       op = std::make_unique<worker::guidance::SyntheticOperator>(
           seed + std::hash<std::string>{}(r.robot_id));
@@ -186,7 +196,7 @@ struct Session {
   std::unique_ptr<orchestrator::Fleet> fleet;
   std::unique_ptr<terminal::TerminalServer> terminal;
   std::optional<orchestrator::LocalWorkers> local;
-  std::unique_ptr<orchestrator::AutomaticOperator> synthetic;
+  std::vector<std::unique_ptr<orchestrator::AutomaticOperator>> synthetic;
   std::mutex print;
 
   void Progress(const std::string& line) {
@@ -251,8 +261,14 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
         fmt::format("only {} of {} workers joined", session->fleet->IdleWorkers().size(), robots));
   }
   if (op.kind == "synthetic") {
-    session->synthetic = std::make_unique<orchestrator::AutomaticOperator>(
-        *session->fleet, "synthetic", SyntheticDecide(seed), switching_cost_s);
+    // One decision function for all of them: a robot's memory of failed pushes is the robot's,
+    // whoever serves it.
+    const orchestrator::DecideFn decide = SyntheticDecide(seed);
+    for (int i = 1; i <= op.count; ++i) {
+      session->synthetic.push_back(std::make_unique<orchestrator::AutomaticOperator>(
+          *session->fleet, op.count == 1 ? "synthetic" : "synthetic-" + std::to_string(i), decide,
+          switching_cost_s));
+    }
   } else {
     fmt::print(stderr, "waiting for a person to answer at the operator terminal\n");
   }
@@ -273,6 +289,7 @@ int RunExperiment(const RunArgs& args) {
   op.kind = experiment->operator_kind;
   op.policy = experiment->policy;
   op.experiment = experiment->name;
+  if (op.count == 0) op.count = experiment->operator_count;
   CatchStopSignals();
   int robots = args.robots;
   for (const auto& c : experiment->conditions) robots = std::max(robots, c.robots);
@@ -295,9 +312,9 @@ int RunExperiment(const RunArgs& args) {
   fmt::print("{}: {} of {} jobs done in {:.0f} s ({} interrupted){}; recorded to {}\n",
              experiment->name, report->done, report->jobs, report->wall_s, report->interrupted,
              report->stopped ? ", stopped" : "", args.db);
-  if (session->synthetic) {
-    fmt::print("operator: {} answers, busy {:.1f} s of {:.1f} s\n", session->synthetic->answered(),
-               session->synthetic->busy_s(), report->wall_s);
+  for (const auto& o : session->synthetic) {
+    fmt::print("operator {}: {} answers, busy {:.1f} s of {:.1f} s\n", o->id(), o->answered(),
+               o->busy_s(), report->wall_s);
   }
   PrintSummary(session->ledger->db(), report->experiment_id);
   fmt::print("\nmore: guidefleet report {} --experiment {} [--format html --out report.html]\n",
@@ -320,6 +337,7 @@ int RunServe(const ServeArgs& args) {
   OperatorArgs op = args.op;
   if (op.kind.empty()) op.kind = "human";
   if (op.policy.empty()) op.policy = "fifo";
+  if (op.count == 0) op.count = 1;
   auto session = OpenSession(args.db, args.dds, args.workers, args.robots, args.log_level, 1, 0.0,
                              op, exit_code);
   if (!session) return exit_code;

@@ -26,6 +26,7 @@ class AutomaticOperator {
                     double switching_cost_s);
   ~AutomaticOperator();
 
+  const std::string& id() const { return id_; }
   // Busy time: from claim to answer, summed (s).
   double busy_s() const { return static_cast<double>(busy_ns_.load()) * 1e-9; }
   int answered() const { return answered_.load(); }

@@ -207,7 +207,11 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
     problems.Add(root.get("push_time_limit_s"), "push_time_limit_s", "must be positive");
   if (x.repetitions < 1) problems.Add(root.get("repetitions"), "repetitions", "must be at least 1");
   if (const toml::table* op = root["operator"].as_table()) {
-    RejectUnknown(*op, {"kind", "policy", "switching_cost_s"}, "operator.", problems);
+    RejectUnknown(*op, {"kind", "policy", "switching_cost_s", "count"}, "operator.", problems);
+    Read(*op, "count", "operator.", x.operator_count, problems, "a positive integer");
+    if (x.operator_count < 1 || x.operator_count > 16) {
+      problems.Add(op->get("count"), "operator.count", "must be 1 to 16 synthetic operators");
+    }
     Read(*op, "kind", "operator.", x.operator_kind, problems, "\"synthetic\" or \"human\"");
     Read(*op, "policy", "operator.", x.policy, problems, "a queue policy");
     Read(*op, "switching_cost_s", "operator.", x.operator_switching_cost_s, problems,

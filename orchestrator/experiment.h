@@ -40,6 +40,7 @@ struct Experiment {
   std::string operator_kind = "synthetic";  // synthetic | human
   std::string policy = "fifo";
   double operator_switching_cost_s = 0.0;
+  int operator_count = 1;  // synthetic operators sharing the queue
   std::vector<Condition> conditions;
 };
 

@@ -69,6 +69,26 @@ guidance = "telepathy"
   EXPECT_THAT(broken.message(), HasSubstr("broken.toml:1: invalid TOML"));
 }
 
+TEST(ExperimentTest, OperatorsPolicyAndCount) {
+  const std::string base = R"(name = "ops"
+[[condition]]
+name = "c"
+scenes = "builtin:paper-s1"
+guidance = "operator"
+[operator]
+)";
+  const auto good =
+      ParseExperiment(base + "policy = \"robot-rr\"\ncount = 3\n", "ops.toml", "/tmp");
+  ASSERT_TRUE(good.ok()) << good.message();
+  EXPECT_EQ(good->policy, "robot-rr");
+  EXPECT_EQ(good->operator_count, 3);
+  const auto bad = ParseExperiment(base + "policy = \"lifo\"\ncount = 0\n", "ops.toml", "/tmp");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_THAT(bad.message(), HasSubstr("operator.policy: \"lifo\" is not one of fifo, least-slack, "
+                                       "shortest-service, robot-rr"));
+  EXPECT_THAT(bad.message(), HasSubstr("operator.count: must be 1 to 16 synthetic operators"));
+}
+
 TEST(ExperimentTest, TheBuiltInDefaultIsFourRobotsOnFourPaperScenes) {
   const Experiment x = DefaultExperiment();
   ASSERT_EQ(x.conditions.size(), 1u);
