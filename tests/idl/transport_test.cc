@@ -117,7 +117,13 @@ TEST(TransportTest, MalformedSamplesAreDroppedAndCounted) {
   good.action_json = "{}";
   ASSERT_TRUE(b->Publish(good).ok());
   ASSERT_TRUE(reports.WaitFor(1));
-  // The good one arrives last: by then both bad ones have been seen and dropped.
+  // The 300-character robot id is another instance of the keyed topic, which DDS may hand over
+  // after the good sample; and counters move after the handler: wait (bounded) for them.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (std::chrono::steady_clock::now() < deadline &&
+         (a->stats().malformed < 2 || a->stats().delivered < 1)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   EXPECT_EQ(reports.Items().size(), 1u);
   EXPECT_EQ(reports.Items().front().job_id, "job-1");
   EXPECT_EQ(a->stats().malformed, 2u);
