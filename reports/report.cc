@@ -215,13 +215,14 @@ void AddRobots(const std::vector<Run>& runs, const std::vector<Request>& request
     ++r.runs;
     r.idle_s += run.idle_s;
   }
-  std::map<std::string, double> wait_sum;
+  std::map<std::string, std::pair<double, int>> waits;  // robot -> summed wait, ended requests
   for (const Request& q : requests) {
     RobotRow& r = robots[q.robot_id];
     ++r.requests;
     if (q.ended_ns == 0) continue;  // still open
     const double wait = static_cast<double>(q.ended_ns - q.created_ns) * kNs;
-    wait_sum[q.robot_id] += wait;
+    waits[q.robot_id].first += wait;
+    ++waits[q.robot_id].second;
     r.longest_wait_s = std::max(r.longest_wait_s, wait);
     report.waits_s.push_back(wait);
   }
@@ -237,9 +238,8 @@ void AddRobots(const std::vector<Run>& runs, const std::vector<Request>& request
   }
   for (auto& [id, r] : robots) {
     r.robot_id = id;
-    int ended = 0;
-    for (const Request& q : requests) ended += q.robot_id == id && q.ended_ns != 0;
-    r.mean_wait_s = ended > 0 ? wait_sum[id] / ended : 0.0;
+    const auto [sum, ended] = waits[id];
+    r.mean_wait_s = ended > 0 ? sum / ended : 0.0;
     auto w = window.find(id);
     if (w == window.end() || w->second.second <= w->second.first) continue;
     r.observed_s = static_cast<double>(w->second.second - w->second.first) * kNs;
