@@ -117,7 +117,7 @@ function robotOf(requestId) {
 function onSnapshot(snapshot) {
   // The focused request left the queue without our answer: say why.
   const was = state.focusedId;
-  if (was && !snapshot.requests.some((r) => r.request_id === was)) {
+  if (!state.watch && was && !snapshot.requests.some((r) => r.request_id === was)) {
     const gone = (snapshot.closed || []).find((r) => r.request_id === was);
     if (gone && !(gone.state === "answered" && gone.operator === operatorName)) {
       showMessage(`${gone.robot_id}'s request was ${gone.state}: ${gone.reason}`, true);
@@ -401,8 +401,9 @@ function renderFleet() {
     if (last) {
       const outcome = last.outcome || "";
       const what = last.object ? `${last.object} → (${fmt(last.x)}, ${fmt(last.y)})` : "reach";
-      html("div", "meta " + (outcome === "succeeded" ? "outcome-succeeded" : "outcome-failed"),
-        `last: ${what}: ${outcome}`, tile);
+      // A reach has no outcome of its own: the run's result says how it ended.
+      html("div", "meta " + (outcome === "succeeded" ? "outcome-succeeded" : outcome ? "outcome-failed" : ""),
+        `last: ${what}` + (outcome ? `: ${outcome}` : ""), tile);
     }
     if (robot.scene) {
       const poses = {};
