@@ -1,8 +1,10 @@
 // Clocks for planning budgets. A budget runs on the wall clock or on the CPU clock of the thread
 // that plans (`--budget-clock wall|cpu`): the CPU clock makes results independent of how many
-// robots share a core. Stopwatch measures both at once.
+// robots share a core. Stopwatch measures both at once. UnixTimeNs is the time stamps' clock (the
+// wire, the database, the terminal).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string_view>
 
@@ -15,6 +17,7 @@ std::optional<BudgetClock> ParseBudgetClock(std::string_view name);
 
 double WallSeconds();       // monotonic, arbitrary origin
 double ThreadCpuSeconds();  // CPU time consumed by the calling thread
+int64_t UnixTimeNs();       // the system clock: nanoseconds since the Unix epoch
 
 // Started at construction. Reads are only meaningful on the thread that created it for the CPU
 // clock (it is that thread's CPU time).

@@ -1,11 +1,12 @@
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
 #include <map>
 #include <set>
 #include <tuple>
 
 #include <reports/report.h>
+
+#include <core/clock.h>
 
 namespace gf::reports {
 namespace {
@@ -17,12 +18,6 @@ using analytics::Row;
 using analytics::Value;
 
 constexpr double kNs = 1e-9;
-
-int64_t NowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 // The selection every query shares: experiments by name (or all), conditions by name (or all).
 // `?1` is the experiment name, `?2` the condition name; both may be ''.
@@ -450,7 +445,7 @@ core::Result<Report> BuildReport(analytics::Database& db, const ReportQuery& que
   }
   for (const Row& r : *experiments)
     report.experiments.push_back(AsText(r[1]) + " #" + AsText(r[0]));
-  const int64_t now = NowNs();
+  const int64_t now = core::UnixTimeNs();
   auto runs = LoadRuns(db, selection);
   if (!runs.ok()) return runs.status();
   if (core::Status s = AddConditions(db, selection, *runs, report); !s.ok()) return s;

@@ -14,6 +14,8 @@
 #include <terminal/server.h>
 #include <terminal/snapshot.h>
 
+#include <core/clock.h>
+
 namespace gf::terminal {
 namespace {
 
@@ -25,12 +27,6 @@ using tcp = net::ip::tcp;
 
 constexpr auto kFleetFrame = std::chrono::milliseconds(100);  // fleet-only changes, at most 10 Hz
 constexpr size_t kMaxQueuedFrames = 32;  // a page that reads slower than this misses frames
-
-int64_t NowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 // The value of `key` in the target's query string, or "".
 std::string QueryValue(std::string_view target, std::string_view key) {
@@ -160,8 +156,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (Server::IsSlow(request_)) {
       // Reports read the database: off the io thread, so pages keep getting their snapshots.
       server_.RunSlow([self = shared_from_this()] {
-        auto response =
-            std::make_shared<http::response<http::string_body>>(self->server_.Handle(self->request_));
+        auto response = std::make_shared<http::response<http::string_body>>(
+            self->server_.Handle(self->request_));
         net::post(self->stream_.get_executor(), [self, response] { self->Write(response); });
       });
       return;
@@ -278,7 +274,7 @@ void Server::Accept() {
 std::shared_ptr<const std::string> Server::CurrentSnapshot() {
   return std::make_shared<const std::string>(Snapshot(client_.OpenRequests(),
                                                       client_.RecentlyClosed(), view_.Robots(),
-                                                      client_.policy(), NowNs())
+                                                      client_.policy(), core::UnixTimeNs())
                                                  .dump());
 }
 
