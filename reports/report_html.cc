@@ -7,6 +7,8 @@
 #include <reports/report_html.h>
 #include <reports/report_tables.h>
 
+#include <core/format.h>
+
 namespace gf::reports {
 namespace {
 
@@ -14,29 +16,6 @@ constexpr const char* kPalette[] = {"#2563eb", "#f59e0b", "#16a34a", "#dc2626",
                                     "#7c3aed", "#0891b2", "#db2777", "#65a30d"};
 constexpr const char* kStateColour[][2] = {
     {"planning", "#60a5fa"}, {"executing", "#34d399"}, {"waiting", "#f59e0b"}};
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 const char* Colour(size_t i) { return kPalette[i % (sizeof kPalette / sizeof *kPalette)]; }
 
@@ -78,7 +57,7 @@ std::string BarChart(const std::string& title, const std::string& unit,
   std::string svg = fmt::format(
       "<svg class=\"chart\" viewBox=\"0 0 {} {}\" role=\"img\" aria-label=\"{}\">"
       "<text x=\"{}\" y=\"20\" class=\"title\">{}</text>",
-      w, h, Escape(title), left, Escape(title));
+      w, h, core::EscapeXml(title), left, core::EscapeXml(title));
   for (double v = 0; v <= max + 1e-9; v += step) {
     svg += fmt::format(
         "<line x1=\"{}\" x2=\"{}\" y1=\"{}\" y2=\"{}\" class=\"grid\"/>"
@@ -99,21 +78,22 @@ std::string BarChart(const std::string& title, const std::string& unit,
           "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" rx=\"2\">"
           "<title>{} {}: {:.1f}{} [{:.1f}, {:.1f}]</title></rect>",
           Num(x + 1), Num(y(v)), Num(bar_w - 2), Num(std::max(0.0, y(0) - y(v))), Colour(k),
-          Escape(series[k].name), Escape(scenes[i]), v, unit, lo, hi);
+          core::EscapeXml(series[k].name), core::EscapeXml(scenes[i]), v, unit, lo, hi);
       const double cx = x + bar_w / 2;
       if (std::isnan(lo) || std::isnan(hi)) continue;  // one run: no interval
       svg += fmt::format("<path d=\"M{0} {1}V{2}M{3} {1}H{4}M{3} {2}H{4}\" class=\"err\"/>",
                          Num(cx), Num(y(lo)), Num(y(hi)), Num(cx - 4), Num(cx + 4));
     }
     svg += fmt::format("<text x=\"{}\" y=\"{}\" class=\"tick\" text-anchor=\"middle\">{}</text>",
-                       Num(left + group_w * (D(i) + 0.5)), h - bottom + 18, Escape(scenes[i]));
+                       Num(left + group_w * (D(i) + 0.5)), h - bottom + 18,
+                       core::EscapeXml(scenes[i]));
   }
   double lx = left;
   for (size_t k = 0; k < series.size(); ++k) {
     svg += fmt::format(
         "<rect x=\"{}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"{}\" rx=\"2\"/>"
         "<text x=\"{}\" y=\"{}\" class=\"legend\">{}</text>",
-        Num(lx), h - 20, Colour(k), Num(lx + 16), h - 10, Escape(series[k].name));
+        Num(lx), h - 20, Colour(k), Num(lx + 16), h - 10, core::EscapeXml(series[k].name));
     lx += 30 + 7.0 * D(series[k].name.size());
   }
   return svg + "</svg>";
@@ -133,7 +113,7 @@ std::string TimelineChart(const Timeline& t) {
   std::string svg = fmt::format(
       "<svg class=\"chart\" viewBox=\"0 0 {} {}\" role=\"img\" aria-label=\"timeline\">"
       "<text x=\"{}\" y=\"18\" class=\"title\">{}</text>",
-      w, Num(h), left, Escape(t.title));
+      w, Num(h), left, core::EscapeXml(t.title));
   const double step = NiceStep(length, 8);
   for (double s = 0; s <= length + 1e-9; s += step) {
     svg += fmt::format(
@@ -143,7 +123,7 @@ std::string TimelineChart(const Timeline& t) {
   }
   for (size_t i = 0; i < lanes.size(); ++i) {
     svg += fmt::format("<text x=\"{}\" y=\"{}\" class=\"lane\" text-anchor=\"end\">{}</text>",
-                       left - 8, Num(top + lane_h * D(i) + 15), Escape(lanes[i]));
+                       left - 8, Num(top + lane_h * D(i) + 15), core::EscapeXml(lanes[i]));
   }
   for (const Segment& s : t.segments) {
     auto lane = lane_index.find(s.lane);
@@ -160,11 +140,12 @@ std::string TimelineChart(const Timeline& t) {
     svg += fmt::format(
         "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" rx=\"2\">"
         "<title>{} {}: {:.1f}-{:.1f} s</title></rect>",
-        Num(x(s.start_s)), Num(y), Num(std::max(0.8, width)), lane_h - 6, colour, Escape(s.lane),
-        Escape(s.lane == "operator" ? "serving " + s.kind : s.kind), s.start_s, s.end_s);
+        Num(x(s.start_s)), Num(y), Num(std::max(0.8, width)), lane_h - 6, colour,
+        core::EscapeXml(s.lane),
+        core::EscapeXml(s.lane == "operator" ? "serving " + s.kind : s.kind), s.start_s, s.end_s);
     if (s.lane == "operator" && width > 22) {  // which robot the operator served
       svg += fmt::format("<text x=\"{}\" y=\"{}\" class=\"inbar\">{}</text>", Num(x(s.start_s) + 3),
-                         Num(y + 12), Escape(s.kind));
+                         Num(y + 12), core::EscapeXml(s.kind));
     }
   }
   return svg + "</svg>";
@@ -217,14 +198,14 @@ std::string WaitHistogram(const std::vector<double>& waits) {
 }
 
 std::string HtmlTable(const Table& t) {
-  std::string out = "<h3>" + Escape(t.title) + "</h3>";
+  std::string out = "<h3>" + core::EscapeXml(t.title) + "</h3>";
   if (t.rows.empty()) return out + "<p class=\"none\">none</p>";
   out += "<table><thead><tr>";
-  for (const auto& h : t.headers) out += "<th>" + Escape(h) + "</th>";
+  for (const auto& h : t.headers) out += "<th>" + core::EscapeXml(h) + "</th>";
   out += "</tr></thead><tbody>";
   for (const auto& row : t.rows) {
     out += "<tr>";
-    for (const auto& c : row) out += "<td>" + Escape(c) + "</td>";
+    for (const auto& c : row) out += "<td>" + core::EscapeXml(c) + "</td>";
     out += "</tr>";
   }
   return out + "</tbody></table>";
@@ -275,8 +256,8 @@ std::string ReportHtml(const Report& r, bool live) {
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">";
   if (live) out += "<meta http-equiv=\"refresh\" content=\"5\">";
   out += "<title>guidefleet report</title><style>" + std::string(kStyle) + "</style></head><body>";
-  out += "<header><h1>guidefleet report</h1><p>" + Escape(r.database) + " · " +
-         Escape(experiments) + (live ? " · live, refreshing every 5 s" : "") +
+  out += "<header><h1>guidefleet report</h1><p>" + core::EscapeXml(r.database) + " · " +
+         core::EscapeXml(experiments) + (live ? " · live, refreshing every 5 s" : "") +
          "</p></header><main>";
   out += "<section><h2>Success and planning time per scene</h2>";
   out += BarChart("Success rate per scene, 95% Wilson intervals", "%", scenes, success, 100.0);

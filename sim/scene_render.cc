@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <core/format.h>
 #include <core/robot_geometry.h>
 #include <sim/scene_render.h>
 
@@ -22,32 +23,6 @@ constexpr const char* kGoalFill = "#2e9e48";
 constexpr const char* kObjectStroke = "#1f2d3d";
 constexpr const char* kRobotFill = "#e08a2c";
 constexpr const char* kRobotStroke = "#7a4410";
-
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string Num(double v) {
   char buffer[32];
@@ -127,7 +102,7 @@ std::string RenderSceneSvg(const core::Scene& scene, const RenderOptions& option
   svg << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
   const std::string title = options.title.empty() ? scene.name : options.title;
   svg << "<text x=\"12\" y=\"23\" font-size=\"17\" font-weight=\"bold\" fill=\"#202124\">"
-      << Escape(title) << "</text>\n";
+      << core::EscapeXml(title) << "</text>\n";
 
   // Shelf surface and walls.
   const core::AxisBox in = core::Interior(scene.shelf);
@@ -190,7 +165,7 @@ std::string RenderSceneSvg(const core::Scene& scene, const RenderOptions& option
     const double size = std::clamp(0.55 * core::EnclosingRadius(object) * s, 8.0, 14.0);
     svg << "<text x=\"" << Num(c.x()) << "\" y=\"" << Num(c.y() + 0.36 * size) << "\" font-size=\""
         << Num(size) << "\" fill=\"#ffffff\" text-anchor=\"middle\" font-weight=\"bold\">"
-        << Escape(object.name) << "</text>\n";
+        << core::EscapeXml(object.name) << "</text>\n";
   }
 
   // The end-effector path and the gripper.
