@@ -31,6 +31,11 @@ void OperatorQueue::Close(Request& r, RequestState state, std::string reason, in
   r.ended_ns = now_ns;
 }
 
+void OperatorQueue::Release(Request& r) {
+  r.state = r.shown_ns != 0 ? RequestState::kShown : RequestState::kPending;
+  r.operator_id.clear();
+}
+
 void OperatorQueue::Advance(int64_t now_ns) {
   std::erase_if(requests_, [&](const auto& kv) {
     return !kv.second.open() && now_ns - kv.second.ended_ns > kKeepClosed_ns;
@@ -42,8 +47,7 @@ void OperatorQueue::Advance(int64_t now_ns) {
       expired_.push_back(id);
     } else if (r.state == RequestState::kClaimed &&
                now_ns - r.renewed_ns >= options_.claim_timeout_ns) {
-      r.state = r.shown_ns != 0 ? RequestState::kShown : RequestState::kPending;
-      r.operator_id.clear();
+      Release(r);
     }
   }
 }
@@ -136,8 +140,7 @@ core::Status OperatorQueue::Defer(const std::string& request_id, const std::stri
   Request& r = it->second;
   const bool mine = r.state == RequestState::kClaimed && r.operator_id == operator_id;
   if (!mine && !r.claimable()) return Refusal(r);
-  r.state = r.shown_ns != 0 ? RequestState::kShown : RequestState::kPending;
-  r.operator_id.clear();
+  Release(r);
   r.deferred = true;
   return core::Status::Ok();
 }
@@ -148,8 +151,7 @@ core::Result<Request> OperatorQueue::Answer(const std::string& request_id,
   auto it = requests_.find(request_id);
   if (it == requests_.end()) return core::Status::Error("no request " + request_id);
   Request& r = it->second;
-  if (r.state != RequestState::kClaimed) return Refusal(r);
-  if (r.operator_id != operator_id) return Refusal(r);
+  if (r.state != RequestState::kClaimed || r.operator_id != operator_id) return Refusal(r);
   Close(r, RequestState::kAnswered, "answered by " + operator_id, now_ns);
   std::deque<double>& times = service_s_[r.robot_id];
   times.push_back(static_cast<double>(now_ns - r.claimed_ns) * 1e-9);

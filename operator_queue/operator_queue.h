@@ -80,6 +80,8 @@ class OperatorQueue {
  private:
   void Advance(int64_t now_ns);
   void Close(Request& r, RequestState state, std::string reason, int64_t now_ns);
+  // Back to the queue, unclaimed (pending, or shown if it was ever drawn).
+  static void Release(Request& r);
   core::Status Refusal(const Request& r) const;
   PolicyContext Context(int64_t now_ns) const;
 

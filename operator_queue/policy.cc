@@ -17,6 +17,15 @@ bool Older(const Request& a, const Request& b) {
   return std::tie(a.created_ns, a.request_id) < std::tie(b.created_ns, b.request_id);
 }
 
+// Sorts by `key` (smallest first), ties by age.
+template <typename Key>
+void SortBy(std::vector<Request>& requests, Key key) {
+  std::sort(requests.begin(), requests.end(), [&](const Request& a, const Request& b) {
+    const double ka = key(a), kb = key(b);
+    return ka != kb ? ka < kb : Older(a, b);
+  });
+}
+
 double ExpectedService(const PolicyContext& c, const std::string& robot) {
   auto it = c.expected_service_s.find(robot);
   return it == c.expected_service_s.end() ? c.default_service_s : it->second;
@@ -68,16 +77,10 @@ void Order(Policy policy, const PolicyContext& c, std::vector<Request>& requests
       std::sort(requests.begin(), requests.end(), Older);
       break;
     case Policy::kLeastSlack:
-      std::sort(requests.begin(), requests.end(), [&](const Request& a, const Request& b) {
-        const double sa = a.slack_s(c.now_ns), sb = b.slack_s(c.now_ns);
-        return sa != sb ? sa < sb : Older(a, b);
-      });
+      SortBy(requests, [&](const Request& r) { return r.slack_s(c.now_ns); });
       break;
     case Policy::kShortestService:
-      std::sort(requests.begin(), requests.end(), [&](const Request& a, const Request& b) {
-        const double sa = ExpectedService(c, a.robot_id), sb = ExpectedService(c, b.robot_id);
-        return sa != sb ? sa < sb : Older(a, b);
-      });
+      SortBy(requests, [&](const Request& r) { return ExpectedService(c, r.robot_id); });
       break;
     case Policy::kRobotRoundRobin:
       OrderRoundRobin(c, requests);

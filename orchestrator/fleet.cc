@@ -57,6 +57,13 @@ void Fleet::FleetChanged() {
   changed_.notify_all();
 }
 
+void Fleet::RecordClaim(const std::string& request_id, const std::string& operator_id,
+                        int64_t now_ns) {
+  recorder_.Execute(
+      "UPDATE guidance_requests SET claimed_ns = ?, operator_id = ? WHERE request_id = ?",
+      {now_ns, operator_id, request_id});
+}
+
 void Fleet::RecordExpired(int64_t now_ns) {
   RecordWithdrawn(queue_.TakeExpired(), "expired: the robot's time ran out", now_ns);
 }
@@ -355,9 +362,7 @@ core::Status Fleet::Claim(const std::string& request_id, const std::string& oper
   auto claimed = queue_.Claim(request_id, operator_id, now);
   RecordExpired(now);
   if (!claimed.ok()) return claimed.status();
-  recorder_.Execute(
-      "UPDATE guidance_requests SET claimed_ns = ?, operator_id = ? WHERE request_id = ?",
-      {now, operator_id, request_id});
+  RecordClaim(request_id, operator_id, now);
   QueueChanged();
   return core::Status::Ok();
 }
@@ -390,9 +395,7 @@ core::Status Fleet::Answer(const std::string& request_id, const std::string& ope
     const bool held = request->state == operator_queue::RequestState::kClaimed &&
                       request->operator_id == operator_id;
     if (queue_.Claim(request_id, operator_id, now).ok() && !held) {
-      recorder_.Execute(
-          "UPDATE guidance_requests SET claimed_ns = ?, operator_id = ? WHERE request_id = ?",
-          {now, operator_id, request_id});
+      RecordClaim(request_id, operator_id, now);
     }
     auto answered = queue_.Answer(request_id, operator_id, now);
     RecordExpired(now);

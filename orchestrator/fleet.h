@@ -95,6 +95,7 @@ class Fleet : public OperatorClient, public FleetView {
   void OnAction(const idl::ActionReport& m);
   void OnResult(const idl::JobResult& m);
   void OnPose(const idl::PoseSample& m);
+  void RecordClaim(const std::string& request_id, const std::string& operator_id, int64_t now_ns);
   // Records the requests the queue expired (under mutex_).
   void RecordExpired(int64_t now_ns);
   // Bumps the change counters and wakes waiters (under mutex_).
