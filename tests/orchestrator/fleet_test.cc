@@ -43,6 +43,21 @@ class FleetTest : public ::testing::Test {
     return std::move(*bus);
   }
 
+  // Announces `robot` (as r1, a sim worker) and gives it job `job_id` on `budget_clock`.
+  ::testing::AssertionResult JoinWithJob(idl::Bus& robot, const std::string& job_id,
+                                         const std::string& budget_clock = "") {
+    idl::WorkerAnnouncement hello;
+    hello.backend = "sim";
+    if (!robot.Publish(hello).ok()) return ::testing::AssertionFailure() << "cannot announce";
+    if (!fleet_->WaitForWorkers(1, 10.0)) return ::testing::AssertionFailure() << "never joined";
+    JobOrder job;
+    job.job_id = job_id;
+    job.settings.budget_clock = budget_clock;
+    if (core::Status s = fleet_->Assign(job, "r1"); !s.ok())
+      return ::testing::AssertionFailure() << s.message();
+    return ::testing::AssertionSuccess();
+  }
+
   const fs::path db_ = fs::temp_directory_path() /
                        ("gf_fleet_" + std::to_string(getpid()) + "_" +
                         ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".db");
@@ -67,16 +82,9 @@ TEST_F(FleetTest, RequestsFromUnknownRobotsAreIgnored) {
 TEST_F(FleetTest, ARequestStillOpenWhenItsJobEndsIsRecordedAsWithdrawn) {
   const auto robot = Robot("r1", idl::Topic::kWorkerAnnouncement);
   ASSERT_TRUE(robot);
-  idl::WorkerAnnouncement hello;
-  hello.backend = "sim";
-  ASSERT_TRUE(robot->Publish(hello).ok());
-  ASSERT_TRUE(fleet_->WaitForWorkers(1, 10.0));
-
   // (Named strings: GCC 12 warns falsely about short literals assigned into the message structs.)
   const std::string job_id = "j1", request_id = "r1/j1/1";
-  JobOrder job;
-  job.job_id = job_id;
-  ASSERT_TRUE(fleet_->Assign(job, "r1").ok());
+  ASSERT_TRUE(JoinWithJob(*robot, job_id));
   idl::GuidanceRequest request{};
   request.request_id = request_id;
   request.job_id = job_id;
@@ -106,15 +114,8 @@ TEST_F(FleetTest, ARequestStillOpenWhenItsJobEndsIsRecordedAsWithdrawn) {
 TEST_F(FleetTest, ARequestPastTheRobotsWallClockBudgetExpiresAndIsRecorded) {
   const auto robot = Robot("r1", idl::Topic::kWorkerAnnouncement);
   ASSERT_TRUE(robot);
-  idl::WorkerAnnouncement hello;
-  hello.backend = "sim";
-  ASSERT_TRUE(robot->Publish(hello).ok());
-  ASSERT_TRUE(fleet_->WaitForWorkers(1, 10.0));
   const std::string job_id = "j1", request_id = "r1/j1/1";
-  JobOrder job;
-  job.job_id = job_id;
-  job.settings.budget_clock = "wall";
-  ASSERT_TRUE(fleet_->Assign(job, "r1").ok());
+  ASSERT_TRUE(JoinWithJob(*robot, job_id, "wall"));
   idl::GuidanceRequest request{};
   request.request_id = request_id;
   request.job_id = job_id;
@@ -154,14 +155,8 @@ TEST_F(FleetTest, TwoOperatorsSharingTheQueueAnswerEachRequestOnce) {
   });
   ASSERT_TRUE(robot->Start().ok());
   ASSERT_TRUE(robot->WaitForReaders(idl::Topic::kWorkerAnnouncement, 1, 10.0));
-  idl::WorkerAnnouncement hello;
-  hello.backend = "sim";
-  ASSERT_TRUE(robot->Publish(hello).ok());
-  ASSERT_TRUE(fleet_->WaitForWorkers(1, 10.0));
   const std::string job_id = "j1";
-  JobOrder job;
-  job.job_id = job_id;
-  ASSERT_TRUE(fleet_->Assign(job, "r1").ok());
+  ASSERT_TRUE(JoinWithJob(*robot, job_id));
   auto reach = [](const operator_queue::Request&) -> core::Result<AutomaticDecision> {
     return AutomaticDecision{OperatorAnswer{true, "", 0, 0}, 0.05};
   };
