@@ -1,5 +1,4 @@
 // guidefleet worker | run: the fleet over DDS.
-#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +22,7 @@
 #include <cli/commands.h>
 #include <cli/positive.h>
 #include <cli/report_source.h>
+#include <cli/stop_signal.h>
 #include <core/statistics.h>
 #include <operator_queue/policy.h>
 #include <orchestrator/automatic_operator.h>
@@ -36,18 +36,6 @@
 
 namespace gf::cli {
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-void OnSignal(int) { g_stop = true; }
-
-void CatchStopSignals() {
-  struct sigaction action {};
-  action.sa_handler = OnSignal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 struct DdsArgs {
   uint32_t domain = 0;
@@ -123,7 +111,7 @@ int RunWorker(const WorkerArgs& args) {
     return 1;
   }
   spdlog::info("worker {} ready on DDS domain {}", args.robot_id, args.dds.domain);
-  (*node)->Run(g_stop);
+  (*node)->Run(StopFlag());
   return 0;
 }
 
@@ -302,7 +290,7 @@ int RunExperiment(const RunArgs& args) {
   if (!session) return exit_code;
   orchestrator::ExperimentRunner runner(*session->fleet, *session->ledger,
                                         [&](const std::string& line) { session->Progress(line); });
-  auto report = runner.Run(*experiment, args.resume, g_stop);
+  auto report = runner.Run(*experiment, args.resume, StopFlag());
   session->fleet->BeginShutdown();
   if (!report.ok()) {
     fmt::print(stderr, "guidefleet run: {}\n", report.message());
@@ -344,7 +332,7 @@ int RunServe(const ServeArgs& args) {
   fmt::print(stderr,
              "serving: submit jobs with `guidefleet submit SCENE... --db {}`; Ctrl-C stops\n",
              args.db);
-  auto report = orchestrator::RunService(*session->fleet, *session->ledger, g_stop,
+  auto report = orchestrator::RunService(*session->fleet, *session->ledger, StopFlag(),
                                          [&](const std::string& line) { session->Progress(line); });
   session->fleet->BeginShutdown();
   session->recorder->Flush();

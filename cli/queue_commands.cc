@@ -1,22 +1,19 @@
 // guidefleet queue | answer: the text client of the operator terminal, for scripts and SSH
 // sessions. Both talk to the orchestrator's terminal server over HTTP (terminal/http_client.h),
 // with the same command protocol as the web page (terminal/operator_commands.h).
-#include <atomic>
 #include <chrono>
 #include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <signal.h>
 #include <terminal/http_client.h>
 #include <unistd.h>
 
 #include <cli/commands.h>
+#include <cli/stop_signal.h>
 
 namespace gf::cli {
 namespace {
-
-std::atomic<bool> g_stop_watch{false};
 
 struct Endpoint {
   std::string host = "127.0.0.1";
@@ -64,11 +61,7 @@ struct QueueArgs {
 };
 
 int RunQueue(const QueueArgs& args) {
-  struct sigaction action {};
-  action.sa_handler = [](int) { g_stop_watch = true; };
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  CatchStopSignals();
   const bool tty = isatty(STDOUT_FILENO) != 0;
   do {
     auto snapshot = FetchSnapshot(args.at);
@@ -84,11 +77,11 @@ int RunQueue(const QueueArgs& args) {
       PrintTable(*snapshot);
     }
     std::fflush(stdout);
-    for (double waited = 0.0; args.watch && !g_stop_watch && waited < args.interval_s;
+    for (double waited = 0.0; args.watch && !StopFlag() && waited < args.interval_s;
          waited += 0.05) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-  } while (args.watch && !g_stop_watch);
+  } while (args.watch && !StopFlag());
   return 0;
 }
 
