@@ -36,6 +36,21 @@ struct State {
   int64_t start_ns = 0, end_ns = 0;
 };
 
+// One field of each run, as numbers.
+template <typename Field>
+std::vector<double> Column(const std::vector<const Run*>& runs, Field Run::*field) {
+  std::vector<double> v;
+  v.reserve(runs.size());
+  for (const Run* r : runs) v.push_back(static_cast<double>(r->*field));
+  return v;
+}
+
+int Successes(const std::vector<const Run*>& runs) {
+  int n = 0;
+  for (const Run* r : runs) n += r->success;
+  return n;
+}
+
 std::string Source(const std::string& guidance, const std::string& operator_kind) {
   return guidance == "operator" ? "operator:" + operator_kind : guidance;
 }
@@ -139,25 +154,14 @@ void AddGuidanceAndScenes(const std::vector<Run>& runs, Report& report) {
     by_scene[{run.scene, run.planner, run.condition}].push_back(&run);
   }
   for (const auto& [source, group] : by_source) {
-    std::vector<double> proposed, successful, guidance;
-    for (const Run* r : group) {
-      proposed.push_back(r->proposed);
-      successful.push_back(r->successful);
-      guidance.push_back(r->guidance_s);
-    }
-    report.guidance.push_back({source, static_cast<int>(group.size()), Describe(proposed),
-                               Describe(successful), Describe(guidance)});
+    report.guidance.push_back(
+        {source, static_cast<int>(group.size()), Describe(Column(group, &Run::proposed)),
+         Describe(Column(group, &Run::successful)), Describe(Column(group, &Run::guidance_s))});
   }
   for (const auto& [key, group] : by_scene) {
-    std::vector<double> planning;
-    int successes = 0;
-    for (const Run* r : group) {
-      planning.push_back(r->planning_s);
-      successes += r->success;
-    }
     report.scenes.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key),
-                             Proportion(successes, static_cast<int>(group.size())),
-                             Describe(planning)});
+                             Proportion(Successes(group), static_cast<int>(group.size())),
+                             Describe(Column(group, &Run::planning_s))});
   }
   // Scenes in natural order (paper-s2 before paper-s10), then planner, then condition.
   std::sort(report.scenes.begin(), report.scenes.end(), [](const SceneRow& a, const SceneRow& b) {
@@ -362,9 +366,7 @@ Difference Diff(const std::string& metric, const std::vector<double>& a,
 }
 
 Difference RateDiff(const std::vector<const Run*>& a, const std::vector<const Run*>& b) {
-  int sa = 0, sb = 0;
-  for (const Run* r : a) sa += r->success;
-  for (const Run* r : b) sb += r->success;
+  const int sa = Successes(a), sb = Successes(b);
   const int na = static_cast<int>(a.size()), nb = static_cast<int>(b.size());
   const double pa = na ? static_cast<double>(sa) / na : 0.0;
   const double pb = nb ? static_cast<double>(sb) / nb : 0.0;
@@ -382,34 +384,24 @@ core::Result<Comparison> Compare(const std::vector<Run>& runs, const std::string
     if (list->empty())
       return core::Status::Error("--compare: condition '" + name + "' has no finished runs");
   }
-  auto values = [](const std::vector<const Run*>& list, double Run::*field) {
-    std::vector<double> v;
-    for (const Run* r : list) v.push_back(r->*field);
-    return v;
-  };
-  auto counts = [](const std::vector<const Run*>& list, int Run::*field) {
-    std::vector<double> v;
-    for (const Run* r : list) v.push_back(r->*field);
-    return v;
-  };
   Comparison c;
   c.a = a_name;
   c.b = b_name;
   c.overall = {
       RateDiff(a, b),
-      Diff("guidance_s", values(a, &Run::guidance_s), values(b, &Run::guidance_s)),
-      Diff("planning_s", values(a, &Run::planning_s), values(b, &Run::planning_s)),
-      Diff("idle_s", values(a, &Run::idle_s), values(b, &Run::idle_s)),
-      Diff("actions_proposed", counts(a, &Run::proposed), counts(b, &Run::proposed)),
-      Diff("actions_successful", counts(a, &Run::successful), counts(b, &Run::successful))};
+      Diff("guidance_s", Column(a, &Run::guidance_s), Column(b, &Run::guidance_s)),
+      Diff("planning_s", Column(a, &Run::planning_s), Column(b, &Run::planning_s)),
+      Diff("idle_s", Column(a, &Run::idle_s), Column(b, &Run::idle_s)),
+      Diff("actions_proposed", Column(a, &Run::proposed), Column(b, &Run::proposed)),
+      Diff("actions_successful", Column(a, &Run::successful), Column(b, &Run::successful))};
   std::map<std::string, std::pair<std::vector<const Run*>, std::vector<const Run*>>> scenes;
   for (const Run* r : a) scenes[r->scene].first.push_back(r);
   for (const Run* r : b) scenes[r->scene].second.push_back(r);
   for (const auto& [scene, pair] : scenes) {
     if (pair.first.empty() || pair.second.empty()) continue;
     c.scenes.push_back({scene, RateDiff(pair.first, pair.second),
-                        Diff("planning_s", values(pair.first, &Run::planning_s),
-                             values(pair.second, &Run::planning_s))});
+                        Diff("planning_s", Column(pair.first, &Run::planning_s),
+                             Column(pair.second, &Run::planning_s))});
   }
   return c;
 }
