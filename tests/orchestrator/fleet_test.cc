@@ -58,6 +58,19 @@ class FleetTest : public ::testing::Test {
     return ::testing::AssertionSuccess();
   }
 
+  // The recorded reason why `request_id` left the queue unanswered; "(none)" if it did not.
+  std::string RecordedWithdrawal(const std::string& request_id) {
+    recorder_->Flush();
+    auto read = analytics::Database::Open(db_);
+    if (!read.ok()) return read.message();
+    const auto rows = (*read)->Query(
+        "SELECT withdraw_reason FROM guidance_requests WHERE request_id = ? AND "
+        "withdrawn_ns IS NOT NULL AND answered_ns IS NULL",
+        {request_id});
+    if (!rows.ok() || rows->size() != 1) return "(none)";
+    return analytics::AsText((*rows)[0][0]);
+  }
+
   const fs::path db_ = fs::temp_directory_path() /
                        ("gf_fleet_" + std::to_string(getpid()) + "_" +
                         ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".db");
@@ -98,17 +111,8 @@ TEST_F(FleetTest, ARequestStillOpenWhenItsJobEndsIsRecordedAsWithdrawn) {
   const auto finished = fleet_->NextEvent(10.0);
   ASSERT_TRUE(finished.has_value());
   EXPECT_TRUE(std::holds_alternative<JobFinished>(*finished));
-  EXPECT_FALSE(fleet_->IsOpen("r1/j1/1"));
-  recorder_->Flush();
-
-  auto read = analytics::Database::Open(db_);
-  ASSERT_TRUE(read.ok());
-  const auto rows = (*read)->Query(
-      "SELECT withdraw_reason FROM guidance_requests WHERE request_id = 'r1/j1/1' AND "
-      "withdrawn_ns IS NOT NULL");
-  ASSERT_TRUE(rows.ok());
-  ASSERT_EQ(rows->size(), 1u);
-  EXPECT_EQ(std::get<std::string>((*rows)[0][0]), "job finished");
+  EXPECT_FALSE(fleet_->IsOpen(request_id));
+  EXPECT_EQ(RecordedWithdrawal(request_id), "job finished");
 }
 
 TEST_F(FleetTest, ARequestPastTheRobotsWallClockBudgetExpiresAndIsRecorded) {
@@ -130,15 +134,7 @@ TEST_F(FleetTest, ARequestPastTheRobotsWallClockBudgetExpiresAndIsRecorded) {
   const auto late = fleet_->Answer(request_id, "op", OperatorAnswer{true, "", 0, 0});
   EXPECT_FALSE(late.ok());
   EXPECT_NE(late.message().find("expired"), std::string::npos) << late.message();
-  recorder_->Flush();
-  auto read = analytics::Database::Open(db_);
-  ASSERT_TRUE(read.ok());
-  const auto rows = (*read)->Query(
-      "SELECT withdraw_reason FROM guidance_requests WHERE request_id = 'r1/j1/1' AND "
-      "withdrawn_ns IS NOT NULL AND answered_ns IS NULL");
-  ASSERT_TRUE(rows.ok());
-  ASSERT_EQ(rows->size(), 1u);
-  EXPECT_EQ(std::get<std::string>((*rows)[0][0]), "expired: the robot's time ran out");
+  EXPECT_EQ(RecordedWithdrawal(request_id), "expired: the robot's time ran out");
 }
 
 // Two automatic operators on one fleet, twelve requests from one robot: each request is answered
