@@ -1,7 +1,7 @@
 # gf_idl: the wire contract (guidefleet.idl, compiled by Cyclone DDS's idlc) and the transport
 # wrappers. The only code that includes dds/dds.h. idl -> core.
 find_package(CycloneDDS REQUIRED)
-idlc_generate(TARGET gf_idl_types FILES guidefleet.idl WARNINGS no-implicit-extensibility)
+idlc_generate(TARGET gf_idl_types FILES guidefleet.idl ros2_messages.idl WARNINGS no-implicit-extensibility)
 # idlc_generate makes an INTERFACE library whose sources every consumer would compile again: take
 # its generated sources and headers into one static library instead, compiled once.
 get_target_property(GF_IDL_SOURCES gf_idl_types INTERFACE_SOURCES)
@@ -12,6 +12,8 @@ target_include_directories(gf_idl_types_c PUBLIC ${GF_IDL_INCLUDES})
 target_link_libraries(gf_idl_types_c PUBLIC CycloneDDS::ddsc)
 
 add_library(gf_idl
+  domain.cc
+  ros2.cc
   transport.cc
 )
 target_link_libraries(gf_idl

@@ -50,6 +50,7 @@ struct RobotStatus {
   double used_s = 0.0;
   double budget_s = 0.0;
   uint32_t actions = 0;
+  std::string fault;  // empty when the robot is fine
 };
 
 struct GuidanceRequest {

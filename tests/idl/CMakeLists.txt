@@ -7,3 +7,9 @@ gf_add_test(NAME idl_tests LABELS integration
   LIBS gf_idl)
 target_compile_definitions(idl_tests PRIVATE GUIDEFLEET_BUS_PEER="$<TARGET_FILE:bus_peer>")
 add_dependencies(idl_tests bus_peer)
+
+# The ROS 2 wire format, byte for byte, against Cyclone DDS's raw serialized-data API.
+find_package(CycloneDDS REQUIRED)
+gf_add_test(NAME idl_ros2_tests LABELS integration
+  SOURCES ros2_test.cc
+  LIBS gf_idl gf_idl_types_c CycloneDDS::ddsc)
