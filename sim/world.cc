@@ -110,6 +110,11 @@ std::vector<core::Pose2> World::ObjectPoses() const {
   return poses;
 }
 
+Placement World::ObjectPlacement(size_t i) const {
+  const double* q = data_->qpos + model_.object_qpos(i);
+  return {q[0], q[1], q[2], q[3], q[4], q[5], q[6]};
+}
+
 double World::ObjectTilt(size_t i) const {
   const double* q = data_->qpos + model_.object_qpos(i);
   const double w = q[3], x = q[4], y = q[5], z = q[6];

@@ -60,6 +60,12 @@ struct Validity {
   std::string Describe(const core::Scene& scene) const;
 };
 
+// A body's full placement: position (m) and orientation quaternion (w, x, y, z), world frame.
+struct Placement {
+  double x = 0.0, y = 0.0, z = 0.0;
+  double qw = 1.0, qx = 0.0, qy = 0.0, qz = 0.0;
+};
+
 struct PropagateResult {
   Validity validity;  // the first violation met; propagation stops there
   int steps = 0;      // physics steps taken
@@ -84,6 +90,7 @@ class World {
   core::Pose2 RobotPose() const;  // the end-effector pose
   core::Pose2 ObjectPose(size_t i) const;
   double ObjectTilt(size_t i) const;  // angle between the object's axis and the vertical
+  Placement ObjectPlacement(size_t i) const;
   std::vector<core::Pose2> ObjectPoses() const;
   // Teleports (velocities of what moved are zeroed). The yaw is taken on the branch nearest the
   // direction facing into the shelf.

@@ -11,7 +11,7 @@ target_link_libraries(gf_ompl INTERFACE ${OMPL_LIBRARIES} Boost::serialization B
 add_library(gf_worker
   geometry/approach_states.cc
   geometry/corridor.cc
-  grtc/executor.cc
+  grtc/sim_robot.cc
   grtc/grtc.cc
   grtc/run_result_json.cc
   guidance/guidance_factory.cc

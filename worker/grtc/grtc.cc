@@ -61,7 +61,9 @@ class Run {
         source_(source),
         o_(options),
         observer_(observer),
-        executor_(model, options.reality_gap),
+        own_robot_(options.robot == nullptr ? std::make_unique<SimRobot>(model, options.reality_gap)
+                                            : nullptr),
+        robot_(options.robot != nullptr ? *options.robot : *own_robot_),
         view_(model) {}
 
   RunResult Go();
@@ -98,7 +100,8 @@ class Run {
   guidance::GuidanceSource& source_;
   const GrtcOptions& o_;
   ProgressObserver* observer_;
-  Executor executor_;
+  std::unique_ptr<SimRobot> own_robot_;
+  RobotBackend& robot_;
   sim::World view_;  // reads poses out of states
   void Executed(const Execution& exec) {
     path_.insert(path_.end(), exec.robot_path.begin(), exec.robot_path.end());
@@ -109,7 +112,15 @@ class Run {
                            o_.clock == core::BudgetClock::kWall ? r.wall_s : r.cpu_s});
   }
   bool Cancelled() const { return o_.cancel != nullptr && o_.cancel->load(); }
-  std::function<void(const sim::World&)> PoseSink() {
+  // The state to plan from; none when the robot cannot be read (the run stops, cancelled).
+  std::optional<sim::WorldState> Read(RunResult& result) {
+    auto state = robot_.ReadState();
+    if (state.ok()) return std::move(state).value();
+    result.failure = RunFailure::kCancelled;
+    result.failure_detail = state.message();
+    return std::nullopt;
+  }
+  WorldSink PoseSink() {
     if (observer_ == nullptr) return {};
     return [this](const sim::World& w) { observer_->OnPose(w.RobotPose(), w.ObjectPoses()); };
   }
@@ -224,10 +235,11 @@ void Run::Reach(RunResult& result) {
     return;
   }
   Report("reach", Format("planning the reach with %.1f s left", budget));
-  const sim::WorldState q = executor_.Observe();
+  const std::optional<sim::WorldState> q = Read(result);
+  if (!q) return;
   KinodynamicPlanner planner(model_, Settings(o_, o_.reach_speed, o_.reach_goal_bias, true));
   const PlanResult reach =
-      planner.Solve(q, planning::ReachGoal{}, Stop(budget, nullptr, "reach"), calls_++);
+      planner.Solve(*q, planning::ReachGoal{}, Stop(budget, nullptr, "reach"), calls_++);
   const double spent = o_.clock == core::BudgetClock::kWall ? reach.wall_s : reach.cpu_s;
   Record("reach", reach);
   used_ += spent;
@@ -244,24 +256,37 @@ void Run::Reach(RunResult& result) {
                             (reach.problem.empty() ? "" : ": " + reach.problem);
     return;
   }
-  const Execution exec = executor_.Run(reach.plan.controls, PoseSink());
+  Report("execute", "executing the reach");
+  const Execution exec = robot_.Execute(reach.plan.controls, PoseSink());
   Executed(exec);
-  const bool reached = exec.validity.ok() && executor_.world().GoalInGripper();
+  const bool reached = exec.ok() && robot_.world().GoalInGripper();
   if (reached) {
     result.success = true;
     return;
   }
-  // An exact plan that fails in execution is the reality gap's doing; an approximate plan that does
-  // not reach the goal is a planning failure.
-  result.failure =
-      reach.status == PlanStatus::kExact ? RunFailure::kExecution : RunFailure::kPlanning;
+  if (exec.failure == ExecutionFailure::kEmergencyStop) {
+    result.failure = RunFailure::kCancelled;
+    result.failure_detail = "executing the reach: " + exec.detail;
+    return;
+  }
+  // Execution that broke a rule or was stopped, or an exact plan that missed, is an execution
+  // failure (the reality gap's doing); an approximate plan that does not reach the goal is a
+  // planning failure.
+  result.failure = !exec.ok() || reach.status == PlanStatus::kExact ? RunFailure::kExecution
+                                                                    : RunFailure::kPlanning;
+  if (result.failure == RunFailure::kExecution) {
+    result.execution_failure =
+        exec.ok() ? "missed_goal" : std::string(ExecutionFailureName(exec.failure));
+  }
   result.failure_detail =
-      !exec.validity.ok() ? "executing the reach: " + exec.validity.Describe(model_.scene())
-                          : Format("the reach ends %.3f m short of the goal", reach.goal_distance);
+      !exec.ok() ? "executing the reach: " + exec.detail
+                 : Format("the reach ends %.3f m short of the goal",
+                          planning::GoalDistance(robot_.world(), planning::ReachGoal{}));
 }
 
 void Run::Finish(RunResult& result) {
-  const sim::World& w = executor_.world();
+  robot_.Deactivate();
+  const sim::World& w = robot_.world();
   result.final_robot = w.RobotPose();
   result.final_objects = w.ObjectPoses();
   result.robot_path = path_;
@@ -282,13 +307,27 @@ RunResult Run::Go() {
   result.clock = o_.clock;
   result.time_limit_s = o_.time_limit_s;
   result.push_time_limit_s = o_.push_time_limit_s;
-  path_.push_back(executor_.world().RobotPose().position());
+  result.backend = std::string(robot_.Name());
+  if (core::Status ready = robot_.Activate(); !ready.ok()) {
+    result.failure = RunFailure::kCancelled;
+    result.failure_detail = ready.message();
+    Finish(result);
+    result.wall_time_s = watch.wall_s();
+    Report("done", "failure: " + result.failure_detail);
+    return result;
+  }
+  path_.push_back(robot_.world().RobotPose().position());
 
   std::optional<core::ActionOutcome> last;
   bool aborted = false;
   while (!aborted) {
     if (Left() <= 0.0 || Cancelled()) break;
-    const sim::WorldState q = executor_.Observe();
+    const std::optional<sim::WorldState> read = Read(result);
+    if (!read) {
+      aborted = true;
+      break;
+    }
+    const sim::WorldState& q = *read;
     guidance::Observation obs = Observe(q);
     obs.actions_so_far = static_cast<size_t>(result.actions_proposed);
     obs.last_outcome = last;
@@ -348,25 +387,38 @@ RunResult Run::Go() {
     record.approach_kind = plan.approach_kind;
     record.outcome = plan.outcome;
     if (plan.outcome == core::ActionOutcome::kSucceeded) {
-      Execution exec = executor_.Run(plan.approach.controls, PoseSink());
+      Report("execute", label + ": executing");
+      Execution exec = robot_.Execute(plan.approach.controls, PoseSink());
       Executed(exec);
-      if (exec.validity.ok()) {
-        exec = executor_.Run(plan.push.controls, PoseSink());
+      if (exec.ok()) {
+        exec = robot_.Execute(plan.push.controls, PoseSink());
         Executed(exec);
       }
-      if (!exec.validity.ok()) {
+      if (IsSafetyViolation(exec.failure)) {
         record.outcome = core::ActionOutcome::kExecutionInvalid;
         result.failure = RunFailure::kExecution;
-        result.failure_detail = "executing " + label + ": " + exec.validity.Describe(scene);
+        result.execution_failure = std::string(ExecutionFailureName(exec.failure));
+        result.failure_detail = "executing " + label + ": " + exec.detail;
         aborted = true;
+      } else if (exec.failure == ExecutionFailure::kEmergencyStop) {
+        record.outcome = core::ActionOutcome::kExecutionMissed;
+        record.note += " (stopped: " + exec.detail + ")";
+        result.failure = RunFailure::kCancelled;
+        result.failure_detail = "executing " + label + ": " + exec.detail;
+        aborted = true;
+      } else if (!exec.ok()) {
+        // Stopped on the way (deviation, motion capture lost): the robot goes on from where it
+        // stands, as after a push that missed.
+        record.outcome = core::ActionOutcome::kExecutionMissed;
+        record.note += " (stopped: " + exec.detail + ")";
       } else if (planning::GoalDistance(
-                     executor_.world(),
+                     robot_.world(),
                      planning::PushGoal{a.object, a.target, planning::kPushRadius, {}}) > 0.0) {
         record.outcome = core::ActionOutcome::kExecutionMissed;
       } else {
         ++result.actions_succeeded;
       }
-      if (!aborted) executor_.BackOff(o_.backoff_m);
+      if (!aborted) robot_.BackOff(o_.backoff_m);
     }
     Report("execute", label + ": " + std::string(core::ActionOutcomeName(*record.outcome)));
     last = record.outcome;

@@ -1,8 +1,8 @@
 // Guided-RTC, Algorithm 1 of the paper: ask a guidance source for high-level actions; for each
 // push, plan to the approaching states (one multi-goal call), then plan the push from the state
 // reached, each call within T_pushing; a failure moves on to the next action; success executes both
-// on the robot's real simulation and backs off. Choosing the goal ends guidance: the reach is
-// planned with what is left of T_overall and executed.
+// on the robot (RobotBackend: its own simulation, or a real robot) and backs off. Choosing the goal
+// ends guidance: the reach is planned with what is left of T_overall and executed.
 //
 // Time: the guidance source's decision time (measured, plus a simulated operator's thinking time)
 // and every planning call count against T_overall on the run's budget clock. With threads > 1 the
@@ -20,7 +20,8 @@
 #include <core/clock.h>
 #include <core/high_level_action.h>
 #include <sim/world.h>
-#include <worker/grtc/executor.h>
+#include <worker/grtc/robot_backend.h>
+#include <worker/grtc/sim_robot.h>
 #include <worker/guidance/guidance_source.h>
 #include <worker/planning/planning_problem.h>
 
@@ -43,7 +44,9 @@ struct GrtcOptions {
   double reach_goal_bias = 0.1;
   double backoff_m = 0.15;
   uint64_t max_iterations_per_call = 0;  // > 0: iteration-limited calls (bit-reproducible runs)
-  RealityGap reality_gap;
+  RealityGap reality_gap;                // for the simulated robot made when `robot` is null
+  // Not owned: the robot to drive (a real one, say); null: a SimRobot of the planning model.
+  RobotBackend* robot = nullptr;
   const std::atomic<bool>* cancel = nullptr;  // not owned: set to end the run early (kCancelled)
 };
 
@@ -93,6 +96,9 @@ struct RunResult {
   bool success = false;
   RunFailure failure = RunFailure::kNone;
   std::string failure_detail;
+  // For execution failures: "missed_goal" or an ExecutionFailureName ("hit_shelf", ...).
+  std::string execution_failure;
+  std::string backend;           // "sim", "ros2"
   double planning_time_s = 0.0;  // overall: guidance + every planning call, budget clock
   double guidance_time_s = 0.0;
   PhaseTimes phases;

@@ -35,6 +35,9 @@ std::string RunResultJson(const RunResult& r, const core::Scene& scene, int inde
   doc["success"] = r.success;
   doc["failure"] = r.success ? nullptr : ordered_json(std::string(RunFailureName(r.failure)));
   doc["failure_detail"] = r.failure_detail;
+  doc["execution_failure"] =
+      r.execution_failure.empty() ? nullptr : ordered_json(r.execution_failure);
+  doc["backend"] = r.backend;
   doc["planning_time_s"] = r.planning_time_s;
   doc["guidance_time_s"] = r.guidance_time_s;
   doc["phases"] = {{"guidance_s", r.phases.guidance_s},

@@ -1,7 +1,7 @@
 #include <cmath>
 
 #include <core/check.h>
-#include <worker/grtc/executor.h>
+#include <worker/grtc/sim_robot.h>
 
 namespace gf::worker::grtc {
 namespace {
@@ -20,7 +20,51 @@ core::Scene Perturbed(const core::Scene& scene, const RealityGap& gap) {
 
 }  // namespace
 
-Executor::Executor(const sim::WorldModel& planning_model, const RealityGap& gap)
+std::string_view ExecutionFailureName(ExecutionFailure failure) {
+  switch (failure) {
+    case ExecutionFailure::kNone:
+      return "none";
+    case ExecutionFailure::kHitShelf:
+      return "hit_shelf";
+    case ExecutionFailure::kObjectOffShelf:
+      return "object_off_shelf";
+    case ExecutionFailure::kObjectToppled:
+      return "object_toppled";
+    case ExecutionFailure::kUnstable:
+      return "unstable";
+    case ExecutionFailure::kDeviation:
+      return "deviation";
+    case ExecutionFailure::kMotionCaptureLost:
+      return "motion_capture_lost";
+    case ExecutionFailure::kEmergencyStop:
+      return "emergency_stop";
+  }
+  return "none";
+}
+
+bool IsSafetyViolation(ExecutionFailure failure) {
+  return failure == ExecutionFailure::kHitShelf || failure == ExecutionFailure::kObjectOffShelf ||
+         failure == ExecutionFailure::kObjectToppled || failure == ExecutionFailure::kUnstable;
+}
+
+ExecutionFailure FailureOf(sim::Violation violation) {
+  switch (violation) {
+    case sim::Violation::kNone:
+      return ExecutionFailure::kNone;
+    case sim::Violation::kObjectOffShelf:
+      return ExecutionFailure::kObjectOffShelf;
+    case sim::Violation::kRobotTouchesShelf:
+    case sim::Violation::kShelfForce:
+      return ExecutionFailure::kHitShelf;
+    case sim::Violation::kObjectTilted:
+      return ExecutionFailure::kObjectToppled;
+    case sim::Violation::kUnstable:
+      return ExecutionFailure::kUnstable;
+  }
+  return ExecutionFailure::kUnstable;
+}
+
+SimRobot::SimRobot(const sim::WorldModel& planning_model, const RealityGap& gap)
     : gap_(gap), rng_(gap.seed) {
   if (gap.friction_scale != 1.0 || gap.mass_scale != 1.0) {
     auto model =
@@ -31,10 +75,10 @@ Executor::Executor(const sim::WorldModel& planning_model, const RealityGap& gap)
   world_ = std::make_unique<sim::World>(own_model_ ? *own_model_ : planning_model);
 }
 
-Executor::~Executor() = default;
+SimRobot::~SimRobot() = default;
 
-Execution Executor::Run(const std::vector<sim::ControlSegment>& controls,
-                        const std::function<void(const sim::World&)>& on_sample) {
+Execution SimRobot::Execute(const std::vector<sim::ControlSegment>& controls,
+                            const WorldSink& on_sample) {
   Execution out;
   out.robot_path.push_back(world_->RobotPose().position());
   const double dt = world_->model().settings().timestep_s;
@@ -48,7 +92,8 @@ Execution Executor::Run(const std::vector<sim::ControlSegment>& controls,
       out.robot_path.push_back(world_->RobotPose().position());
       if (on_sample) on_sample(*world_);
       if (!r.validity.ok()) {
-        out.validity = r.validity;
+        out.failure = FailureOf(r.validity.violation);
+        out.detail = r.validity.Describe(world_->model().scene());
         return out;
       }
     }
@@ -56,7 +101,7 @@ Execution Executor::Run(const std::vector<sim::ControlSegment>& controls,
   return out;
 }
 
-void Executor::BackOff(double distance_m) {
+void SimRobot::BackOff(double distance_m) {
   const double dt = world_->model().settings().timestep_s;
   const core::Pose2 ee = world_->RobotPose();
   const sim::RobotControl back{-kBackOffSpeed * std::cos(ee.yaw), -kBackOffSpeed * std::sin(ee.yaw),
@@ -72,7 +117,7 @@ void Executor::BackOff(double distance_m) {
   }
 }
 
-sim::WorldState Executor::Observe() {
+core::Result<sim::WorldState> SimRobot::ReadState() {
   sim::WorldState state = world_->GetState();
   if (gap_.pose_noise_m <= 0.0) return state;
   for (size_t i = 0; i < world_->model().object_count(); ++i) {
