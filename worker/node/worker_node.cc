@@ -89,7 +89,14 @@ WorkerNode::WorkerNode(WorkerOptions options) : options_(std::move(options)) {}
 
 // The bus goes first: its thread runs the handlers, which use the members declared after it and so
 // destroyed before it.
-WorkerNode::~WorkerNode() { bus_.reset(); }
+WorkerNode::~WorkerNode() {
+  if (health_thread_.joinable()) health_thread_.join();
+  bus_.reset();
+}
+
+std::string_view WorkerNode::backend() const {
+  return options_.robot != nullptr ? options_.robot->Backend() : "sim";
+}
 
 core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions& options) {
   if (options.robot_id.empty()) return core::Status::Error("a worker needs a robot id");
@@ -116,6 +123,7 @@ core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions
     std::lock_guard<std::mutex> lock(self->mutex_);
     if (cancel.job_id == self->job_id_) {
       spdlog::info("{}: job {} cancelled: {}", me, cancel.job_id, cancel.reason);
+      self->cancel_reason_ = cancel.reason;
       self->cancel_ = true;
       self->changed_.notify_all();
     }
@@ -151,13 +159,45 @@ void WorkerNode::Deliver(const std::string& request_id, Reply reply) {
 void WorkerNode::PublishStatus(const std::string& state, const std::string& phase, double used_s,
                                double budget_s, uint32_t actions) {
   idl::RobotStatus status;
-  status.job_id = job_id_;
-  status.state = state;
-  status.phase = phase;
-  status.used_s = used_s;
-  status.budget_s = budget_s;
-  status.actions = actions;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_status_.job_id = job_id_;
+    last_status_.state = state;
+    last_status_.phase = phase;
+    last_status_.used_s = used_s;
+    last_status_.budget_s = budget_s;
+    last_status_.actions = actions;
+    status = last_status_;
+    status.fault = health_.fault;
+    if (!health_.fault.empty()) status.state = health_.halted ? "halted" : "paused";
+  }
   bus_->Publish(status);
+}
+
+void WorkerNode::WatchHealth() {
+  while (!stop_->load()) {
+    const RobotHealth health = options_.robot->Health();
+    idl::RobotStatus status;
+    bool changed = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (health != health_) {
+        changed = true;
+        health_ = health;
+        if (health.halted && !job_id_.empty()) {
+          spdlog::warn("{}: {}: job {} stopped", options_.robot_id, health.fault, job_id_);
+          cancel_reason_ = health.fault;
+          cancel_ = true;
+          changed_.notify_all();
+        }
+        status = last_status_;
+        status.fault = health.fault;
+        if (!health.fault.empty()) status.state = health.halted ? "halted" : "paused";
+      }
+    }
+    if (changed) bus_->Publish(status);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
 }
 
 guidance::GuidanceChannel::Reply WorkerNode::Ask(const guidance::Observation& observation,
@@ -207,6 +247,10 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     job_id_ = job.job_id;
   }
   cancel_ = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    cancel_reason_.clear();
+  }
   spdlog::info("{}: job {} ({} guidance, {})", options_.robot_id, job.job_id, job.guidance,
                job.planner);
   auto publish = [&](const std::string& result_json) {
@@ -248,8 +292,21 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     o.seed = job.seed;
     o.max_iterations_per_call = job.max_iterations;
     o.cancel = &cancel_;
+    std::unique_ptr<grtc::RobotBackend> robot;
+    if (options_.robot != nullptr) {
+      auto made = options_.robot->ForJob(**model, cancel_);
+      if (!made.ok()) return refuse(made.message());
+      robot = std::move(made).value();
+      o.robot = robot.get();
+    }
     JobObserver observer(*this, scene, job.guidance == "operator");
-    const grtc::RunResult result = grtc::RunGrtc(**model, *source, o, &observer);
+    grtc::RunResult result = grtc::RunGrtc(**model, *source, o, &observer);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (result.failure == grtc::RunFailure::kCancelled && !cancel_reason_.empty() &&
+          result.failure_detail.find(cancel_reason_) == std::string::npos)
+        result.failure_detail = cancel_reason_ + " (" + result.failure_detail + ")";
+    }
     spdlog::info("{}: job {}: {}", options_.robot_id, job.job_id,
                  result.success ? "success" : std::string(grtc::RunFailureName(result.failure)));
     publish(grtc::RunResultJson(result, scene));
@@ -261,24 +318,26 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
 void WorkerNode::Run(const std::atomic<bool>& stop) {
   stop_ = &stop;
   idl::WorkerAnnouncement hello;
-  hello.backend = options_.backend;
+  hello.backend = std::string(backend());
   hello.version = GUIDEFLEET_VERSION;
   hello.pid = getpid();
   bus_->Publish(hello);
   PublishStatus("idle", "", 0.0, 0.0, 0);
+  if (options_.robot != nullptr) health_thread_ = std::thread([this] { WatchHealth(); });
   while (!stop) {
     idl::JobAssignment job;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       changed_.wait_for(lock, std::chrono::milliseconds(100),
-                        [&] { return !jobs_.empty() || stop.load(); });
-      if (jobs_.empty()) continue;
+                        [&] { return (!jobs_.empty() && !health_.halted) || stop.load(); });
+      if (jobs_.empty() || health_.halted) continue;
       job = jobs_.front();
       jobs_.pop_front();
     }
     RunJob(job);
     PublishStatus("idle", "", 0.0, 0.0, 0);
   }
+  if (health_thread_.joinable()) health_thread_.join();
 }
 
 }  // namespace gf::worker::node

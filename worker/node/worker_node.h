@@ -2,6 +2,9 @@
 // the jobs assigned to its robot id, runs Guided-RTC with each job's guidance - asking the
 // operators through the orchestrator when the guidance is "operator" - and publishes every state
 // change, its poses while executing, each action's outcome and the job's result. One job at a time.
+// With a RobotProvider (a real robot), it also watches the robot's health: a fault (stale motion
+// capture) shows as state "paused" with the fault; an emergency stop as "halted", cancels the
+// running job and holds back new ones until it is released.
 #pragma once
 
 #include <atomic>
@@ -12,16 +15,19 @@
 #include <mutex>
 #include <set>
 #include <string>
+#include <thread>
 
 #include <idl/transport.h>
 #include <worker/guidance/remote_guidance.h>
+#include <worker/node/robot_provider.h>
 
 namespace gf::worker::node {
 
 struct WorkerOptions {
   std::string robot_id;
-  std::string backend = "sim";
   idl::DdsOptions dds;
+  // Not owned, outlives the node: where each job's robot comes from; null: simulated robots.
+  RobotProvider* robot = nullptr;
 };
 
 class WorkerNode : private guidance::GuidanceChannel {
@@ -44,6 +50,9 @@ class WorkerNode : private guidance::GuidanceChannel {
   Reply Ask(const guidance::Observation& observation, const std::string& observation_json,
             double timeout_s) override;
   void RunJob(const idl::JobAssignment& job);
+  // Polls the provider's health until stop_; publishes changes and cancels on an emergency stop.
+  void WatchHealth();
+  std::string_view backend() const;
   // Hands `reply` to Ask() if it is waiting for `request_id`; drops it otherwise (stale or not
   // ours).
   void Deliver(const std::string& request_id, Reply reply);
@@ -57,11 +66,15 @@ class WorkerNode : private guidance::GuidanceChannel {
   std::set<std::string> seen_jobs_;
   std::string job_id_;  // the job running now (only the job thread writes it)
   std::atomic<bool> cancel_{false};
+  std::string cancel_reason_;  // why cancel_ was set (the orchestrator's reason, an e-stop)
   const std::atomic<bool>* stop_ = nullptr;
   std::string waiting_for_;  // the request id being waited on
   std::map<std::string, Reply> replies_;
   std::string last_request_;
   uint64_t requests_ = 0;
+  idl::RobotStatus last_status_;  // as the job last reported it, before health overrides it
+  RobotHealth health_;
+  std::thread health_thread_;
 };
 
 }  // namespace gf::worker::node
