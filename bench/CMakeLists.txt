@@ -9,3 +9,7 @@ target_link_libraries(bench_report PRIVATE gf_reports gf_analytics gf_warnings)
 target_compile_definitions(bench_report PRIVATE GUIDEFLEET_BINARY="$<TARGET_FILE:guidefleet>")
 set_target_properties(bench_report PROPERTIES OUTPUT_NAME report)
 add_dependencies(bench_report guidefleet)
+
+add_executable(bench_estop estop_bench.cc)
+target_link_libraries(bench_estop PRIVATE gf_hardware gf_warnings spdlog::spdlog)
+set_target_properties(bench_estop PROPERTIES OUTPUT_NAME estop)

@@ -12,6 +12,7 @@ void RegisterSimCommands(CLI::App& root, int& exit_code);
 void RegisterPlanCommand(CLI::App& root, int& exit_code);
 void RegisterBenchCommands(CLI::App& root, int& exit_code);
 void RegisterFleetCommands(CLI::App& root, int& exit_code);
+void RegisterRobotCommands(CLI::App& root, int& exit_code);
 void RegisterQueueCommands(CLI::App& root, int& exit_code);
 void RegisterReportCommand(CLI::App& root, int& exit_code);
 

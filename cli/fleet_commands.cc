@@ -1,4 +1,4 @@
-// guidefleet worker | run: the fleet over DDS.
+// guidefleet run | serve | submit: the fleet over DDS.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,12 +14,12 @@
 #include <reports/report_json.h>
 #include <signal.h>
 #include <spdlog/spdlog.h>
-#include <sys/prctl.h>
 #include <terminal/server.h>
 #include <unistd.h>
 
 #include <analytics/recorder.h>
 #include <cli/commands.h>
+#include <cli/dds_args.h>
 #include <cli/positive.h>
 #include <cli/report_source.h>
 #include <cli/stop_signal.h>
@@ -32,25 +32,9 @@
 #include <sim/builtin_scenes.h>
 #include <worker/guidance/observation_json.h>
 #include <worker/guidance/synthetic_operator.h>
-#include <worker/node/worker_node.h>
 
 namespace gf::cli {
 namespace {
-
-struct DdsArgs {
-  uint32_t domain = 0;
-  std::string config;
-  void Register(CLI::App& app) {
-    app.add_option("--domain", domain, "DDS domain id")
-        ->check(CLI::Range(0, 200))
-        ->capture_default_str();
-    app.add_option(
-           "--dds-config", config,
-           "Cyclone DDS configuration file for a fleet across machines (default: loopback only)")
-        ->check(CLI::ExistingFile);
-  }
-  idl::DdsOptions Options() const { return {domain, config}; }
-};
 
 // Who answers the robots, how the queue orders them, and where the terminal listens.
 struct OperatorArgs {
@@ -86,34 +70,6 @@ struct OperatorArgs {
         ->capture_default_str();
   }
 };
-
-struct WorkerArgs {
-  std::string robot_id;
-  std::string backend = "sim";
-  DdsArgs dds;
-  int64_t parent_pid = 0;
-};
-
-int RunWorker(const WorkerArgs& args) {
-  if (args.parent_pid != 0) {
-    // Started by an orchestrator: go when it goes, even if it is killed.
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != args.parent_pid) return 0;
-  }
-  CatchStopSignals();
-  worker::node::WorkerOptions options;
-  options.robot_id = args.robot_id;
-  options.backend = args.backend;
-  options.dds = args.dds.Options();
-  auto node = worker::node::WorkerNode::Create(options);
-  if (!node.ok()) {
-    fmt::print(stderr, "guidefleet worker: {}\n", node.message());
-    return 1;
-  }
-  spdlog::info("worker {} ready on DDS domain {}", args.robot_id, args.dds.domain);
-  (*node)->Run(StopFlag());
-  return 0;
-}
 
 // The synthetic operator's decisions for automatic operators: one SyntheticOperator per robot
 // (its memory of failed pushes is the robot's, whichever operator serves it), seeded from the
@@ -197,6 +153,7 @@ struct Session {
 // `op.kind` and `op.policy` must be set.
 std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
                                      const std::string& workers, int robots,
+                                     const std::vector<orchestrator::RobotSpec>& specs,
                                      const std::string& log_level, uint64_t seed,
                                      double switching_cost_s, const OperatorArgs& op,
                                      int& exit_code) {
@@ -239,7 +196,7 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
     fmt::print(stderr, "warning: {}; running without the terminal\n", terminal.message());
   }
   if (workers == "local") {
-    auto started = orchestrator::LocalWorkers::Start(robots, dds.Options(), log_level);
+    auto started = orchestrator::LocalWorkers::Start(robots, specs, dds.Options(), log_level, seed);
     if (!started.ok()) return fail(started.message());
     session->local.emplace(std::move(started).value());
   }
@@ -285,8 +242,8 @@ int RunExperiment(const RunArgs& args) {
   fmt::print(stderr, "{}: {} conditions from {}\n", experiment->name, experiment->conditions.size(),
              experiment->source);
   auto session =
-      OpenSession(args.db, args.dds, args.workers, robots, args.log_level, experiment->seed,
-                  experiment->operator_switching_cost_s, op, exit_code);
+      OpenSession(args.db, args.dds, args.workers, robots, experiment->robots, args.log_level,
+                  experiment->seed, experiment->operator_switching_cost_s, op, exit_code);
   if (!session) return exit_code;
   orchestrator::ExperimentRunner runner(*session->fleet, *session->ledger,
                                         [&](const std::string& line) { session->Progress(line); });
@@ -326,8 +283,8 @@ int RunServe(const ServeArgs& args) {
   if (op.kind.empty()) op.kind = "human";
   if (op.policy.empty()) op.policy = "fifo";
   if (op.count == 0) op.count = 1;
-  auto session = OpenSession(args.db, args.dds, args.workers, args.robots, args.log_level, 1, 0.0,
-                             op, exit_code);
+  auto session = OpenSession(args.db, args.dds, args.workers, args.robots, {}, args.log_level, 1,
+                             0.0, op, exit_code);
   if (!session) return exit_code;
   fmt::print(stderr,
              "serving: submit jobs with `guidefleet submit SCENE... --db {}`; Ctrl-C stops\n",
@@ -448,20 +405,6 @@ int RunSubmit(const SubmitArgs& args) {
 }  // namespace
 
 void RegisterFleetCommands(CLI::App& root, int& exit_code) {
-  auto worker_args = std::make_shared<WorkerArgs>();
-  CLI::App* worker = root.add_subcommand(
-      "worker", "One robot worker: joins the DDS domain, takes jobs, runs Guided-RTC");
-  worker->add_option("--robot-id", worker_args->robot_id, "This robot's id")->required();
-  worker->add_option("--backend", worker_args->backend, "Robot backend")
-      ->check(CLI::IsMember({"sim"}))
-      ->capture_default_str();
-  worker_args->dds.Register(*worker);
-  worker
-      ->add_option("--parent-pid", worker_args->parent_pid,
-                   "Exit when this process (the orchestrator) exits")
-      ->group("");
-  worker->callback([worker_args, &exit_code] { exit_code = RunWorker(*worker_args); });
-
   auto run_args = std::make_shared<RunArgs>();
   CLI::App* run = root.add_subcommand("run",
                                       "Run an experiment on the fleet (default: the built-in one: "

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   gf::cli::RegisterPlanCommand(app, exit_code);
   gf::cli::RegisterBenchCommands(app, exit_code);
   gf::cli::RegisterFleetCommands(app, exit_code);
+  gf::cli::RegisterRobotCommands(app, exit_code);
   gf::cli::RegisterQueueCommands(app, exit_code);
   gf::cli::RegisterReportCommand(app, exit_code);
 

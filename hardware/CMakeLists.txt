@@ -11,4 +11,4 @@ add_library(gf_hardware
 )
 target_link_libraries(gf_hardware
   PUBLIC gf_worker gf_sim gf_idl gf_core
-  PRIVATE gf_warnings spdlog::spdlog fmt::fmt Threads::Threads)
+  PRIVATE gf_warnings spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)

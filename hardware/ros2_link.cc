@@ -2,10 +2,12 @@
 #include <chrono>
 #include <cmath>
 
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include <hardware/ros2_link.h>
 #include <hardware/ros2_robot.h>
+#include <sim/scene_json.h>
 
 namespace gf::hardware {
 
@@ -105,8 +107,10 @@ void Ros2Link::Stop() {
     spdlog::error("cmd_vel: {}", s.message());
 }
 
-void Ros2Link::RequestSetup(const std::string& scene_json) {
-  if (auto s = setup_->Publish({scene_json}); !s.ok()) spdlog::error("setup: {}", s.message());
+void Ros2Link::RequestSetup(const std::string& request_id, const core::Scene& scene) {
+  const nlohmann::json request = {{"request", request_id},
+                                  {"scene", nlohmann::json::parse(sim::WriteSceneJson(scene))}};
+  if (auto s = setup_->Publish({request.dump()}); !s.ok()) spdlog::error("setup: {}", s.message());
 }
 
 void Ros2Link::SetFault(std::string fault) {

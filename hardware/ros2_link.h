@@ -62,7 +62,8 @@ class Ros2Link : public worker::node::RobotProvider {
   void Command(const sim::RobotControl& control);
   // Publishes a zero velocity.
   void Stop();
-  void RequestSetup(const std::string& scene_json);
+  // Publishes the set-up request `request_id` for `scene`.
+  void RequestSetup(const std::string& request_id, const core::Scene& scene);
   bool halted() const { return halted_; }
   // The fault operators see; empty clears it.
   void SetFault(std::string fault);

@@ -3,10 +3,11 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <hardware/ros2_robot.h>
-#include <sim/scene_json.h>
+#include <idl/transport.h>
 
 namespace gf::hardware {
 namespace {
@@ -81,20 +82,27 @@ core::Status Ros2Robot::WaitUntil(const std::function<std::string(const Observed
 
 core::Status Ros2Robot::Activate() {
   link_.Stop();
-  link_.RequestSetup(sim::WriteSceneJson(model_.scene()));
+  static std::atomic<uint64_t> requests{0};
+  const std::string request = fmt::format("{}/{}-{}", link_.options().ns, idl::NowNs(), ++requests);
   const double tolerance = link_.options().setup_tolerance_m;
   const core::Scene& scene = model_.scene();
+  double asked = -1e9;
   core::Status s = WaitUntil([&](const Observed& o) -> std::string {
-    std::string out;
+    std::vector<std::string> off;
     for (size_t i = 0; i < scene.objects.size(); ++i) {
-      const double off = std::hypot(o.objects[i].x - scene.objects[i].pose.x,
-                                    o.objects[i].y - scene.objects[i].pose.y);
-      if (off > tolerance) {
-        out += fmt::format("{}{} is {:.2f} m from its start", out.empty() ? "" : ", ",
-                           scene.objects[i].name, off);
-      }
+      if (std::hypot(o.objects[i].x - scene.objects[i].pose.x,
+                     o.objects[i].y - scene.objects[i].pose.y) > tolerance)
+        off.push_back(scene.objects[i].name);
     }
-    return out.empty() ? out : "waiting for the shelf to be set up as " + scene.name + ": " + out;
+    if (off.empty()) return "";
+    // Again every second: a cell that joined late, or missed it, still hears the request.
+    if (Ros2Link::Now() - asked >= 1.0) {
+      link_.RequestSetup(request, scene);
+      asked = Ros2Link::Now();
+    }
+    return fmt::format(
+        "waiting for the shelf to be set up as {}: {} not within {:g} m of the start", scene.name,
+        fmt::join(off, ", "), tolerance);
   });
   if (!s.ok()) return s;
   Show(Latest());

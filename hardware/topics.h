@@ -24,7 +24,9 @@ struct RobotTopics {
   }
   // std_msgs/Bool: true halts the robot and the worker until false.
   std::string estop() const { return "/" + ns + "/estop"; }
-  // std_msgs/String: the scene (JSON) the worker asks the shelf to be set up as, once per job.
+  // std_msgs/String: how the worker asks the shelf to be set up for a job, as JSON
+  // {"request": ID, "scene": SCENE} (SCENE in the scene format). Repeated every second until the
+  // shelf matches; a cell acts on each request id once.
   std::string setup() const { return "/" + ns + "/setup"; }
 };
 

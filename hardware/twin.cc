@@ -3,6 +3,7 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include <hardware/motion_capture.h>
@@ -86,13 +87,22 @@ core::Result<std::unique_ptr<Twin>> Twin::Create(const TwinOptions& options) {
   if (s.ok()) {
     s = twin->node_->Subscribe<idl::ros2::String>(
         twin->topics_.setup(), Qos::kSensorData, [self](const idl::ros2::String& m) {
-          sim::SceneParse parse = sim::ParseSceneJson(m.data);
+          const nlohmann::json request = nlohmann::json::parse(m.data, nullptr, false);
+          if (!request.is_object() || !request.contains("request") || !request.contains("scene") ||
+              !request["request"].is_string()) {
+            spdlog::error("ignoring a set-up request that is not {{\"request\", \"scene\"}}");
+            return;
+          }
+          const std::string id = request["request"].get<std::string>();
+          sim::SceneParse parse = sim::ParseSceneJson(request["scene"].dump());
           if (!parse.scene) {
-            spdlog::error("ignoring a set-up request: {}",
+            spdlog::error("ignoring set-up request {}: {}", id,
                           sim::FormatProblems(parse.problems, "scene"));
             return;
           }
           const std::lock_guard<std::mutex> lock(self->mutex_);
+          if (id == self->last_setup_) return;  // repeated until the shelf matches: once is enough
+          self->last_setup_ = id;
           self->pending_setup_ = std::move(*parse.scene);
         });
   }

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -85,6 +86,7 @@ class Twin {
   sim::RobotControl command_;
   double command_s_ = -1e9;  // when the last command arrived
   std::optional<core::Scene> pending_setup_;
+  std::string last_setup_;  // the id of the last set-up request taken
   std::atomic<bool> halted_{false};
   bool moving_ = false;
   TwinStats stats_;

@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include <toml++/toml.h>
 
@@ -166,7 +168,81 @@ void ResolveScenes(const toml::node* node, const fs::path& base, const std::stri
   }
 }
 
+// [[robot]] tables: a ros2 robot (with its hardware twin) in place of a simulated one.
+void ReadRobots(const toml::table& root, Experiment& x, Problems& problems) {
+  const toml::node* node = root.get("robot");
+  if (node == nullptr) return;
+  const toml::array* robots = node->as_array();
+  if (robots == nullptr) {
+    problems.Add(node, "robot", "expected [[robot]] tables");
+    return;
+  }
+  const int most = x.MaxRobots();
+  std::set<std::string> ids;
+  for (size_t i = 0; i < robots->size(); ++i) {
+    const std::string prefix = "robot[" + std::to_string(i) + "].";
+    const toml::table* t = (*robots)[i].as_table();
+    if (t == nullptr) {
+      problems.Add(&(*robots)[i], "robot[" + std::to_string(i) + "]", "expected a table");
+      continue;
+    }
+    RejectUnknown(*t,
+                  {"id", "backend", "namespace", "twin", "friction_scale", "mass_scale",
+                   "pose_noise", "max_speed"},
+                  prefix, problems);
+    RobotSpec r;
+    Read(*t, "id", prefix, r.id, problems, "a robot id, r1 ... rN");
+    bool known = false;
+    for (int k = 1; k <= most; ++k) known = known || r.id == "r" + std::to_string(k);
+    if (!known) {
+      problems.Add(t->contains("id") ? t->get("id") : t, prefix + "id",
+                   "'" + r.id + "': expected one of r1 ... r" + std::to_string(most) +
+                       " (the most robots a condition runs at once)");
+    } else if (!ids.insert(r.id).second) {
+      problems.Add(t->get("id"), prefix + "id", "robot " + r.id + " is configured twice");
+    }
+    Read(*t, "backend", prefix, r.backend, problems, "\"sim\" or \"ros2\"");
+    OneOf(*t, "backend", prefix, r.backend, {"sim", "ros2"}, problems);
+    r.ns = r.id;
+    Read(*t, "namespace", prefix, r.ns, problems, "a ROS 2 namespace");
+    Read(*t, "twin", prefix, r.twin, problems, "true or false");
+    Read(*t, "pose_noise", prefix, r.pose_noise_m, problems, "a distance in metres");
+    if (r.pose_noise_m < 0.0)
+      problems.Add(t->get("pose_noise"), prefix + "pose_noise", "must not be negative");
+    Read(*t, "max_speed", prefix, r.max_speed, problems, "a speed in m/s");
+    if (t->contains("max_speed") && !(r.max_speed > 0.0))
+      problems.Add(t->get("max_speed"), prefix + "max_speed", "must be positive");
+    for (auto [key, lo, hi] : {std::tuple{"friction_scale", &r.friction_min, &r.friction_max},
+                               std::tuple{"mass_scale", &r.mass_min, &r.mass_max}}) {
+      const toml::node* range = t->get(key);
+      if (range == nullptr) continue;
+      const toml::array* a = range->as_array();
+      const auto first = a != nullptr && a->size() == 2 ? (*a)[0].value<double>() : std::nullopt;
+      const auto second = a != nullptr && a->size() == 2 ? (*a)[1].value<double>() : std::nullopt;
+      if (!first || !second || !(*first > 0.0) || !(*second >= *first)) {
+        problems.Add(range, prefix + key, "expected [A, B] with 0 < A <= B, as in [0.5, 1.5]");
+        continue;
+      }
+      *lo = *first;
+      *hi = *second;
+    }
+    const bool physics = t->contains("friction_scale") || t->contains("mass_scale") ||
+                         t->contains("pose_noise") || t->contains("twin") ||
+                         t->contains("max_speed");
+    if (r.backend == "sim" && (physics || t->contains("namespace")))
+      problems.Add(t, prefix + "backend",
+                   "namespace, twin and the twin's physics are for backend = \"ros2\"");
+    x.robots.push_back(std::move(r));
+  }
+}
+
 }  // namespace
+
+int Experiment::MaxRobots() const {
+  int most = 1;
+  for (const Condition& c : conditions) most = std::max(most, c.robots);
+  return most;
+}
 
 core::Result<Experiment> ParseExperiment(const std::string& text, const std::string& origin,
                                          const fs::path& base_dir) {
@@ -181,10 +257,11 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   Experiment x;
   x.source = origin;
   x.text = text;
-  RejectUnknown(root,
-                {"name", "seed", "time_limit_s", "push_time_limit_s", "planner", "budget_clock",
-                 "repetitions", "max_iterations", "rerun_on_worker_loss", "operator", "condition"},
-                "", problems);
+  RejectUnknown(
+      root,
+      {"name", "seed", "time_limit_s", "push_time_limit_s", "planner", "budget_clock",
+       "repetitions", "max_iterations", "rerun_on_worker_loss", "operator", "condition", "robot"},
+      "", problems);
   if (auto name = root["name"].value<std::string>()) {
     x.name = *name;
   } else {
@@ -268,6 +345,7 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       x.conditions.push_back(std::move(c));
     }
   }
+  ReadRobots(root, x, problems);
   if (!problems.empty()) return core::Status::Error(problems.Join());
   return x;
 }

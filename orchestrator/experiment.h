@@ -10,6 +10,7 @@
 
 #include <core/scene.h>
 #include <core/status.h>
+#include <orchestrator/robot_spec.h>
 
 namespace gf::orchestrator {
 
@@ -42,6 +43,8 @@ struct Experiment {
   double operator_switching_cost_s = 0.0;
   int operator_count = 1;  // synthetic operators sharing the queue
   std::vector<Condition> conditions;
+  std::vector<RobotSpec> robots;  // [[robot]]: robots that are not plain simulated ones
+  int MaxRobots() const;          // the most robots a condition runs at once
 };
 
 core::Result<Experiment> ParseExperiment(const std::string& text, const std::string& origin,

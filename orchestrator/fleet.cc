@@ -142,6 +142,12 @@ void Fleet::OnStatus(const idl::RobotStatus& m) {
   }
   WorkerInfo& w = it->second;
   const bool changed = w.state != m.state || w.phase != m.phase;
+  if (m.fault != w.fault) {
+    if (!m.fault.empty()) spdlog::warn("robot {}: {}", m.header.robot_id, m.fault);
+    Event(m.fault.empty() ? "robot_fault_cleared" : "robot_fault", m.header.robot_id, m.job_id,
+          m.fault.empty() ? w.fault : m.fault);
+    w.fault = m.fault;
+  }
   w.state = m.state;
   w.phase = m.phase;
   w.used_s = m.used_s;

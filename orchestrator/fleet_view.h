@@ -19,6 +19,7 @@ struct WorkerInfo {
   double used_s = 0.0;
   double budget_s = 0.0;
   uint32_t actions = 0;
+  std::string fault;  // what keeps the robot from working (stale motion capture, ...); empty: none
 };
 
 struct RobotView {

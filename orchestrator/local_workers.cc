@@ -2,6 +2,8 @@
 #include <climits>
 #include <thread>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -13,47 +15,73 @@ extern char** environ;
 
 namespace gf::orchestrator {
 
-core::Result<LocalWorkers> LocalWorkers::Start(int count, const idl::DdsOptions& dds,
-                                               const std::string& log_level) {
+core::Status LocalWorkers::Spawn(std::vector<std::string> args) {
+  std::vector<char*> argv = {exe_.data()};
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, exe_.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+    return core::Status::Error("cannot start " + exe_ + " (" +
+                               fmt::format("{}", fmt::join(args, " ")) + ")");
+  pids_.push_back(pid);
+  return core::Status::Ok();
+}
+
+core::Result<LocalWorkers> LocalWorkers::Start(int count, const std::vector<RobotSpec>& specs,
+                                               const idl::DdsOptions& dds,
+                                               const std::string& log_level, uint64_t seed) {
   char exe[PATH_MAX] = {};
   const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
   if (n <= 0) return core::Status::Error("cannot find this program's path to start workers");
   LocalWorkers workers;
-  for (int i = 1; i <= count; ++i) {
-    std::vector<std::string> args = {exe,
-                                     "--log-level",
-                                     log_level,
-                                     "worker",
-                                     "--robot-id",
-                                     "r" + std::to_string(i),
-                                     "--domain",
-                                     std::to_string(dds.domain_id),
-                                     "--parent-pid",
+  workers.exe_ = exe;
+  std::vector<std::string> common = {"--domain", std::to_string(dds.domain_id), "--parent-pid",
                                      std::to_string(getpid())};
-    if (!dds.config_file.empty()) {
-      args.push_back("--dds-config");
-      args.push_back(dds.config_file);
+  if (!dds.config_file.empty()) {
+    common.push_back("--dds-config");
+    common.push_back(dds.config_file);
+  }
+  auto with = [&](const std::vector<std::string>& command) {
+    std::vector<std::string> args = {"--log-level", log_level};
+    for (const std::string& a : command) args.push_back(a);
+    for (const std::string& a : common) args.push_back(a);
+    return args;
+  };
+  for (int i = 1; i <= count; ++i) {
+    const std::string id = "r" + std::to_string(i);
+    RobotSpec spec;
+    spec.id = id;
+    for (const RobotSpec& s : specs) {
+      if (s.id == id) spec = s;
     }
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    if (posix_spawn(&pid, exe, nullptr, nullptr, argv.data(), environ) != 0) {
+    std::vector<std::string> worker = {"worker", "--robot-id", id};
+    if (spec.backend == "ros2") {
+      worker.insert(worker.end(), {"--backend", "ros2", "--namespace", spec.ns});
+      if (spec.twin) {
+        // The twin starts on any scene: each job asks it (on /NS/setup) for its own.
+        const auto range = [](double a, double b) { return fmt::format("{}:{}", a, b); };
+        core::Status s = workers.Spawn(
+            with({"twin", "--namespace", spec.ns, "--scene", "builtin:paper-s1", "--friction-scale",
+                  range(spec.friction_min, spec.friction_max), "--mass-scale",
+                  range(spec.mass_min, spec.mass_max), "--pose-noise",
+                  fmt::format("{}", spec.pose_noise_m), "--seed", std::to_string(seed + i),
+                  "--max-speed", fmt::format("{}", spec.max_speed > 0.0 ? spec.max_speed : 0.1)}));
+        if (!s.ok()) {
+          workers.Stop(0.0);
+          return s;
+        }
+      }
+    }
+    if (core::Status s = workers.Spawn(with(worker)); !s.ok()) {
       workers.Stop(0.0);
-      return core::Status::Error("cannot start worker r" + std::to_string(i));
+      return s;
     }
-    workers.pids_.push_back(pid);
+    workers.ids_.push_back(id);
   }
   return workers;
 }
 
 LocalWorkers::~LocalWorkers() { Stop(); }
-
-std::vector<std::string> LocalWorkers::robot_ids() const {
-  std::vector<std::string> ids;
-  for (size_t i = 1; i <= pids_.size(); ++i) ids.push_back("r" + std::to_string(i));
-  return ids;
-}
 
 void LocalWorkers::Stop(double grace_s) {
   for (pid_t pid : pids_) kill(pid, SIGTERM);
@@ -69,6 +97,7 @@ void LocalWorkers::Stop(double grace_s) {
     }
   }
   pids_.clear();
+  ids_.clear();
 }
 
 }  // namespace gf::orchestrator

@@ -1,5 +1,7 @@
 // LocalWorkers: worker processes this orchestrator starts on its own machine
-// (`guidefleet worker --robot-id rN ...`, the same binary), and stops when it is done.
+// (`guidefleet worker --robot-id rN ...`, the same binary), and stops when it is done. A robot
+// whose RobotSpec says ros2 gets a ros2 worker and, if asked, a hardware twin
+// (`guidefleet twin`) standing in for the robot and its motion capture.
 #pragma once
 
 #include <string>
@@ -9,25 +11,31 @@
 
 #include <core/status.h>
 #include <idl/transport.h>
+#include <orchestrator/robot_spec.h>
 
 namespace gf::orchestrator {
 
 class LocalWorkers {
  public:
-  // Starts robots r1..rN on `dds`. `log_level` is passed on.
-  static core::Result<LocalWorkers> Start(int count, const idl::DdsOptions& dds,
-                                          const std::string& log_level);
+  // Starts robots r1..rN on `dds`, each as its spec in `specs` says (simulated if none).
+  // `log_level` is passed on; twin k is seeded with `seed` + k.
+  static core::Result<LocalWorkers> Start(int count, const std::vector<RobotSpec>& specs,
+                                          const idl::DdsOptions& dds, const std::string& log_level,
+                                          uint64_t seed = 1);
   LocalWorkers(LocalWorkers&&) = default;
   ~LocalWorkers();
 
   // SIGTERM to every worker, SIGKILL to those still running after `grace_s`.
   void Stop(double grace_s = 3.0);
   const std::vector<pid_t>& pids() const { return pids_; }
-  std::vector<std::string> robot_ids() const;
+  const std::vector<std::string>& robot_ids() const { return ids_; }
 
  private:
   LocalWorkers() = default;
-  std::vector<pid_t> pids_;
+  core::Status Spawn(std::vector<std::string> args);
+  std::string exe_;
+  std::vector<pid_t> pids_;  // workers and twins
+  std::vector<std::string> ids_;
 };
 
 }  // namespace gf::orchestrator

@@ -59,7 +59,9 @@ core::Result<std::vector<Run>> LoadRuns(analytics::Database& db, const Row& sele
   auto rows = db.Query(
       "SELECT e.name, c.name, c.guidance, c.operator_kind, c.planner, j.scene_name, r.robot_id, "
       "r.success, r.failure, r.guidance_time_s, r.planning_time_s, r.idle_time_s, "
-      "r.actions_proposed, r.actions_succeeded "
+      "r.actions_proposed, r.actions_succeeded, "
+      "COALESCE(json_extract(r.result_json, '$.backend'), 'sim'), "
+      "COALESCE(json_extract(r.result_json, '$.execution_failure'), '') "
       "FROM jobs j JOIN experiments e ON e.id = j.experiment_id "
       "JOIN conditions c ON c.id = j.condition_id "
       "JOIN job_results r ON r.job_id = j.id AND r.attempt = j.attempts "
@@ -84,9 +86,44 @@ core::Result<std::vector<Run>> LoadRuns(analytics::Database& db, const Row& sele
     run.idle_s = AsDouble(r[11]);
     run.proposed = static_cast<int>(AsInt(r[12]));
     run.successful = static_cast<int>(AsInt(r[13]));
+    run.backend = AsText(r[14]);
+    if (run.backend.empty()) run.backend = "sim";
+    run.execution_failure = AsText(r[15]);
     runs.push_back(std::move(run));
   }
   return runs;
+}
+
+// How a failed run's failure counts: planning, execution, time-out or other.
+template <typename RowType>
+void CountFailure(const Run& run, RowType& row) {
+  if (run.failure == "planning") {
+    ++row.planning_failures;
+  } else if (run.failure == "execution") {
+    ++row.execution_failures;
+  } else if (run.failure == "time_limit") {
+    ++row.time_outs;
+  } else {
+    ++row.other_failures;
+  }
+}
+
+void AddBackends(const std::vector<Run>& runs, Report& report) {
+  std::map<std::pair<std::string, std::string>, std::vector<const Run*>> groups;
+  for (const Run& run : runs) groups[{run.backend, run.guidance}].push_back(&run);
+  for (const auto& [key, group] : groups) {
+    BackendRow row;
+    row.backend = key.first;
+    row.source = key.second;
+    row.success = Proportion(Successes(group), static_cast<int>(group.size()));
+    for (const Run* run : group) {
+      if (run->success) continue;
+      CountFailure(*run, row);
+      if (run->failure == "execution")
+        ++row.execution_kinds[run->execution_failure.empty() ? "unknown" : run->execution_failure];
+    }
+    report.backends.push_back(std::move(row));
+  }
 }
 
 core::Status AddConditions(analytics::Database& db, const Row& selection,
@@ -126,15 +163,7 @@ core::Status AddConditions(analytics::Database& db, const Row& selection,
     c.proposed_values.push_back(run.proposed);
     c.successful_values.push_back(run.successful);
     if (run.success) continue;
-    if (run.failure == "planning") {
-      ++c.planning_failures;
-    } else if (run.failure == "execution") {
-      ++c.execution_failures;
-    } else if (run.failure == "time_limit") {
-      ++c.time_outs;
-    } else {
-      ++c.other_failures;
-    }
+    CountFailure(run, c);
   }
   for (size_t i = 0; i < report.conditions.size(); ++i) {
     ConditionRow& c = report.conditions[i];
@@ -446,6 +475,7 @@ core::Result<Report> BuildReport(analytics::Database& db, const ReportQuery& que
                                "' in the selected experiments");
   }
   AddGuidanceAndScenes(*runs, report);
+  AddBackends(*runs, report);
   auto requests = LoadRequests(db, selection);
   if (!requests.ok()) return requests.status();
   auto states = LoadStates(db, selection, now);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,8 @@ struct Run {
   double idle_s = 0.0;
   int proposed = 0;
   int successful = 0;
+  std::string backend;            // "sim", "ros2" (runs recorded before backends: "sim")
+  std::string execution_failure;  // missed_goal, hit_shelf, ...; empty unless failure = execution
 };
 
 struct ConditionRow {
@@ -73,6 +76,16 @@ struct SceneRow {  // Fig. 6, per scene, planner and condition
   std::string condition;
   Rate success;
   Stat planning_s;
+};
+
+// The paper's real-robot table, per robot backend and guidance source: how runs ended.
+struct BackendRow {
+  std::string backend;
+  std::string source;
+  Rate success;
+  int planning_failures = 0, execution_failures = 0, time_outs = 0, other_failures = 0;
+  // Execution failures by kind ("hit_shelf", "missed_goal", ...), by kind name.
+  std::map<std::string, int> execution_kinds;
 };
 
 struct RobotRow {
@@ -133,6 +146,7 @@ struct Report {
   std::vector<ConditionRow> conditions;
   std::vector<GuidanceRow> guidance;
   std::vector<SceneRow> scenes;
+  std::vector<BackendRow> backends;
   std::vector<RobotRow> robots;
   std::vector<OperatorRow> operators;
   std::optional<Comparison> comparison;

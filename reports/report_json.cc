@@ -69,6 +69,20 @@ ordered_json ReportJson(const Report& r) {
                       {"success", Json(s.success)},
                       {"planning_s", Json(s.planning_s)}});
   }
+  ordered_json& backends = doc["backends"] = ordered_json::array();
+  for (const BackendRow& b : r.backends) {
+    ordered_json kinds = ordered_json::object();
+    for (const auto& [kind, n] : b.execution_kinds) kinds[kind] = n;
+    backends.push_back({{"backend", b.backend},
+                        {"source", b.source},
+                        {"success", Json(b.success)},
+                        {"failures",
+                         {{"planning", b.planning_failures},
+                          {"execution", b.execution_failures},
+                          {"time_limit", b.time_outs},
+                          {"other", b.other_failures}}},
+                        {"execution_failures", kinds}});
+  }
   ordered_json& robots = doc["robots"] = ordered_json::array();
   for (const RobotRow& b : r.robots) {
     robots.push_back({{"robot_id", b.robot_id},

@@ -138,6 +138,25 @@ std::vector<Table> ReportTables(const Report& r) {
   }
   out.push_back(scenes.Take());
 
+  Builder backends("backends", "Per robot backend (the paper's real-robot table)");
+  for (const BackendRow& b : r.backends) {
+    std::string kinds;
+    for (const auto& [kind, n] : b.execution_kinds)
+      kinds += fmt::format("{}{} {}", kinds.empty() ? "" : ", ", kind, n);
+    backends.Row()
+        .Text("backend", b.backend)
+        .Text("source", b.source)
+        .Count("runs", b.success.trials)
+        .Count("successes", b.success.successes)
+        .RateCell("success", b.success)
+        .Count("planning fail", b.planning_failures)
+        .Count("execution fail", b.execution_failures)
+        .Text("execution failures by kind", kinds.empty() ? "-" : kinds)
+        .Count("time-outs", b.time_outs)
+        .Count("other fail", b.other_failures);
+  }
+  out.push_back(backends.Take());
+
   Builder robots("robots", "Per robot (where robots waited)");
   for (const RobotRow& b : r.robots) {
     robots.Row()

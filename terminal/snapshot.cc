@@ -47,6 +47,7 @@ json RobotJson(const orchestrator::RobotView& v) {
       {"used_s", w.used_s},
       {"budget_s", w.budget_s},
       {"actions", w.actions},
+      {"fault", w.fault},
       {"scene", Embedded(v.scene_json)},
       {"last_action", Embedded(v.last_action_json)},
   };

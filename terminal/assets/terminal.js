@@ -388,10 +388,13 @@ function renderFleet() {
     const usedS = request && request.budget_runs_while_waiting
       ? robot.budget_s - (request.time_left_s - dt) : robot.used_s;
     const tile = html("div", "tile" + (asking.has(robot.robot_id) ? " asking" : "") +
-      (focus && focus.robot_id === robot.robot_id ? " focused" : "") + (robot.alive ? "" : " lost"), undefined, fleet);
+      (focus && focus.robot_id === robot.robot_id ? " focused" : "") + (robot.alive ? "" : " lost") +
+      (robot.fault ? " faulted" : ""), undefined, fleet);
     tile.dataset.robot = robot.robot_id;
-    html("span", "name", robot.robot_id, tile);
+    html("span", "name", robot.robot_id + (robot.backend && robot.backend !== "sim" ? ` (${robot.backend})` : ""), tile);
     html("span", "state", robot.alive ? (robot.state + (robot.phase ? ": " + robot.phase : "")) : "lost", tile);
+    // A real robot's fault (stale motion capture, emergency stop): what the operator must fix.
+    if (robot.fault) html("div", "fault", robot.fault, tile);
     const svg = el("svg", { "data-robot": robot.robot_id }, tile);
     const bar = html("div", "bar", undefined, tile);
     const used = robot.budget_s > 0 ? Math.min(1, usedS / robot.budget_s) : 0;

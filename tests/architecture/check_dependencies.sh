@@ -35,6 +35,7 @@ forbid "idl depends on core only" '(sim|worker|hardware|operator_queue|orchestra
 forbid "analytics depends on core only" '(sim|worker|hardware|idl|operator_queue|orchestrator|cli)/' analytics
 forbid "worker does not include the modules above it" '(hardware|operator_queue|orchestrator|analytics|cli)/' worker
 forbid "nothing includes the CLI" 'cli/' $(others cli)
+forbid "only the CLI (and benchmarks) plug in the hardware" 'hardware/' core sim worker idl operator_queue orchestrator analytics reports terminal
 forbid "only terminal/ speaks HTTP and WebSocket (Boost.Beast, Asio)" 'boost/(beast|asio)' $(others terminal)
 forbid "terminal sits on the orchestrator's interfaces only" '(sim|worker|hardware|idl|analytics)/' terminal
 forbid "the modules below the terminal never include it" 'terminal/' core sim worker hardware idl operator_queue orchestrator analytics reports

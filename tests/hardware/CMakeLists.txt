@@ -19,3 +19,10 @@ gf_add_test(NAME hardware_process_tests LABELS integration slow
   SOURCES hardware_process_test.cc
   LIBS gf_analytics gf_idl gf_terminal nlohmann_json::nlohmann_json)
 add_dependencies(hardware_process_tests guidefleet)
+
+# A real robot's fault (stale motion capture) on the operator terminal in headless Chromium.
+add_test(NAME hardware.FaultBrowserTest
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_browser_test.py
+                 $<TARGET_FILE:guidefleet> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
+set_tests_properties(hardware.FaultBrowserTest PROPERTIES LABELS "integration;browser" TIMEOUT 300)

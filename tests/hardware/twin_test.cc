@@ -93,8 +93,13 @@ TEST(TwinTest, ASetupRequestResetsItToTheSceneAndItsObjectsAppearOnMotionCapture
                     .ok());
   }
   h.Drive({{0.05, 0.0, 0.0}, {}}, 0.4);  // move away from the start first
-  ASSERT_TRUE(h.setup_->Publish({sim::WriteSceneJson(next)}).ok());
+  const std::string request =
+      R"({"request": "test/1", "scene": )" + sim::WriteSceneJson(next) + "}";
+  ASSERT_TRUE(h.setup_->Publish({request}).ok());
+  ASSERT_TRUE(h.setup_->Publish({request}).ok());  // repeated: applied once
+  ASSERT_TRUE(h.setup_->Publish({"not a set-up request"}).ok());
   for (int k = 0; k < 300 && h.twin_->stats().resets == 0; ++k) SleepS(0.01);
+  SleepS(0.1);
   ASSERT_EQ(h.twin_->stats().resets, 1u);
   SleepS(0.3);
   const std::lock_guard<std::mutex> lock(mutex);
