@@ -1,8 +1,10 @@
 #include "domain.h"
 
+#include <chrono>
 #include <map>
 #include <mutex>
 #include <string>
+#include <thread>
 
 namespace gf::idl {
 namespace {
@@ -82,6 +84,21 @@ core::Result<dds_entity_t> CreateParticipant(const DdsOptions& options) {
 void DeleteParticipant(dds_entity_t participant, uint32_t domain_id) {
   dds_delete(participant);
   DomainRegistry::Get().Release(domain_id);
+}
+
+int MatchedReaders(dds_entity_t writer) {
+  dds_publication_matched_status_t status{};
+  if (dds_get_publication_matched_status(writer, &status) < 0) return 0;
+  return static_cast<int>(status.current_count);
+}
+
+bool WaitForMatchedReaders(dds_entity_t writer, int count, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (MatchedReaders(writer) < count) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
 }
 
 }  // namespace gf::idl

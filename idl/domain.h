@@ -18,4 +18,8 @@ core::Result<dds_entity_t> CreateParticipant(const DdsOptions& options);
 // Deletes the participant (and its topics, readers, writers, conditions) and releases the domain.
 void DeleteParticipant(dds_entity_t participant, uint32_t domain_id);
 
+// Readers matched by `writer` now, and waiting (bounded) until at least `count` are.
+int MatchedReaders(dds_entity_t writer);
+bool WaitForMatchedReaders(dds_entity_t writer, int count, double timeout_s);
+
 }  // namespace gf::idl

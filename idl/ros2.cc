@@ -186,19 +186,12 @@ core::Status Publisher<T>::Publish(const T& message) {
 
 template <typename T>
 int Publisher<T>::MatchedSubscriptions() const {
-  dds_publication_matched_status_t status{};
-  if (dds_get_publication_matched_status(writer_, &status) < 0) return 0;
-  return static_cast<int>(status.current_count);
+  return MatchedReaders(writer_);
 }
 
 template <typename T>
 bool Publisher<T>::WaitForSubscriptions(int count, double timeout_s) const {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (MatchedSubscriptions() < count) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return true;
+  return WaitForMatchedReaders(writer_, count, timeout_s);
 }
 
 Node::Node(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}

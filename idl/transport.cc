@@ -558,18 +558,11 @@ core::Status Bus::Publish(JobResult m) { return impl_->Publish(std::move(m)); }
 core::Status Bus::Publish(PoseSample m) { return impl_->Publish(std::move(m)); }
 
 int Bus::MatchedReaders(Topic topic) const {
-  dds_publication_matched_status_t status{};
-  if (dds_get_publication_matched_status(impl_->writers[Index(topic)], &status) < 0) return 0;
-  return static_cast<int>(status.current_count);
+  return idl::MatchedReaders(impl_->writers[Index(topic)]);
 }
 
 bool Bus::WaitForReaders(Topic topic, int count, double timeout_s) const {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (MatchedReaders(topic) < count) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return true;
+  return WaitForMatchedReaders(impl_->writers[Index(topic)], count, timeout_s);
 }
 
 BusStats Bus::stats() const {

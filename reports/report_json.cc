@@ -21,6 +21,15 @@ ordered_json Json(const Rate& r) {
   return {{"successes", r.successes}, {"runs", r.trials}, {"rate", r.rate}, {"ci95", Json(r.ci)}};
 }
 
+// How the failed runs of a row (a condition, a backend) failed.
+template <typename Row>
+ordered_json Failures(const Row& r) {
+  return {{"planning", r.planning_failures},
+          {"execution", r.execution_failures},
+          {"time_limit", r.time_outs},
+          {"other", r.other_failures}};
+}
+
 ordered_json Json(const Difference& d) {
   return {{"metric", d.metric},
           {"a", d.a},
@@ -46,11 +55,7 @@ ordered_json ReportJson(const Report& r) {
                           {"guidance_s", Json(c.guidance_s)},
                           {"planning_s", Json(c.planning_s)},
                           {"idle_s", Json(c.idle_s)},
-                          {"failures",
-                           {{"planning", c.planning_failures},
-                            {"execution", c.execution_failures},
-                            {"time_limit", c.time_outs},
-                            {"other", c.other_failures}}},
+                          {"failures", Failures(c)},
                           {"interrupted", c.interrupted}});
   }
   ordered_json& guidance = doc["guidance"] = ordered_json::array();
@@ -76,11 +81,7 @@ ordered_json ReportJson(const Report& r) {
     backends.push_back({{"backend", b.backend},
                         {"source", b.source},
                         {"success", Json(b.success)},
-                        {"failures",
-                         {{"planning", b.planning_failures},
-                          {"execution", b.execution_failures},
-                          {"time_limit", b.time_outs},
-                          {"other", b.other_failures}}},
+                        {"failures", Failures(b)},
                         {"execution_failures", kinds}});
   }
   ordered_json& robots = doc["robots"] = ordered_json::array();

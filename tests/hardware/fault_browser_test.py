@@ -13,27 +13,17 @@ import signal
 import subprocess
 import sys
 import tempfile
-import time
 import unittest
 import urllib.request
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from chromium import Browser, free_port  # noqa: E402
 from dds_domain import exclusive_domain  # noqa: E402
-from selenium.webdriver.common.by import By  # noqa: E402
+from waiting import wait_for  # noqa: E402
 
 BINARY = SOURCE = SHOTS = None
 DIRECT = urllib.request.build_opener(urllib.request.ProxyHandler({}))  # loopback, never a proxy
 
-
-def wait_for(what, predicate, timeout=30.0, interval=0.1):
-    deadline = time.time() + timeout
-    while time.time() < deadline:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(interval)
-    raise AssertionError(f"timed out after {timeout:.0f} s waiting for {what}")
 
 
 class RobotFaultInTheBrowser(unittest.TestCase):
@@ -88,30 +78,36 @@ class RobotFaultInTheBrowser(unittest.TestCase):
         except OSError:
             return None
 
+    # The tiles are redrawn as the fleet moves (up to 10 Hz): read them in one script each time,
+    # never through element handles that a redraw makes stale.
     def tile(self):
-        tiles = self.page.find_elements(By.CSS_SELECTOR, "#fleet .tile")
-        return tiles[0] if tiles else None
+        return self.page.execute_script("""
+            const t = document.querySelector('#fleet .tile');
+            if (!t) return null;
+            const part = (c) => { const e = t.querySelector(c); return e ? e.textContent : ''; };
+            return {text: t.textContent, cls: t.className, state: part('.state'),
+                    fault: part('.fault')};""")
 
     def fault_text(self):
-        faults = self.page.find_elements(By.CSS_SELECTOR, "#fleet .tile .fault")
-        return faults[0].text if faults else ""
+        t = self.tile()
+        return t["fault"] if t else ""
 
     def test_stale_motion_capture_shows_on_the_tile_until_it_returns(self):
         wait_for("the tile", self.tile)
         self.assertEqual(self.fault_text(), "")
-        self.assertIn("(ros2)", self.tile().text)
+        self.assertIn("(ros2)", self.tile()["text"])
         self.twin.send_signal(signal.SIGSTOP)  # motion capture freezes
         text = wait_for("the fault on the tile",
                         lambda: "motion capture stale" in self.fault_text() and self.fault_text())
         self.assertIn("end_effector", text)
-        self.assertIn("faulted", self.tile().get_attribute("class"))
-        self.assertIn("paused", self.tile().find_element(By.CSS_SELECTOR, ".state").text)
+        tile = self.tile()
+        self.assertIn("faulted", tile["cls"])
+        self.assertIn("paused", tile["state"])
         os.makedirs(SHOTS, exist_ok=True)
         self.page.save_screenshot(os.path.join(SHOTS, "robot-fault.png"))
         self.twin.send_signal(signal.SIGCONT)
         wait_for("the fault to clear", lambda: self.fault_text() == "")
-        self.assertNotIn("faulted", self.tile().get_attribute("class"))
-
+        self.assertNotIn("faulted", self.tile()["cls"])
 
 if __name__ == "__main__":
     BINARY, SOURCE, SHOTS = sys.argv[1], sys.argv[2], sys.argv[3]
