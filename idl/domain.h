@@ -18,6 +18,22 @@ core::Result<dds_entity_t> CreateParticipant(const DdsOptions& options);
 // Deletes the participant (and its topics, readers, writers, conditions) and releases the domain.
 void DeleteParticipant(dds_entity_t participant, uint32_t domain_id);
 
+// Takes every sample waiting on `reader`, in loaned batches, calling each(sample, info) with the
+// sample as the reader's C type `C`; the loan is returned after each batch.
+template <typename C, typename Each>
+void TakeEach(dds_entity_t reader, Each&& each) {
+  constexpr int kBatch = 16;
+  void* samples[kBatch] = {};
+  dds_sample_info_t infos[kBatch];
+  while (true) {
+    const int n = dds_take(reader, samples, infos, kBatch, kBatch);
+    if (n <= 0) return;
+    for (int i = 0; i < n; ++i) each(*static_cast<const C*>(samples[i]), infos[i]);
+    dds_return_loan(reader, samples, n);
+    if (n < kBatch) return;
+  }
+}
+
 // Readers matched by `writer` now, and waiting (bounded) until at least `count` are.
 int MatchedReaders(dds_entity_t writer);
 bool WaitForMatchedReaders(dds_entity_t writer, int count, double timeout_s);

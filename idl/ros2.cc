@@ -104,23 +104,14 @@ class Subscription : public SubscriptionBase {
 
   static void OnData(dds_entity_t reader, void* arg) {
     auto* self = static_cast<Subscription*>(arg);
-    constexpr int kBatch = 8;
-    void* samples[kBatch] = {};
-    dds_sample_info_t infos[kBatch];
-    while (true) {
-      const int n = dds_take(reader, samples, infos, kBatch, kBatch);
-      if (n <= 0) return;
-      for (int i = 0; i < n; ++i) {
-        if (!infos[i].valid_data) continue;
-        try {
-          self->handler_(Traits<T>::FromC(*static_cast<const typename Traits<T>::C*>(samples[i])));
-        } catch (const std::exception& e) {
-          spdlog::error("a handler for {} failed: {}", self->topic_, e.what());
-        }
+    TakeEach<typename Traits<T>::C>(reader, [self](const auto& c, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      try {
+        self->handler_(Traits<T>::FromC(c));
+      } catch (const std::exception& e) {
+        spdlog::error("a handler for {} failed: {}", self->topic_, e.what());
       }
-      dds_return_loan(reader, samples, n);
-      if (n < kBatch) return;
-    }
+    });
   }
 
  private:

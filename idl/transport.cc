@@ -406,25 +406,15 @@ class TypedReader : public ReaderBase {
   TypedReader(Bus::Impl& bus, Bus::Handler<T> handler) : bus_(bus), handler_(std::move(handler)) {}
 
   void Drain() override {
-    constexpr int kBatch = 16;
-    void* samples[kBatch] = {};
-    dds_sample_info_t infos[kBatch];
-    while (true) {
-      const int n = dds_take(reader, samples, infos, kBatch, kBatch);
-      if (n <= 0) return;
-      for (int i = 0; i < n; ++i) {
-        const auto& c = *static_cast<const typename Traits<T>::C*>(samples[i]);
-        if (infos[i].valid_data) {
-          Deliver(Traits<T>::FromC(c));
-        } else if (infos[i].instance_state != DDS_IST_ALIVE &&
-                   Traits<T>::kTopic == Topic::kWorkerAnnouncement && bus_.on_lost &&
-                   c.robot_id != nullptr) {
-          Call([&] { bus_.on_lost(std::string(c.robot_id)); });
-        }
+    TakeEach<typename Traits<T>::C>(reader, [this](const auto& c, const dds_sample_info_t& info) {
+      if (info.valid_data) {
+        Deliver(Traits<T>::FromC(c));
+      } else if (info.instance_state != DDS_IST_ALIVE &&
+                 Traits<T>::kTopic == Topic::kWorkerAnnouncement && bus_.on_lost &&
+                 c.robot_id != nullptr) {
+        Call([&] { bus_.on_lost(std::string(c.robot_id)); });
       }
-      dds_return_loan(reader, samples, n);
-      if (n < kBatch) return;
-    }
+    });
   }
 
  private:
