@@ -5,19 +5,16 @@
 #include <functional>
 #include <thread>
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <reports/report.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <analytics/database.h>
 
 #include "../support/dds_domain.h"
-
-extern char** environ;
+#include "../support/processes.h"
 
 namespace gf {
 namespace {
@@ -58,25 +55,16 @@ class FleetProcessTest : public ::testing::Test {
   // port); output is appended
   // to files in the test directory.
   pid_t Start(const std::vector<std::string>& arguments) {
-    std::vector<std::string> args = {GUIDEFLEET_BINARY};
-    args.insert(args.end(), arguments.begin(), arguments.end());
+    std::vector<std::string> args = arguments;
     args.insert(args.end(), {"--db", db_});
     if (arguments.front() != "submit")
       args.insert(args.end(), {"--domain", std::to_string(domain_)});
     // The operator terminal on a free port: tests run side by side.
     if (arguments.front() == "run" || arguments.front() == "serve")
       args.insert(args.end(), {"--port", "0"});
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t files;
-    posix_spawn_file_actions_init(&files);
-    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
-    posix_spawn_file_actions_addopen(&files, 1, out.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    pid_t pid = 0;
-    EXPECT_EQ(posix_spawn(&pid, GUIDEFLEET_BINARY, &files, nullptr, argv.data(), environ), 0);
-    posix_spawn_file_actions_destroy(&files);
+    const pid_t pid = testing::Spawn(GUIDEFLEET_BINARY, args, (dir_ / "stdout").string(),
+                                     (dir_ / "stderr").string());
+    EXPECT_GT(pid, 0);
     return pid;
   }
 
