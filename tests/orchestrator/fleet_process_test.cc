@@ -257,7 +257,9 @@ TEST_F(FleetProcessTest, ServeRunsSubmittedJobsAndStopsCleanlyOnCtrlC) {
       [&](analytics::Database& d) {
         return Count(d, "SELECT COUNT(*) FROM jobs WHERE status = 'running'") == 1;
       },
-      60.0));
+      60.0))
+      << "serve said:\n"
+      << testing::ReadFile((dir_ / "stderr").string());
   ASSERT_EQ(kill(pid_, SIGINT), 0);
   ASSERT_EQ(Wait(pid_, 30.0), 0) << "see " << (dir_ / "stderr");
   auto db = analytics::Database::Open(db_);

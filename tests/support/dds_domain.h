@@ -13,8 +13,13 @@
 
 namespace gf::testing {
 
+// The search starts at a place given by the process id, so that a test rarely gets the domain the
+// test before it just released: that one's killed orchestrator may leave workers that take a
+// moment to go, still announcing themselves there.
 inline uint32_t ExclusiveDomain() {
-  for (uint32_t domain = 10; domain < 200; ++domain) {
+  const uint32_t start = static_cast<uint32_t>(getpid()) % 190;
+  for (uint32_t k = 0; k < 190; ++k) {
+    const uint32_t domain = 10 + (start + k) % 190;
     const std::string path = "/tmp/guidefleet-test-domain-" + std::to_string(domain) + ".lock";
     const int fd = open(path.c_str(), O_CREAT | O_RDWR, 0666);
     if (fd < 0) continue;
