@@ -1,4 +1,5 @@
 #include <chrono>
+#include <thread>
 
 #include <time.h>
 
@@ -18,6 +19,11 @@ std::optional<BudgetClock> ParseBudgetClock(std::string_view name) {
 
 double WallSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void SleepUntil(double wall_s) {
+  const double wait = wall_s - WallSeconds();
+  if (wait > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
 }
 
 int64_t UnixTimeNs() {

@@ -15,9 +15,10 @@ enum class BudgetClock { kWall, kCpu };
 std::string_view BudgetClockName(BudgetClock clock);  // "wall" or "cpu"
 std::optional<BudgetClock> ParseBudgetClock(std::string_view name);
 
-double WallSeconds();       // monotonic, arbitrary origin
-double ThreadCpuSeconds();  // CPU time consumed by the calling thread
-int64_t UnixTimeNs();       // the system clock: nanoseconds since the Unix epoch
+double WallSeconds();            // monotonic, arbitrary origin
+void SleepUntil(double wall_s);  // until WallSeconds() reaches wall_s (returns at once if past)
+double ThreadCpuSeconds();       // CPU time consumed by the calling thread
+int64_t UnixTimeNs();            // the system clock: nanoseconds since the Unix epoch
 
 // Started at construction. Reads are only meaningful on the thread that created it for the CPU
 // clock (it is that thread's CPU time).

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <core/clock.h>
 #include <hardware/ros2_link.h>
 #include <hardware/ros2_robot.h>
 #include <sim/scene_json.h>
@@ -12,12 +13,7 @@
 namespace gf::hardware {
 
 std::string CheckOptions(const Ros2Options& o) {
-  if (o.ns.empty()) return "a ros2 robot needs a namespace (--namespace)";
-  if (o.ns.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_/") !=
-          std::string::npos ||
-      o.ns.front() == '/' || o.ns.back() == '/')
-    return "namespace '" + o.ns +
-           "': ROS 2 names are letters, digits, '_' and inner '/', without leading or trailing '/'";
+  if (std::string problem = CheckNamespace(o.ns); !problem.empty()) return problem;
   if (!(o.mocap_timeout_s > 0.0)) return "the motion-capture timeout must be positive";
   if (!(o.command_rate_hz >= 5.0 && o.command_rate_hz <= 1000.0))
     return "the command rate must be within [5, 1000] Hz";
@@ -31,10 +27,6 @@ Ros2Link::Ros2Link(Ros2Options options) : options_(std::move(options)), topics_{
 Ros2Link::~Ros2Link() {
   if (cmd_vel_) Stop();
   node_.reset();  // its DDS thread calls into the members below: it goes first
-}
-
-double Ros2Link::Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 core::Result<std::unique_ptr<Ros2Link>> Ros2Link::Create(const Ros2Options& options) {
@@ -85,7 +77,7 @@ core::Status Ros2Link::Track(const std::vector<std::string>& bodies) {
                               std::isfinite(m.position.z) && std::isfinite(m.orientation.w) &&
                               std::isfinite(m.orientation.x) && std::isfinite(m.orientation.y) &&
                               std::isfinite(m.orientation.z);
-          if (finite) mocap_.Update(body, SampleFromPose(m, Now()));
+          if (finite) mocap_.Update(body, SampleFromPose(m, core::WallSeconds()));
         });
     if (!s.ok()) return s;
   }
@@ -126,9 +118,10 @@ void Ros2Link::SetJobBodies(std::vector<std::string> bodies) {
 
 worker::node::RobotHealth Ros2Link::Health() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  if (halted_) return {true, "emergency stop on " + topics_.estop()};
+  if (halted_) return {true, topics_.estop_fault()};
   if (fault_.empty() && !job_bodies_.empty()) {
-    const Freshness fresh = mocap_.Check(job_bodies_, Now(), options_.mocap_timeout_s);
+    const Freshness fresh =
+        mocap_.Check(job_bodies_, core::WallSeconds(), options_.mocap_timeout_s);
     if (!fresh.ok()) return {false, fresh.Describe()};
   }
   return {false, fault_};

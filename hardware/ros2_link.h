@@ -52,7 +52,7 @@ class Ros2Link : public worker::node::RobotProvider {
       const sim::WorldModel& model, const std::atomic<bool>& cancel) override;
   worker::node::RobotHealth Health() const override;
 
-  // For the robots it makes.
+  // For the robots it makes. Motion capture's arrival times are on core::WallSeconds().
   const Ros2Options& options() const { return options_; }
   const RobotTopics& topics() const { return topics_; }
   const MotionCapture& mocap() const { return mocap_; }
@@ -70,8 +70,6 @@ class Ros2Link : public worker::node::RobotProvider {
   // The bodies the running job needs; Health() reports them stale or missing even while the job
   // waits for its operator. Empty: no job.
   void SetJobBodies(std::vector<std::string> bodies);
-  // Seconds on the steady clock (the motion capture's arrival times).
-  static double Now();
 
  private:
   explicit Ros2Link(Ros2Options options);

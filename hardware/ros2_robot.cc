@@ -6,6 +6,7 @@
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
+#include <core/clock.h>
 #include <hardware/ros2_robot.h>
 #include <idl/transport.h>
 
@@ -21,11 +22,6 @@ constexpr double kPoll_s = 0.02;
 // A monitor rule must fail on this many consecutive ticks: one noisy motion-capture sample of an
 // object near the shelf's edge does not stop the robot; three in a row (60 ms at 50 Hz) do.
 constexpr int kConfirmTicks = 3;
-
-void SleepUntil(double t) {
-  const double wait = t - Ros2Link::Now();
-  if (wait > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
-}
 
 }  // namespace
 
@@ -63,11 +59,10 @@ void Ros2Robot::Show(const Observed& o) {
 core::Status Ros2Robot::WaitUntil(const std::function<std::string(const Observed&)>& ready) {
   std::string shown;
   while (true) {
-    if (link_.halted()) return core::Status::Error("emergency stop on " + link_.topics().estop());
-    if (cancel_) return core::Status::Error("cancelled");
-    const Freshness fresh =
-        link_.mocap().Check(bodies_, Ros2Link::Now(), link_.options().mocap_timeout_s);
-    std::string fault = fresh.ok() ? ready(Latest()) : fresh.Describe();
+    const std::optional<Execution> stop = Interrupted();
+    if (stop && stop->failure == ExecutionFailure::kEmergencyStop)
+      return core::Status::Error(stop->detail);
+    std::string fault = stop ? stop->detail : ready(Latest());
     if (fault.empty()) {
       if (!shown.empty()) link_.SetFault("");
       return core::Status::Ok();
@@ -96,9 +91,9 @@ core::Status Ros2Robot::Activate() {
     }
     if (off.empty()) return "";
     // Again every second: a cell that joined late, or missed it, still hears the request.
-    if (Ros2Link::Now() - asked >= 1.0) {
+    if (core::WallSeconds() - asked >= 1.0) {
       link_.RequestSetup(request, scene);
-      asked = Ros2Link::Now();
+      asked = core::WallSeconds();
     }
     return fmt::format(
         "waiting for the shelf to be set up as {}: {} not within {:g} m of the start", scene.name,
@@ -136,11 +131,10 @@ PredictedPath Ros2Robot::Predict(const std::vector<sim::ControlSegment>& control
 
 std::optional<Execution> Ros2Robot::Interrupted() const {
   if (link_.halted())
-    return Execution{
-        ExecutionFailure::kEmergencyStop, "emergency stop on " + link_.topics().estop(), {}};
-  if (cancel_) return Execution{ExecutionFailure::kEmergencyStop, "the job was cancelled", {}};
+    return Execution{ExecutionFailure::kEmergencyStop, link_.topics().estop_fault(), {}};
+  if (cancel_) return Execution{ExecutionFailure::kEmergencyStop, "cancelled", {}};
   const Freshness fresh =
-      link_.mocap().Check(bodies_, Ros2Link::Now(), link_.options().mocap_timeout_s);
+      link_.mocap().Check(bodies_, core::WallSeconds(), link_.options().mocap_timeout_s);
   if (!fresh.ok()) return Execution{ExecutionFailure::kMotionCaptureLost, fresh.Describe(), {}};
   return std::nullopt;
 }
@@ -153,13 +147,13 @@ Execution Ros2Robot::Execute(const std::vector<sim::ControlSegment>& controls,
   double total = 0.0;
   for (const sim::ControlSegment& s : controls) total += s.duration_s;
   const double tick = 1.0 / link_.options().command_rate_hz;
-  const double start = Ros2Link::Now();
+  const double start = core::WallSeconds();
   double next_sample = kSampleInterval_s;
   size_t segment = 0;
   double segment_end = controls.empty() ? 0.0 : controls[0].duration_s;
   int failing = 0;  // consecutive ticks the monitor objected
   for (uint64_t k = 0;; ++k) {
-    const double t = Ros2Link::Now() - start;
+    const double t = core::WallSeconds() - start;
     if (t >= total) break;
     std::optional<Execution> stop = Interrupted();
     const Observed observed = Latest();
@@ -185,7 +179,7 @@ Execution Ros2Robot::Execute(const std::vector<sim::ControlSegment>& controls,
       if (on_sample) on_sample(*world_);
       next_sample += kSampleInterval_s;
     }
-    SleepUntil(start + static_cast<double>(k + 1) * tick);
+    core::SleepUntil(start + static_cast<double>(k + 1) * tick);
   }
   link_.Stop();
   Settle();
@@ -205,8 +199,8 @@ Execution Ros2Robot::Execute(const std::vector<sim::ControlSegment>& controls,
 }
 
 void Ros2Robot::Settle() {
-  const double until = Ros2Link::Now() + link_.options().settle_s;
-  while (Ros2Link::Now() < until && !link_.halted() && !cancel_)
+  const double until = core::WallSeconds() + link_.options().settle_s;
+  while (core::WallSeconds() < until && !link_.halted() && !cancel_)
     std::this_thread::sleep_for(std::chrono::duration<double>(kPoll_s));
 }
 

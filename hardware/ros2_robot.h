@@ -44,7 +44,8 @@ class Ros2Robot : public worker::grtc::RobotBackend {
   // Waits until motion capture is fresh and `ready` says "" (else what it says is the fault);
   // fails when cancelled or halted.
   core::Status WaitUntil(const std::function<std::string(const Observed&)>& ready);
-  // Why execution must stop now, if it must.
+  // Why the robot must stop now, if it must: the emergency stop or a cancelled job (both
+  // kEmergencyStop), or stale motion capture (kMotionCaptureLost).
   std::optional<worker::grtc::Execution> Interrupted() const;
   PredictedPath Predict(const std::vector<sim::ControlSegment>& controls) const;
   void Settle();

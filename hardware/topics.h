@@ -13,6 +13,17 @@ inline constexpr std::string_view kEndEffectorBody = "end_effector";
 // The frame poses are given in: the scene's (shelf) frame.
 inline constexpr std::string_view kWorldFrame = "world";
 
+// "" when `ns` is a usable ROS 2 namespace for a robot, else what is wrong with it.
+inline std::string CheckNamespace(const std::string& ns) {
+  if (ns.empty()) return "a ros2 robot needs a namespace (--namespace)";
+  if (ns.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_/") !=
+          std::string::npos ||
+      ns.front() == '/' || ns.back() == '/')
+    return "namespace '" + ns +
+           "': ROS 2 names are letters, digits, '_' and inner '/', without leading or trailing '/'";
+  return "";
+}
+
 struct RobotTopics {
   std::string ns;
   // geometry_msgs/Twist: the end-effector's planar velocity in the world frame (linear.x,
@@ -28,6 +39,8 @@ struct RobotTopics {
   // {"request": ID, "scene": SCENE} (SCENE in the scene format). Repeated every second until the
   // shelf matches; a cell acts on each request id once.
   std::string setup() const { return "/" + ns + "/setup"; }
+  // The fault an emergency stop on this robot raises.
+  std::string estop_fault() const { return "emergency stop on " + estop(); }
 };
 
 }  // namespace gf::hardware

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <core/clock.h>
 #include <hardware/motion_capture.h>
-#include <hardware/ros2_link.h>
 #include <hardware/twin.h>
 #include <sim/physics_settings.h>
 #include <sim/scene_json.h>
@@ -42,9 +42,7 @@ Twin::Twin(TwinOptions options)
 Twin::~Twin() { node_.reset(); }  // its DDS thread calls into the members below
 
 core::Result<std::unique_ptr<Twin>> Twin::Create(const TwinOptions& options) {
-  Ros2Options check;
-  check.ns = options.ns;
-  if (std::string problem = CheckOptions(check); !problem.empty())
+  if (std::string problem = CheckNamespace(options.ns); !problem.empty())
     return core::Status::Error(problem);
   if (!(options.mocap_rate_hz >= 1.0 && options.mocap_rate_hz <= 1000.0))
     return core::Status::Error("the motion-capture rate must be within [1, 1000] Hz");
@@ -67,7 +65,7 @@ core::Result<std::unique_ptr<Twin>> Twin::Create(const TwinOptions& options) {
           return;
         const std::lock_guard<std::mutex> lock(self->mutex_);
         self->command_ = {m.linear.x, m.linear.y, m.angular.z};
-        self->command_s_ = Ros2Link::Now();
+        self->command_s_ = core::WallSeconds();
         ++self->stats_.commands;
       });
   if (s.ok()) {
@@ -186,7 +184,7 @@ void Twin::PublishMocap() {
 
 void Twin::Run(const std::atomic<bool>& stop) {
   const double tick = 1.0 / options_.mocap_rate_hz;
-  const double start = Ros2Link::Now();
+  const double start = core::WallSeconds();
   double simulated = 0.0;
   for (uint64_t k = 0; !stop; ++k) {
     std::optional<core::Scene> setup;
@@ -202,7 +200,7 @@ void Twin::Run(const std::atomic<bool>& stop) {
         ++stats_.resets;
       }
     }
-    const double now = Ros2Link::Now();
+    const double now = core::WallSeconds();
     const sim::RobotControl command = CurrentCommand(now);
     // Catch up with the wall clock in whole physics steps (Propagate rounds to whole steps).
     const double dt = model_->settings().timestep_s;
@@ -222,9 +220,7 @@ void Twin::Run(const std::atomic<bool>& stop) {
       const std::lock_guard<std::mutex> lock(mutex_);
       ++stats_.ticks;
     }
-    const double next = start + static_cast<double>(k + 1) * tick;
-    const double wait = next - Ros2Link::Now();
-    if (wait > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+    core::SleepUntil(start + static_cast<double>(k + 1) * tick);
   }
 }
 
