@@ -308,18 +308,15 @@ RunResult Run::Go() {
   result.time_limit_s = o_.time_limit_s;
   result.push_time_limit_s = o_.push_time_limit_s;
   result.backend = std::string(robot_.Name());
+  bool aborted = false;  // the run ends early, its failure already set
   if (core::Status ready = robot_.Activate(); !ready.ok()) {
     result.failure = RunFailure::kCancelled;
     result.failure_detail = ready.message();
-    Finish(result);
-    result.wall_time_s = watch.wall_s();
-    Report("done", "failure: " + result.failure_detail);
-    return result;
+    aborted = true;
   }
   path_.push_back(robot_.world().RobotPose().position());
 
   std::optional<core::ActionOutcome> last;
-  bool aborted = false;
   while (!aborted) {
     if (Left() <= 0.0 || Cancelled()) break;
     const std::optional<sim::WorldState> read = Read(result);

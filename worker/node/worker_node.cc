@@ -83,6 +83,13 @@ class JobObserver : public grtc::ProgressObserver {
   uint32_t actions_ = 0;
 };
 
+// The job's status as the robot's health overrides it: a fault pauses it, an emergency stop halts.
+idl::RobotStatus WithHealth(idl::RobotStatus status, const RobotHealth& health) {
+  status.fault = health.fault;
+  if (!health.fault.empty()) status.state = health.halted ? "halted" : "paused";
+  return status;
+}
+
 }  // namespace
 
 WorkerNode::WorkerNode(WorkerOptions options) : options_(std::move(options)) {}
@@ -167,9 +174,7 @@ void WorkerNode::PublishStatus(const std::string& state, const std::string& phas
     last_status_.used_s = used_s;
     last_status_.budget_s = budget_s;
     last_status_.actions = actions;
-    status = last_status_;
-    status.fault = health_.fault;
-    if (!health_.fault.empty()) status.state = health_.halted ? "halted" : "paused";
+    status = WithHealth(last_status_, health_);
   }
   bus_->Publish(status);
 }
@@ -190,9 +195,7 @@ void WorkerNode::WatchHealth() {
           cancel_ = true;
           changed_.notify_all();
         }
-        status = last_status_;
-        status.fault = health.fault;
-        if (!health.fault.empty()) status.state = health.halted ? "halted" : "paused";
+        status = WithHealth(last_status_, health);
       }
     }
     if (changed) bus_->Publish(status);
