@@ -94,20 +94,6 @@ core::Result<std::vector<Run>> LoadRuns(analytics::Database& db, const Row& sele
   return runs;
 }
 
-// How a failed run's failure counts: planning, execution, time-out or other.
-template <typename RowType>
-void CountFailure(const Run& run, RowType& row) {
-  if (run.failure == "planning") {
-    ++row.planning_failures;
-  } else if (run.failure == "execution") {
-    ++row.execution_failures;
-  } else if (run.failure == "time_limit") {
-    ++row.time_outs;
-  } else {
-    ++row.other_failures;
-  }
-}
-
 void AddBackends(const std::vector<Run>& runs, Report& report) {
   std::map<std::pair<std::string, std::string>, std::vector<const Run*>> groups;
   for (const Run& run : runs) groups[{run.backend, run.guidance}].push_back(&run);
@@ -118,7 +104,7 @@ void AddBackends(const std::vector<Run>& runs, Report& report) {
     row.success = Proportion(Successes(group), static_cast<int>(group.size()));
     for (const Run* run : group) {
       if (run->success) continue;
-      CountFailure(*run, row);
+      row.failures.Add(run->failure);
       if (run->failure == "execution")
         ++row.execution_kinds[run->execution_failure.empty() ? "unknown" : run->execution_failure];
     }
@@ -163,7 +149,7 @@ core::Status AddConditions(analytics::Database& db, const Row& selection,
     c.proposed_values.push_back(run.proposed);
     c.successful_values.push_back(run.successful);
     if (run.success) continue;
-    CountFailure(run, c);
+    c.failures.Add(run.failure);
   }
   for (size_t i = 0; i < report.conditions.size(); ++i) {
     ConditionRow& c = report.conditions[i];
@@ -440,6 +426,18 @@ core::Result<Comparison> Compare(const std::vector<Run>& runs, const std::string
 Stat Describe(const std::vector<double>& values) {
   return {static_cast<int>(values.size()), core::Mean(values), core::SampleStdDev(values),
           core::MeanInterval(values)};
+}
+
+void FailureCounts::Add(const std::string& failure) {
+  if (failure == "planning") {
+    ++planning;
+  } else if (failure == "execution") {
+    ++execution;
+  } else if (failure == "time_limit") {
+    ++time_outs;
+  } else {
+    ++other;
+  }
 }
 
 Rate Proportion(int successes, int trials) {

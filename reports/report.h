@@ -50,6 +50,13 @@ struct Run {
   std::string execution_failure;  // missed_goal, hit_shelf, ...; empty unless failure = execution
 };
 
+// How the failed runs of a group failed: planning, execution, time-out, anything else.
+struct FailureCounts {
+  int planning = 0, execution = 0, time_outs = 0, other = 0;
+  // Counts one failed run's failure ("planning", "execution", "time_limit", or other).
+  void Add(const std::string& failure);
+};
+
 struct ConditionRow {
   std::string experiment;
   std::string condition;
@@ -58,7 +65,7 @@ struct ConditionRow {
   int robots = 0;
   Rate success;
   Stat guidance_s, planning_s, idle_s;
-  int planning_failures = 0, execution_failures = 0, time_outs = 0, other_failures = 0;
+  FailureCounts failures;
   int interrupted = 0;  // jobs that never finished (their worker died, the run was stopped)
   std::vector<double> guidance_values, planning_values, idle_values;  // for comparisons
   std::vector<double> proposed_values, successful_values;
@@ -83,7 +90,7 @@ struct BackendRow {
   std::string backend;
   std::string source;
   Rate success;
-  int planning_failures = 0, execution_failures = 0, time_outs = 0, other_failures = 0;
+  FailureCounts failures;
   // Execution failures by kind ("hit_shelf", "missed_goal", ...), by kind name.
   std::map<std::string, int> execution_kinds;
 };

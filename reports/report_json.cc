@@ -21,13 +21,11 @@ ordered_json Json(const Rate& r) {
   return {{"successes", r.successes}, {"runs", r.trials}, {"rate", r.rate}, {"ci95", Json(r.ci)}};
 }
 
-// How the failed runs of a row (a condition, a backend) failed.
-template <typename Row>
-ordered_json Failures(const Row& r) {
-  return {{"planning", r.planning_failures},
-          {"execution", r.execution_failures},
-          {"time_limit", r.time_outs},
-          {"other", r.other_failures}};
+ordered_json Json(const FailureCounts& f) {
+  return {{"planning", f.planning},
+          {"execution", f.execution},
+          {"time_limit", f.time_outs},
+          {"other", f.other}};
 }
 
 ordered_json Json(const Difference& d) {
@@ -55,7 +53,7 @@ ordered_json ReportJson(const Report& r) {
                           {"guidance_s", Json(c.guidance_s)},
                           {"planning_s", Json(c.planning_s)},
                           {"idle_s", Json(c.idle_s)},
-                          {"failures", Failures(c)},
+                          {"failures", Json(c.failures)},
                           {"interrupted", c.interrupted}});
   }
   ordered_json& guidance = doc["guidance"] = ordered_json::array();
@@ -81,7 +79,7 @@ ordered_json ReportJson(const Report& r) {
     backends.push_back({{"backend", b.backend},
                         {"source", b.source},
                         {"success", Json(b.success)},
-                        {"failures", Failures(b)},
+                        {"failures", Json(b.failures)},
                         {"execution_failures", kinds}});
   }
   ordered_json& robots = doc["robots"] = ordered_json::array();

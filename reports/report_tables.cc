@@ -36,6 +36,12 @@ class Builder {
     Cell(header + " s", fmt::format("{:.1f}", value), {header + "_s"}, {Number(value)});
     return *this;
   }
+  Builder& Failures(const FailureCounts& f) {
+    return Count("planning fail", f.planning)
+        .Count("execution fail", f.execution)
+        .Count("time-outs", f.time_outs)
+        .Count("other fail", f.other);
+  }
   Builder& Share(const std::string& header, double value) {
     Cell(header, fmt::format("{:.0f}%", 100.0 * value), {header}, {Number(value, 4)});
     return *this;
@@ -107,10 +113,7 @@ std::vector<Table> ReportTables(const Report& r) {
         .StatCell("guidance s", c.guidance_s)
         .StatCell("planning s", c.planning_s)
         .StatCell("idle s", c.idle_s)
-        .Count("planning fail", c.planning_failures)
-        .Count("execution fail", c.execution_failures)
-        .Count("time-outs", c.time_outs)
-        .Count("other fail", c.other_failures)
+        .Failures(c.failures)
         .Count("interrupted", c.interrupted);
   }
   out.push_back(conditions.Take());
@@ -149,11 +152,8 @@ std::vector<Table> ReportTables(const Report& r) {
         .Count("runs", b.success.trials)
         .Count("successes", b.success.successes)
         .RateCell("success", b.success)
-        .Count("planning fail", b.planning_failures)
-        .Count("execution fail", b.execution_failures)
-        .Text("execution failures by kind", kinds.empty() ? "-" : kinds)
-        .Count("time-outs", b.time_outs)
-        .Count("other fail", b.other_failures);
+        .Failures(b.failures)
+        .Text("execution failures by kind", kinds.empty() ? "-" : kinds);
   }
   out.push_back(backends.Take());
 
