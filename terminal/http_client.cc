@@ -1,4 +1,5 @@
 #include <chrono>
+#include <optional>
 #include <utility>  // before Boost.Asio 1.74, whose awaitable.hpp uses std::exchange unincluded
 
 #include <boost/asio.hpp>
@@ -12,36 +13,52 @@ namespace http = beast::http;
 namespace net = boost::asio;
 using tcp = net::ip::tcp;
 
+// Every step is asynchronous and the whole call runs for at most `timeout_s`: Beast's stream
+// timeout bounds asynchronous operations only, so a synchronous read could wait forever on a
+// server that accepts and never answers.
 core::Result<HttpReply> HttpCall(const std::string& host, uint16_t port, const std::string& method,
                                  const std::string& target, const std::string& body,
                                  double timeout_s) {
   const std::string where = host + ":" + std::to_string(port);
-  try {
-    net::io_context ioc;
-    tcp::resolver resolver(ioc);
-    beast::tcp_stream stream(ioc);
-    stream.expires_after(std::chrono::milliseconds(static_cast<int64_t>(timeout_s * 1000)));
-    stream.connect(resolver.resolve(host, std::to_string(port)));
-    http::request<http::string_body> request{method == "POST" ? http::verb::post : http::verb::get,
-                                             target, 11};
-    request.set(http::field::host, host);
-    request.set(http::field::user_agent, "guidefleet");
-    if (method == "POST") {
-      request.set(http::field::content_type, "application/json");
-      request.body() = body;
-      request.prepare_payload();
-    }
-    http::write(stream, request);
-    beast::flat_buffer buffer;
-    http::response<http::string_body> response;
-    http::read(stream, buffer, response);
-    beast::error_code ignored;
-    stream.socket().shutdown(tcp::socket::shutdown_both, ignored);
-    return HttpReply{static_cast<int>(response.result_int()), response.body()};
-  } catch (const beast::system_error& e) {
+  auto failed = [&](const beast::error_code& ec) {
     return core::Status::Error("cannot reach the orchestrator's terminal at " + where + ": " +
-                               e.code().message());
+                               ec.message());
+  };
+  net::io_context ioc;
+  tcp::resolver resolver(ioc);
+  beast::tcp_stream stream(ioc);
+  const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(timeout_s * 1000));
+  http::request<http::string_body> request{method == "POST" ? http::verb::post : http::verb::get,
+                                           target, 11};
+  request.set(http::field::host, host);
+  request.set(http::field::user_agent, "guidefleet");
+  if (method == "POST") {
+    request.set(http::field::content_type, "application/json");
+    request.body() = body;
+    request.prepare_payload();
   }
+  beast::flat_buffer buffer;
+  http::response<http::string_body> response;
+  std::optional<beast::error_code> outcome;
+  auto finish = [&](beast::error_code ec) { outcome = ec; };
+  beast::error_code resolved;
+  const auto endpoints = resolver.resolve(host, std::to_string(port), resolved);
+  if (resolved) return failed(resolved);
+  stream.expires_after(timeout);
+  stream.async_connect(endpoints, [&](beast::error_code connected, const tcp::endpoint&) {
+    if (connected) return finish(connected);
+    http::async_write(stream, request, [&](beast::error_code written, size_t) {
+      if (written) return finish(written);
+      http::async_read(stream, buffer, response,
+                       [&](beast::error_code read, size_t) { finish(read); });
+    });
+  });
+  ioc.run_for(timeout + std::chrono::milliseconds(100));
+  if (!outcome) return failed(beast::error::timeout);
+  if (*outcome) return failed(*outcome);
+  beast::error_code ignored;
+  stream.socket().shutdown(tcp::socket::shutdown_both, ignored);
+  return HttpReply{static_cast<int>(response.result_int()), response.body()};
 }
 
 }  // namespace gf::terminal

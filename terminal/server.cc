@@ -106,7 +106,9 @@ class Server final : public TerminalServer {
 
  private:
   void Accept();
-  void BroadcastLoop();
+  // Pushes a snapshot whenever the fleet's version moves past `sent`, the version read before any
+  // page could connect (so no change a page has not seen can be mistaken for one it has).
+  void BroadcastLoop(orchestrator::FleetVersion sent);
 
   orchestrator::OperatorClient& client_;
   orchestrator::FleetView& view_;
@@ -258,9 +260,11 @@ core::Status Server::Listen(const TerminalOptions& options) {
   port_ = acceptor_.local_endpoint().port();
   pages_watch_ = options.pages_watch;
   reports_ = options.reports;
+  // Read before the first page can connect: every change after it reaches every page.
+  const orchestrator::FleetVersion start = view_.WaitForChange({}, 0.0);
   Accept();
   io_thread_ = std::thread([this] { ioc_.run(); });
-  broadcaster_ = std::thread([this] { BroadcastLoop(); });
+  broadcaster_ = std::thread([this, start] { BroadcastLoop(start); });
   return core::Status::Ok();
 }
 
@@ -278,9 +282,8 @@ std::shared_ptr<const std::string> Server::CurrentSnapshot() {
                                                  .dump());
 }
 
-void Server::BroadcastLoop() {
+void Server::BroadcastLoop(orchestrator::FleetVersion sent) {
   using Clock = std::chrono::steady_clock;
-  orchestrator::FleetVersion sent = view_.WaitForChange({}, 0.0);
   Clock::time_point last = Clock::now();
   while (!stop_) {
     orchestrator::FleetVersion now = view_.WaitForChange(sent, 0.2);

@@ -1,14 +1,32 @@
 include(GoogleTest)
 
-# gf_add_test(NAME name LABELS labels... SOURCES files... LIBS libs...)
+# Every test has a CTest TIMEOUT, so that no hang can eat CI's time: by default 60 s for a unit
+# test, 300 s for an integration test and 900 s for a slow one (the longest label wins); TIMEOUT
+# sets another bound for all the executable's tests.
+function(gf_test_timeout out labels)
+  set(seconds 60)
+  if("integration" IN_LIST labels)
+    set(seconds 300)
+  endif()
+  if("slow" IN_LIST labels)
+    set(seconds 900)
+  endif()
+  set(${out} ${seconds} PARENT_SCOPE)
+endfunction()
+
+# gf_add_test(NAME name LABELS labels... SOURCES files... LIBS libs... [TIMEOUT seconds])
 function(gf_add_test)
-  cmake_parse_arguments(ARG "" "NAME" "LABELS;SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "LABELS;SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    gf_test_timeout(ARG_TIMEOUT "${ARG_LABELS}")
+  endif()
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} gf_warnings GTest::gtest_main GTest::gmock)
   target_compile_definitions(${ARG_NAME} PRIVATE
     GUIDEFLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GUIDEFLEET_BINARY="$<TARGET_FILE:guidefleet>")
-  gtest_discover_tests(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+                       DISCOVERY_TIMEOUT 30)
 endfunction()
 
 add_subdirectory(core)
@@ -25,4 +43,4 @@ add_subdirectory(reports)
 
 add_test(NAME architecture.DependencyRules
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_dependencies.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(architecture.DependencyRules PROPERTIES LABELS unit)
+set_tests_properties(architecture.DependencyRules PROPERTIES LABELS unit TIMEOUT 60)

@@ -1,22 +1,17 @@
-#include <chrono>
-#include <utility>  // before Boost.Asio 1.74, whose awaitable.hpp uses std::exchange unincluded
+#include <optional>
 
-#include <boost/asio.hpp>
-#include <boost/beast.hpp>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <terminal/http_client.h>
 #include <terminal/server.h>
 
+#include "bounded_websocket.h"
 #include "fake_fleet.h"
 
 namespace gf::terminal {
 namespace {
 
-namespace beast = boost::beast;
-namespace websocket = beast::websocket;
-namespace net = boost::asio;
 using nlohmann::json;
 using ::testing::HasSubstr;
 
@@ -114,39 +109,66 @@ TEST_F(TerminalServerTest, NobodyListeningIsAClearErrorForTheClient) {
 // A page's WebSocket: hello, the snapshot, a new snapshot when the queue changes, replies to
 // commands.
 TEST_F(TerminalServerTest, PagesGetSnapshotsPushedAndRepliesToCommands) {
-  net::io_context ioc;
-  net::ip::tcp::resolver resolver(ioc);
-  websocket::stream<beast::tcp_stream> ws(ioc);
-  beast::get_lowest_layer(ws).expires_after(std::chrono::seconds(10));
-  beast::get_lowest_layer(ws).connect(
-      resolver.resolve("127.0.0.1", std::to_string(server->port())));
-  ws.handshake("127.0.0.1", "/ws?operator=alice");
-  auto read = [&] {
-    beast::flat_buffer buffer;
-    ws.read(buffer);
-    return json::parse(beast::buffers_to_string(buffer.data()));
+  BoundedWebSocket ws;
+  ASSERT_TRUE(ws.Connect(server->port(), "/ws?operator=alice"));
+  // Reads until a message satisfies `want`, at most 50 messages and 10 s each.
+  auto read_until = [&](auto want) -> std::optional<json> {
+    for (int i = 0; i < 50; ++i) {
+      const auto message = ws.Read();
+      if (!message) return std::nullopt;
+      if (want(*message)) return message;
+    }
+    return std::nullopt;
   };
-  const json hello = read();
-  EXPECT_EQ(hello["type"], "hello");
-  EXPECT_EQ(hello["operator"], "alice");
-  const json first = read();
-  EXPECT_EQ(first["type"], "snapshot");
-  EXPECT_EQ(first["requests"].size(), 1u);
+  const auto hello = ws.Read();
+  ASSERT_TRUE(hello.has_value());
+  EXPECT_EQ((*hello)["type"], "hello");
+  EXPECT_EQ((*hello)["operator"], "alice");
+  const auto first = ws.Read();
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ((*first)["type"], "snapshot");
+  EXPECT_EQ((*first)["requests"].size(), 1u);
 
   fleet.AddRequest(MakeRequest("b", "r2", 2));
-  json next = read();
-  while (next["type"] == "snapshot" && next["requests"].size() < 2) next = read();
-  EXPECT_EQ(next["requests"][1]["request_id"], "b");
+  const auto next = read_until(
+      [](const json& m) { return m["type"] == "snapshot" && m["requests"].size() >= 2; });
+  ASSERT_TRUE(next.has_value()) << "the new request was never pushed";
+  EXPECT_EQ((*next)["requests"][1]["request_id"], "b");
 
-  ws.write(net::buffer(std::string(R"({"op": "claim", "request_id": "b", "seq": 7})")));
-  json reply = read();
-  while (reply["type"] != "result") reply = read();
-  EXPECT_TRUE(reply["ok"].get<bool>()) << reply.dump();
-  EXPECT_EQ(reply["seq"], 7);
+  ASSERT_TRUE(ws.Write(R"({"op": "claim", "request_id": "b", "seq": 7})"));
+  const auto reply = read_until([](const json& m) { return m["type"] == "result"; });
+  ASSERT_TRUE(reply.has_value()) << "no reply to the claim";
+  EXPECT_TRUE((*reply)["ok"].get<bool>()) << reply->dump();
+  EXPECT_EQ((*reply)["seq"], 7);
   const auto open = fleet.OpenRequests();
   ASSERT_EQ(open.size(), 2u);
   EXPECT_EQ(open[1].operator_id, "alice");
-  ws.close(websocket::close_code::normal);
+  ws.Close();
+}
+
+// The race behind an old intermittent hang: a change made after a page's first snapshot but
+// before the broadcaster thread first ran was never pushed. A server started and connected to at
+// once, with the change made at once, must still push it; repeated to give the race its chances.
+TEST_F(TerminalServerTest, AChangeRightAfterThePageConnectsIsPushed) {
+  for (int round = 0; round < 20; ++round) {
+    FakeFleet fresh;
+    fresh.AddRequest(MakeRequest("a", "r1", 1));
+    auto started = TerminalServer::Start(OnPort(0), fresh, fresh);
+    ASSERT_TRUE(started.ok()) << started.message();
+    BoundedWebSocket ws;
+    ASSERT_TRUE(ws.Connect((*started)->port(), "/ws?operator=alice"));
+    ASSERT_TRUE(ws.Read().has_value());  // hello
+    ASSERT_TRUE(ws.Read().has_value());  // the first snapshot
+    fresh.AddRequest(MakeRequest("b", "r2", 2));
+    bool pushed = false;
+    for (int i = 0; i < 20 && !pushed; ++i) {
+      const auto m = ws.Read(5.0);
+      if (!m) break;
+      pushed = (*m)["type"] == "snapshot" && (*m)["requests"].size() == 2;
+    }
+    EXPECT_TRUE(pushed) << "round " << round;
+    ws.Close();
+  }
 }
 
 }  // namespace
