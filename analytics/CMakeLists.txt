@@ -6,6 +6,7 @@ gf_embed_text(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cc HEADER analytics/
 add_library(gf_analytics
   database.cc
   recorder.cc
+  sqlite_fleet_log.cc
   ${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cc
 )
 target_link_libraries(gf_analytics

@@ -15,6 +15,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <core/clock.h>
 #include <hardware/twin.h>
 #include <sim/builtin_scenes.h>
 
@@ -79,7 +80,7 @@ int main(int argc, char** argv) {
   for (int p = 0; p < presses; ++p) {
     vx = p % 2 == 0 ? 0.05 : -0.05;  // back and forth: it stays near the start
     Sleep(0.3);
-    const int64_t pressed = idl::NowNs();
+    const int64_t pressed = core::UnixTimeNs();
     estop->Publish({true});
     Sleep(0.4);
     std::vector<Sample> seen;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
-#include <idl/transport.h>
+#include <idl/dds_bus.h>
 
 namespace gf::cli {
 

@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include <analytics/recorder.h>
+#include <analytics/sqlite_fleet_log.h>
 #include <cli/commands.h>
 #include <cli/dds_args.h>
 #include <cli/positive.h>
@@ -136,6 +137,7 @@ void PrintSummary(analytics::Database& db, int64_t experiment_id) {
 // (unless a person answers).
 struct Session {
   std::unique_ptr<analytics::Recorder> recorder;
+  std::unique_ptr<analytics::SqliteFleetLog> log;
   std::unique_ptr<orchestrator::Ledger> ledger;
   std::unique_ptr<orchestrator::Fleet> fleet;
   std::unique_ptr<terminal::TerminalServer> terminal;
@@ -172,7 +174,11 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
   operator_queue::QueueOptions queue;
   queue.policy = *operator_queue::ParsePolicy(op.policy);
   queue.claim_timeout_ns = static_cast<int64_t>(op.claim_timeout_s * 1e9);
-  auto fleet = orchestrator::Fleet::Create(dds.Options(), *session->recorder, queue);
+  session->log = std::make_unique<analytics::SqliteFleetLog>(*session->recorder);
+  auto bus = idl::DdsBus::Create(dds.Options(), "orchestrator");
+  if (!bus.ok()) return fail(bus.message());
+  auto fleet = orchestrator::Fleet::Create(std::move(bus).value(), *session->log,
+                                           core::SystemClock(), queue);
   if (!fleet.ok()) return fail(fleet.message());
   session->fleet = std::move(fleet).value();
   terminal::TerminalOptions options{op.bind, op.port, op.kind == "synthetic", {}};
@@ -201,7 +207,12 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
     session->local.emplace(std::move(started).value());
   }
   fmt::print(stderr, "waiting for {} workers on DDS domain {}...\n", robots, dds.domain);
-  if (!session->fleet->WaitForWorkers(robots, workers == "local" ? 30.0 : 600.0)) {
+  if (!session->fleet->WaitForWorkers(robots, workers == "local" ? 30.0 : 600.0, StopFlag())) {
+    if (StopFlag()) {
+      fmt::print(stderr, "stopped while waiting for workers\n");
+      exit_code = 130;
+      return nullptr;
+    }
     return fail(
         fmt::format("only {} of {} workers joined", session->fleet->IdleWorkers().size(), robots));
   }

@@ -55,7 +55,6 @@ int RunWorker(WorkerArgs args) {
   CatchStopSignals();
   worker::node::WorkerOptions options;
   options.robot_id = args.robot_id;
-  options.dds = args.dds.Options();
   std::unique_ptr<hardware::Ros2Link> link;
   if (args.backend == "ros2") {
     args.ros2.ns = args.ns;
@@ -68,7 +67,13 @@ int RunWorker(WorkerArgs args) {
     link = std::move(made).value();
     options.robot = link.get();
   }
-  auto node = worker::node::WorkerNode::Create(options);
+  auto bus = idl::DdsBus::Create(args.dds.Options(), args.robot_id);
+  if (!bus.ok()) {
+    fmt::print(stderr, "guidefleet worker: {}\n", bus.message());
+    return 1;
+  }
+  auto node =
+      worker::node::WorkerNode::Create(options, std::move(bus).value(), core::SystemClock());
   if (!node.ok()) {
     fmt::print(stderr, "guidefleet worker: {}\n", node.message());
     return 1;

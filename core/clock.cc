@@ -32,6 +32,20 @@ int64_t UnixTimeNs() {
       .count();
 }
 
+namespace {
+
+class UnixClock final : public Clock {
+ public:
+  int64_t NowNs() const override { return UnixTimeNs(); }
+};
+
+}  // namespace
+
+const Clock& SystemClock() {
+  static const UnixClock clock;
+  return clock;
+}
+
 double ThreadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);

@@ -1,7 +1,8 @@
 // Clocks for planning budgets. A budget runs on the wall clock or on the CPU clock of the thread
 // that plans (`--budget-clock wall|cpu`): the CPU clock makes results independent of how many
 // robots share a core. Stopwatch measures both at once. UnixTimeNs is the time stamps' clock (the
-// wire, the database, the terminal).
+// wire, the database, the terminal); code whose decisions depend on it (deadlines, expiry, the
+// recorded intervals) takes a Clock instead, so that tests can hold time still or move it.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +20,17 @@ double WallSeconds();            // monotonic, arbitrary origin
 void SleepUntil(double wall_s);  // until WallSeconds() reaches wall_s (returns at once if past)
 double ThreadCpuSeconds();       // CPU time consumed by the calling thread
 int64_t UnixTimeNs();            // the system clock: nanoseconds since the Unix epoch
+
+// The time stamps' clock, as a seam: nanoseconds since the Unix epoch. Implementations are
+// thread-safe. SystemClock() reads UnixTimeNs(); tests pass a manual one.
+class Clock {
+ public:
+  virtual ~Clock() = default;
+  virtual int64_t NowNs() const = 0;
+};
+
+// The process's real clock (a static instance; never destroyed before its users).
+const Clock& SystemClock();
 
 // Started at construction. Reads are only meaningful on the thread that created it for the CPU
 // clock (it is that thread's CPU time).

@@ -20,7 +20,7 @@
 #include <hardware/motion_capture.h>
 #include <hardware/topics.h>
 #include <idl/ros2.h>
-#include <idl/transport.h>
+#include <idl/dds_bus.h>
 #include <sim/world.h>
 #include <worker/node/robot_provider.h>
 

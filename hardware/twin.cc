@@ -164,7 +164,7 @@ sim::RobotControl Twin::CurrentCommand(double now_s) {
 }
 
 void Twin::PublishMocap() {
-  const idl::ros2::Time stamp = idl::ros2::TimeFromUnixNs(idl::NowNs());
+  const idl::ros2::Time stamp = idl::ros2::TimeFromUnixNs(core::UnixTimeNs());
   const std::string frame(kWorldFrame);
   const core::Pose2 ee = world_->RobotPose();
   idl::ros2::PoseStamped m;

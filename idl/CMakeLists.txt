@@ -14,7 +14,8 @@ target_link_libraries(gf_idl_types_c PUBLIC CycloneDDS::ddsc)
 add_library(gf_idl
   domain.cc
   ros2.cc
-  transport.cc
+  dds_bus.cc
+  message_checks.cc
 )
 target_link_libraries(gf_idl
   PUBLIC gf_core

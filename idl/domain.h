@@ -10,7 +10,7 @@
 #include <dds/dds.h>
 
 #include <core/status.h>
-#include <idl/transport.h>
+#include <idl/dds_bus.h>
 
 namespace gf::idl {
 

@@ -17,7 +17,7 @@
 #include <string_view>
 
 #include <core/status.h>
-#include <idl/transport.h>
+#include <idl/dds_bus.h>
 
 namespace gf::idl::ros2 {
 

@@ -7,11 +7,16 @@ add_library(gf_orchestrator
   dispatcher.cc
   experiment.cc
   experiment_runner.cc
+  answer_check.cc
   fleet.cc
   ledger.cc
+  live_view.cc
   local_workers.cc
+  request_router.cc
+  running_jobs.cc
   service.cc
   time_left.cc
+  worker_registry.cc
 )
 target_link_libraries(gf_orchestrator
   PUBLIC gf_operator_queue gf_analytics gf_idl gf_sim gf_core

@@ -1,16 +1,22 @@
-// Fleet: the orchestrator's view of the robots and its side of the wire. It keeps the worker
-// registry (announcements, liveliness), routes every guidance request into the operator queue and
-// delivers answers (it is the OperatorClient), keeps the live picture of every robot (it is the
-// FleetView), assigns jobs, and records what happens - workers, robot state intervals, every
-// request's lifecycle, actions - through the Recorder.
+// Fleet: the orchestrator's side of the wire. It turns what arrives on the Bus into the fleet's
+// state and what the operators and the runner ask into messages, through four parts it owns:
+// - WorkerRegistry: who is alive and what each runs (worker_registry.h);
+// - RequestRouter: the operator queue and its record (request_router.h);
+// - RunningJobs: what was assigned and not yet finished (running_jobs.h);
+// - LiveView: each robot's live picture (live_view.h);
+// and records the rest (workers, state intervals, actions, events) to the FleetLog. It is the
+// OperatorClient the operators use and the FleetView the terminal shows.
 //
-// What the experiment runner needs to react to comes out of NextEvent(): finished jobs and lost
-// workers. Thread-safe: bus handlers, the runner and operator threads all call in.
+// What the experiment runner must react to comes out of NextEvent(): finished jobs and lost
+// workers. Time (deadlines, expiry, every recorded instant of the orchestrator's own) comes from
+// the injected Clock; the bus and the log are injected too, so fleet logic runs on fakes in tests.
+// Thread-safe: one lock around the parts; bus handlers, the runner and operator threads all call
+// in. Nothing is published while the lock is held.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <deque>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -18,13 +24,16 @@
 #include <variant>
 #include <vector>
 
-#include <analytics/recorder.h>
-#include <core/scene.h>
-#include <idl/transport.h>
-#include <operator_queue/operator_queue.h>
+#include <analytics/fleet_log.h>
+#include <core/clock.h>
+#include <idl/bus.h>
 #include <orchestrator/fleet_view.h>
 #include <orchestrator/job_order.h>
+#include <orchestrator/live_view.h>
 #include <orchestrator/operator_client.h>
+#include <orchestrator/request_router.h>
+#include <orchestrator/running_jobs.h>
+#include <orchestrator/worker_registry.h>
 
 namespace gf::orchestrator {
 
@@ -44,9 +53,9 @@ using FleetEvent = std::variant<JobFinished, WorkerLost>;
 
 class Fleet : public OperatorClient, public FleetView {
  public:
-  // `recorder` must outlive the Fleet.
+  // Subscribes to `bus` (not yet started) and starts it. `log` and `clock` must outlive the Fleet.
   static core::Result<std::unique_ptr<Fleet>> Create(
-      const idl::DdsOptions& dds, analytics::Recorder& recorder,
+      std::unique_ptr<idl::Bus> bus, analytics::FleetLog& log, const core::Clock& clock,
       const operator_queue::QueueOptions& queue = {});
   ~Fleet() override;
 
@@ -56,8 +65,9 @@ class Fleet : public OperatorClient, public FleetView {
   void BeginShutdown();
 
   std::vector<WorkerInfo> Workers();
-  // Waits until at least `count` workers are alive; false on timeout.
-  bool WaitForWorkers(int count, double timeout_s);
+  // Waits until at least `count` workers are alive: true when they are; false when `timeout_s`
+  // passed or `stop` became true first (checked at least every 100 ms).
+  bool WaitForWorkers(int count, double timeout_s, const std::atomic<bool>& stop);
   // Idle, alive workers, in robot id order.
   std::vector<std::string> IdleWorkers();
 
@@ -86,8 +96,9 @@ class Fleet : public OperatorClient, public FleetView {
   idl::BusStats bus_stats() const { return bus_->stats(); }
 
  private:
-  Fleet(analytics::Recorder& recorder, const operator_queue::QueueOptions& queue)
-      : recorder_(recorder), queue_(queue) {}
+  Fleet(analytics::FleetLog& log, const core::Clock& clock,
+        const operator_queue::QueueOptions& queue)
+      : log_(log), clock_(clock), router_(log, queue) {}
   void OnAnnouncement(const idl::WorkerAnnouncement& m);
   void OnLost(const std::string& robot_id);
   void OnStatus(const idl::RobotStatus& m);
@@ -95,28 +106,21 @@ class Fleet : public OperatorClient, public FleetView {
   void OnAction(const idl::ActionReport& m);
   void OnResult(const idl::JobResult& m);
   void OnPose(const idl::PoseSample& m);
-  void RecordClaim(const std::string& request_id, const std::string& operator_id, int64_t now_ns);
-  // Records the requests the queue expired (under mutex_).
-  void RecordExpired(int64_t now_ns);
-  // Bumps the change counters and wakes waiters (under mutex_).
+  // Bump the change counters and wake waiters (under mutex_).
   void QueueChanged();
   void FleetChanged();
-  // Marks requests the queue withdrew as withdrawn in the record.
-  void RecordWithdrawn(const std::vector<std::string>& request_ids, const std::string& reason,
-                       int64_t now_ns);
   void Event(const std::string& kind, const std::string& robot, const std::string& job,
              const std::string& detail);
 
-  analytics::Recorder& recorder_;
+  analytics::FleetLog& log_;
+  const core::Clock& clock_;
   std::unique_ptr<idl::Bus> bus_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::map<std::string, WorkerInfo> workers_;
-  std::map<std::string, std::string> job_robot_;   // job id -> robot running it
-  std::map<std::string, JobOrder> job_orders_;     // job id -> what it runs
-  std::map<std::string, RobotView> views_;         // robot id -> its live picture
-  std::map<std::string, double> operator_time_s_;  // job id -> claim-to-answer time so far
-  operator_queue::OperatorQueue queue_;
+  WorkerRegistry workers_;
+  RequestRouter router_;
+  RunningJobs jobs_;
+  LiveView view_;
   std::deque<FleetEvent> events_;
   int64_t experiment_id_ = 0;
   bool shutting_down_ = false;

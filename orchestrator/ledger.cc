@@ -1,6 +1,6 @@
 #include <nlohmann/json.hpp>
 
-#include <idl/transport.h>
+#include <core/clock.h>
 #include <orchestrator/ledger.h>
 #include <sim/scene_json.h>
 
@@ -82,7 +82,7 @@ core::Result<int64_t> Ledger::Begin(const Experiment& x, std::vector<JobSpec>& j
         db.Execute(
             "INSERT INTO job_interruptions (job_id, attempt, robot_id, reason, at_ns) "
             "SELECT id, attempts, robot_id, 'the orchestrator stopped', ? FROM jobs WHERE id = ?",
-            {idl::NowNs(), job.id});
+            {core::UnixTimeNs(), job.id});
       }
     }
     db.Execute("UPDATE experiments SET status = 'running' WHERE id = ?", {experiment_id_});
@@ -92,7 +92,7 @@ core::Result<int64_t> Ledger::Begin(const Experiment& x, std::vector<JobSpec>& j
   db.Execute(
       "INSERT INTO experiments (name, file, config, seed, started_ns, status) VALUES (?, ?, ?, ?, "
       "?, 'running')",
-      {x.name, x.source, x.text, static_cast<int64_t>(x.seed), idl::NowNs()});
+      {x.name, x.source, x.text, static_cast<int64_t>(x.seed), core::UnixTimeNs()});
   experiment_id_ = db.LastInsertId();
   for (size_t c = 0; c < x.conditions.size(); ++c) {
     const Condition& k = x.conditions[c];
@@ -125,7 +125,7 @@ core::Status Ledger::MarkRunning(const JobSpec& job, const std::string& robot_id
   return db_->Execute(
       "UPDATE jobs SET status = 'running', robot_id = ?, attempts = ?, assigned_ns = ? WHERE id = "
       "?",
-      {robot_id, int64_t{job.attempts}, idl::NowNs(), job.id});
+      {robot_id, int64_t{job.attempts}, core::UnixTimeNs(), job.id});
 }
 
 core::Status Ledger::MarkDone(const JobSpec& job, const std::string& robot_id,
@@ -135,7 +135,7 @@ core::Status Ledger::MarkDone(const JobSpec& job, const std::string& robot_id,
   if (!r.is_object())
     return core::Status::Error("job " + job.id + ": the result is not a JSON object");
   analytics::Database& db = *db_;
-  const int64_t now = idl::NowNs();
+  const int64_t now = core::UnixTimeNs();
   db.Begin();
   const std::string failure =
       r.contains("failure") && r["failure"].is_string() ? r["failure"].get<std::string>() : "";
@@ -169,13 +169,13 @@ core::Status Ledger::MarkInterrupted(const JobSpec& job, const std::string& robo
   db_->Execute(
       "INSERT INTO job_interruptions (job_id, attempt, robot_id, reason, at_ns) VALUES (?, ?, ?, "
       "?, ?)",
-      {job.id, int64_t{job.attempts}, robot_id, reason, idl::NowNs()});
+      {job.id, int64_t{job.attempts}, robot_id, reason, core::UnixTimeNs()});
   return db_->Execute("UPDATE jobs SET status = ? WHERE id = ?", {job.status, job.id});
 }
 
 core::Status Ledger::Finish(int64_t experiment_id, const std::string& status) {
   return db_->Execute("UPDATE experiments SET status = ?, finished_ns = ? WHERE id = ?",
-                      {status, idl::NowNs(), experiment_id});
+                      {status, core::UnixTimeNs(), experiment_id});
 }
 
 core::Status Submit(analytics::Database& db, const core::Scene& scene, const JobSettings& f,
@@ -184,7 +184,7 @@ core::Status Submit(analytics::Database& db, const core::Scene& scene, const Job
       "INSERT INTO submissions (submitted_ns, scene_name, scene_json, guidance, planner, "
       "time_limit_s, "
       "push_time_limit_s, budget_clock, seed, status) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 'queued')",
-      {idl::NowNs(), scene.name, sim::WriteSceneJson(scene), f.guidance, f.planner, f.time_limit_s,
+      {core::UnixTimeNs(), scene.name, sim::WriteSceneJson(scene), f.guidance, f.planner, f.time_limit_s,
        f.push_time_limit_s, f.budget_clock, static_cast<int64_t>(seed)});
 }
 
@@ -194,7 +194,7 @@ core::Result<int64_t> Ledger::BeginService(const std::string& name) {
   db.Execute(
       "INSERT INTO experiments (name, file, config, seed, started_ns, status) VALUES (?, 'serve', "
       "'', 0, ?, 'running')",
-      {name, idl::NowNs()});
+      {name, core::UnixTimeNs()});
   experiment_id_ = db.LastInsertId();
   db.Execute(
       "INSERT INTO conditions (experiment_id, name, robots, guidance, planner, time_limit_s, "

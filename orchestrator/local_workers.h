@@ -10,7 +10,7 @@
 #include <sys/types.h>
 
 #include <core/status.h>
-#include <idl/transport.h>
+#include <idl/dds_bus.h>
 #include <orchestrator/robot_spec.h>
 
 namespace gf::orchestrator {

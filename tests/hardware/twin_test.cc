@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 #include <tests/hardware/twin_harness.h>
 
-#include <idl/transport.h>
+#include <core/clock.h>
+#include <idl/dds_bus.h>
 
 namespace gf::hardware {
 namespace {
@@ -49,7 +50,7 @@ TEST(TwinTest, TheEmergencyStopHaltsItWithin100msUntilReleased) {
   });
   SleepS(0.5);
   const double before = h.Last().x;
-  const int64_t pressed_ns = idl::NowNs();
+  const int64_t pressed_ns = core::UnixTimeNs();
   ASSERT_TRUE(h.estop_->Publish({true}).ok());
   SleepS(0.6);
   const std::vector<testing::EeSample> samples = h.Samples();

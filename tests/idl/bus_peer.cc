@@ -6,7 +6,7 @@
 
 #include <unistd.h>
 
-#include <idl/transport.h>
+#include <idl/dds_bus.h>
 
 int main(int argc, char** argv) {
   if (argc != 3) {
@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   }
   gf::idl::DdsOptions options;
   options.domain_id = static_cast<uint32_t>(std::atoi(argv[2]));
-  auto bus = gf::idl::Bus::Create(options, argv[1]);
+  auto bus = gf::idl::DdsBus::Create(options, argv[1]);
   if (!bus.ok()) {
     std::fprintf(stderr, "%s\n", bus.message().c_str());
     return 1;

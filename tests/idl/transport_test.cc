@@ -11,7 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <idl/transport.h>
+#include <idl/dds_bus.h>
 
 #include "../support/dds_domain.h"
 
@@ -53,7 +53,7 @@ class Inbox {
 std::unique_ptr<Bus> MakeBus(uint32_t domain, const std::string& id) {
   DdsOptions options;
   options.domain_id = domain;
-  auto bus = Bus::Create(options, id);
+  auto bus = DdsBus::Create(options, id);
   EXPECT_TRUE(bus.ok()) << bus.message();
   return std::move(bus).value();
 }

@@ -1,46 +1,40 @@
+// The fleet's logic - registry, routing, expiry, recording - on the in-process fake bus and a
+// manual clock: deterministic, no DDS, no sleeps as proof. The same Fleet over real DDS and real
+// processes is tested in fleet_process_test.cc.
+#include <atomic>
 #include <chrono>
-#include <filesystem>
 #include <map>
 #include <mutex>
 #include <thread>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <analytics/database.h>
 #include <orchestrator/automatic_operator.h>
 #include <orchestrator/fleet.h>
+#include <sim/builtin_scenes.h>
 
-#include "../support/dds_domain.h"
+#include "../support/fake_bus.h"
+#include "../support/manual_clock.h"
+#include "../support/recording_fleet_log.h"
 
 namespace gf::orchestrator {
 namespace {
 
-namespace fs = std::filesystem;
+using gf::testing::FakeBus;
 
-// A fleet on a DDS domain of its own, recording to a database file of the test's own.
 class FleetTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto recorder = analytics::Recorder::Open(db_);
-    ASSERT_TRUE(recorder.ok()) << recorder.message();
-    recorder_ = std::move(*recorder);
-    auto fleet = Fleet::Create(dds_, *recorder_);
+    auto fleet = Fleet::Create(wire_.Join("orchestrator"), log_, clock_);
     ASSERT_TRUE(fleet.ok()) << fleet.message();
     fleet_ = std::move(*fleet);
   }
 
-  void TearDown() override {
-    fleet_.reset();
-    recorder_.reset();
-    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db_.string() + suffix);
-  }
-
-  // A started participant speaking as robot `id`, once the fleet reads `topic`; null on failure.
-  std::unique_ptr<idl::Bus> Robot(const std::string& id, idl::Topic topic) {
-    auto bus = idl::Bus::Create(dds_, id);
-    if (!bus.ok() || !(*bus)->Start().ok() || !(*bus)->WaitForReaders(topic, 1, 10.0)) return {};
-    return std::move(*bus);
+  // A started bus speaking as robot `id`.
+  std::unique_ptr<FakeBus> Robot(const std::string& id) {
+    auto bus = wire_.Join(id);
+    EXPECT_TRUE(bus->Start().ok());
+    return bus;
   }
 
   // Announces `robot` (as r1, a sim worker) and gives it job `job_id` on `budget_clock`.
@@ -49,7 +43,7 @@ class FleetTest : public ::testing::Test {
     idl::WorkerAnnouncement hello;
     hello.backend = "sim";
     if (!robot.Publish(hello).ok()) return ::testing::AssertionFailure() << "cannot announce";
-    if (!fleet_->WaitForWorkers(1, 10.0)) return ::testing::AssertionFailure() << "never joined";
+    if (fleet_->Workers().size() != 1) return ::testing::AssertionFailure() << "never joined";
     JobOrder job;
     job.job_id = job_id;
     job.settings.budget_clock = budget_clock;
@@ -58,75 +52,76 @@ class FleetTest : public ::testing::Test {
     return ::testing::AssertionSuccess();
   }
 
-  // The recorded reason why `request_id` left the queue unanswered; "(none)" if it did not.
-  std::string RecordedWithdrawal(const std::string& request_id) {
-    recorder_->Flush();
-    auto read = analytics::Database::Open(db_);
-    if (!read.ok()) return read.message();
-    const auto rows = (*read)->Query(
-        "SELECT withdraw_reason FROM guidance_requests WHERE request_id = ? AND "
-        "withdrawn_ns IS NOT NULL AND answered_ns IS NULL",
-        {request_id});
-    if (!rows.ok() || rows->size() != 1) return "(none)";
-    return analytics::AsText((*rows)[0][0]);
+  idl::GuidanceRequest Request(const std::string& request_id, const std::string& job_id,
+                               double time_left_s = 100.0) {
+    idl::GuidanceRequest r{};
+    r.request_id = request_id;
+    r.job_id = job_id;
+    r.time_left_s = time_left_s;
+    return r;
   }
 
-  const fs::path db_ = fs::temp_directory_path() /
-                       ("gf_fleet_" + std::to_string(getpid()) + "_" +
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".db");
-  const idl::DdsOptions dds_{gf::testing::ExclusiveDomain(), ""};
-  std::unique_ptr<analytics::Recorder> recorder_;
+  gf::testing::ManualClock clock_;
+  gf::testing::FakeWire wire_{clock_};
+  gf::testing::RecordingFleetLog log_;
   std::unique_ptr<Fleet> fleet_;
 };
 
 TEST_F(FleetTest, RequestsFromUnknownRobotsAreIgnored) {
-  const auto ghost = Robot("ghost", idl::Topic::kGuidanceRequest);
-  ASSERT_TRUE(ghost);
-  idl::GuidanceRequest r;
-  r.request_id = "ghost/1";
-  r.job_id = "none";
-  ASSERT_TRUE(ghost->Publish(r).ok());
-  // A robot that never announced itself: nothing reaches the operators.
-  EXPECT_FALSE(fleet_->NextRequest("op", 1.0).has_value());
+  const auto ghost = Robot("ghost");
+  ASSERT_TRUE(ghost->Publish(Request("ghost/1", "none")).ok());
+  // A robot that never announced itself: nothing reaches the operators or the record.
+  EXPECT_FALSE(fleet_->NextRequest("op", 0.0).has_value());
   EXPECT_TRUE(fleet_->Workers().empty());
   EXPECT_FALSE(fleet_->Claim("ghost/1", "op").ok());
+  EXPECT_TRUE(log_.created().empty());
+}
+
+TEST_F(FleetTest, AnnouncedRobotsAreRegisteredAndTheirStatesRecorded) {
+  const auto robot = Robot("r1");
+  ASSERT_TRUE(JoinWithJob(*robot, "j1"));
+  EXPECT_TRUE(fleet_->IdleWorkers().empty());
+  idl::RobotStatus status{};
+  status.job_id = "j1";
+  status.state = "planning";
+  status.phase = "reach";
+  ASSERT_TRUE(robot->Publish(status).ok());
+  ASSERT_TRUE(robot->Publish(status).ok());  // the same state again: no new interval
+  const auto states = log_.states();
+  ASSERT_EQ(states.size(), 1u);
+  EXPECT_EQ(states[0].state, "planning");
+  EXPECT_EQ(states[0].start_ns, clock_.NowNs());
+  ASSERT_EQ(fleet_->Robots().size(), 1u);
+  EXPECT_EQ(fleet_->Robots()[0].worker.state, "planning");
 }
 
 TEST_F(FleetTest, ARequestStillOpenWhenItsJobEndsIsRecordedAsWithdrawn) {
-  const auto robot = Robot("r1", idl::Topic::kWorkerAnnouncement);
-  ASSERT_TRUE(robot);
-  // (Named strings: GCC 12 warns falsely about short literals assigned into the message structs.)
+  const auto robot = Robot("r1");
   const std::string job_id = "j1", request_id = "r1/j1/1";
   ASSERT_TRUE(JoinWithJob(*robot, job_id));
-  idl::GuidanceRequest request{};
-  request.request_id = request_id;
-  request.job_id = job_id;
-  ASSERT_TRUE(robot->Publish(request).ok());
-  ASSERT_TRUE(fleet_->NextRequest("op", 10.0).has_value());
+  ASSERT_TRUE(robot->Publish(Request(request_id, job_id)).ok());
+  ASSERT_TRUE(fleet_->NextRequest("op", 0.0).has_value());
   // The robot's time runs out while it waits: it sends its result without an answer.
   idl::JobResult result{};
   result.job_id = job_id;
   result.result_json = R"({"success": false})";
   ASSERT_TRUE(robot->Publish(result).ok());
-  const auto finished = fleet_->NextEvent(10.0);
+  const auto finished = fleet_->NextEvent(0.0);
   ASSERT_TRUE(finished.has_value());
   EXPECT_TRUE(std::holds_alternative<JobFinished>(*finished));
   EXPECT_FALSE(fleet_->IsOpen(request_id));
-  EXPECT_EQ(RecordedWithdrawal(request_id), "job finished");
+  EXPECT_EQ(log_.Withdrawal(request_id), "job finished");
 }
 
 TEST_F(FleetTest, ARequestPastTheRobotsWallClockBudgetExpiresAndIsRecorded) {
-  const auto robot = Robot("r1", idl::Topic::kWorkerAnnouncement);
-  ASSERT_TRUE(robot);
+  const auto robot = Robot("r1");
   const std::string job_id = "j1", request_id = "r1/j1/1";
   ASSERT_TRUE(JoinWithJob(*robot, job_id, "wall"));
-  idl::GuidanceRequest request{};
-  request.request_id = request_id;
-  request.job_id = job_id;
-  request.time_left_s = 0.3;  // the robot has 0.3 s of its budget left
-  ASSERT_TRUE(robot->Publish(request).ok());
-  ASSERT_TRUE(fleet_->NextRequest("op", 10.0).has_value());
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_TRUE(robot->Publish(Request(request_id, job_id, 0.3)).ok());  // 0.3 s of budget left
+  ASSERT_TRUE(fleet_->NextRequest("op", 0.0).has_value());
+  clock_.Advance(0.29);
+  EXPECT_EQ(fleet_->OpenRequests().size(), 1u);  // not yet
+  clock_.Advance(0.02);
   EXPECT_TRUE(fleet_->OpenRequests().empty());
   const auto closed = fleet_->RecentlyClosed();
   ASSERT_EQ(closed.size(), 1u);
@@ -134,48 +129,112 @@ TEST_F(FleetTest, ARequestPastTheRobotsWallClockBudgetExpiresAndIsRecorded) {
   const auto late = fleet_->Answer(request_id, "op", OperatorAnswer{true, "", 0, 0});
   EXPECT_FALSE(late.ok());
   EXPECT_NE(late.message().find("expired"), std::string::npos) << late.message();
-  EXPECT_EQ(RecordedWithdrawal(request_id), "expired: the robot's time ran out");
+  EXPECT_EQ(log_.Withdrawal(request_id), "expired: the robot's time ran out");
+}
+
+TEST_F(FleetTest, ACpuClockBudgetDoesNotRunWhileTheRobotWaits) {
+  const auto robot = Robot("r1");
+  ASSERT_TRUE(JoinWithJob(*robot, "j1", "cpu"));
+  ASSERT_TRUE(robot->Publish(Request("r1/j1/1", "j1", 0.3)).ok());
+  clock_.Advance(3600.0);
+  EXPECT_EQ(fleet_->OpenRequests().size(), 1u);
+}
+
+TEST_F(FleetTest, AnswersAreCheckedAgainstTheScenesAndDeliveredToTheirRobot) {
+  std::vector<idl::GuidanceAnswer> delivered;
+  auto robot = wire_.Join("r1");
+  robot->Subscribe([&](const idl::GuidanceAnswer& a) { delivered.push_back(a); });
+  ASSERT_TRUE(robot->Start().ok());
+  idl::WorkerAnnouncement hello;
+  ASSERT_TRUE(robot->Publish(hello).ok());
+  JobOrder job;
+  job.job_id = "j1";
+  auto scene = sim::LoadSceneSpec("builtin:paper-s1");
+  ASSERT_TRUE(scene.ok()) << scene.message();
+  job.scene = *scene;
+  std::string goal_name;
+  for (const auto& o : job.scene.objects) {
+    if (o.goal) goal_name = o.name;
+  }
+  ASSERT_TRUE(fleet_->Assign(job, "r1").ok());
+  ASSERT_TRUE(robot->Publish(Request("r1/j1/1", "j1")).ok());
+  EXPECT_FALSE(fleet_->Answer("r1/j1/1", "op", {false, "nothing", 1.5, 0.0}).ok());
+  const auto goal = fleet_->Answer("r1/j1/1", "op", {false, goal_name, 1.5, 0.0});
+  EXPECT_NE(goal.message().find("is the goal"), std::string::npos) << goal.message();
+  EXPECT_TRUE(delivered.empty());
+  ASSERT_TRUE(fleet_->Answer("r1/j1/1", "op", {true, "", 0, 0}).ok());
+  ASSERT_EQ(delivered.size(), 1u);
+  EXPECT_EQ(delivered[0].request_id, "r1/j1/1");
+  EXPECT_TRUE(delivered[0].reach);
+  EXPECT_EQ(log_.answers().at("r1/j1/1"), R"({"reach":true})");
+  EXPECT_FALSE(fleet_->Answer("r1/j1/1", "op", {true, "", 0, 0}).ok());  // answered once
+}
+
+TEST_F(FleetTest, ALostWorkerRaisesAnEventAndItsRequestsAreWithdrawn) {
+  const auto robot = Robot("r1");
+  ASSERT_TRUE(JoinWithJob(*robot, "j1"));
+  ASSERT_TRUE(robot->Publish(Request("r1/j1/1", "j1")).ok());
+  wire_.Lose("r1");
+  const auto lost = fleet_->NextEvent(0.0);
+  ASSERT_TRUE(lost.has_value());
+  ASSERT_TRUE(std::holds_alternative<WorkerLost>(*lost));
+  EXPECT_EQ(std::get<WorkerLost>(*lost).job_id, "j1");
+  EXPECT_EQ(log_.Withdrawal("r1/j1/1"), "worker lost");
+  EXPECT_FALSE(fleet_->IsOpen("r1/j1/1"));
+  // While shutting down, a leaving worker is stopping, not lost.
+  ASSERT_TRUE(robot->Publish(idl::WorkerAnnouncement{}).ok());
+  fleet_->BeginShutdown();
+  wire_.Lose("r1");
+  EXPECT_FALSE(fleet_->NextEvent(0.0).has_value());
+}
+
+TEST_F(FleetTest, WaitingForWorkersEndsOnAStopRequest) {
+  std::atomic<bool> stop{false};
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    stop = true;
+  });
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(fleet_->WaitForWorkers(1, 600.0, stop));
+  stopper.join();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  const auto robot = Robot("r1");
+  ASSERT_TRUE(robot->Publish(idl::WorkerAnnouncement{}).ok());
+  EXPECT_TRUE(fleet_->WaitForWorkers(1, 0.0, stop));  // already there: no wait, even when stopping
 }
 
 // Two automatic operators on one fleet, twelve requests from one robot: each request is answered
-// exactly once, over the real wire.
+// exactly once. Delivery on the fake wire is synchronous, so once both operators have stopped
+// every answer they sent has arrived: a duplicate would be counted.
 TEST_F(FleetTest, TwoOperatorsSharingTheQueueAnswerEachRequestOnce) {
   std::mutex mutex;
   std::map<std::string, int> answers;
-  auto bus = idl::Bus::Create(dds_, "r1");
-  ASSERT_TRUE(bus.ok()) << bus.message();
-  std::unique_ptr<idl::Bus> robot = std::move(*bus);
+  auto robot = wire_.Join("r1");
   robot->Subscribe([&](const idl::GuidanceAnswer& a) {  // handlers go before Start
     std::lock_guard<std::mutex> lock(mutex);
     ++answers[a.request_id];
   });
   ASSERT_TRUE(robot->Start().ok());
-  ASSERT_TRUE(robot->WaitForReaders(idl::Topic::kWorkerAnnouncement, 1, 10.0));
-  const std::string job_id = "j1";
-  ASSERT_TRUE(JoinWithJob(*robot, job_id));
+  ASSERT_TRUE(JoinWithJob(*robot, "j1"));
   auto reach = [](const operator_queue::Request&) -> core::Result<AutomaticDecision> {
-    return AutomaticDecision{OperatorAnswer{true, "", 0, 0}, 0.05};
+    return AutomaticDecision{OperatorAnswer{true, "", 0, 0}, 0.01};
   };
+  int answered = 0;
   {
     AutomaticOperator a(*fleet_, "op-a", reach, 0.0), b(*fleet_, "op-b", reach, 0.0);
     for (int i = 0; i < 12; ++i) {
-      idl::GuidanceRequest request{};
-      request.request_id = "r1/j1/" + std::to_string(i);
-      request.job_id = job_id;
-      request.time_left_s = 100.0;
-      ASSERT_TRUE(robot->Publish(request).ok());
+      ASSERT_TRUE(robot->Publish(Request("r1/j1/" + std::to_string(i), "j1")).ok());
     }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (std::chrono::steady_clock::now() < deadline) {
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (answers.size() == 12) break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    while (a.answered() + b.answered() < 12 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // room for a duplicate
-    EXPECT_EQ(a.answered() + b.answered(), 12);
+    // Every request is closed now: neither operator can find another to answer.
+    EXPECT_TRUE(fleet_->OpenRequests().empty());
+    // Leaving the scope stops and joins both operators.
+    answered = a.answered() + b.answered();
   }
+  EXPECT_EQ(answered, 12);
   std::lock_guard<std::mutex> lock(mutex);
   EXPECT_EQ(answers.size(), 12u);
   for (const auto& [id, n] : answers) EXPECT_EQ(n, 1) << id;

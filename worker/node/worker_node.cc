@@ -92,8 +92,6 @@ idl::RobotStatus WithHealth(idl::RobotStatus status, const RobotHealth& health) 
 
 }  // namespace
 
-WorkerNode::WorkerNode(WorkerOptions options) : options_(std::move(options)) {}
-
 // The bus goes first: its thread runs the handlers, which use the members declared after it and so
 // destroyed before it.
 WorkerNode::~WorkerNode() {
@@ -105,13 +103,13 @@ std::string_view WorkerNode::backend() const {
   return options_.robot != nullptr ? options_.robot->Backend() : "sim";
 }
 
-core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions& options) {
+core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions& options,
+                                                             std::unique_ptr<idl::Bus> bus,
+                                                             const core::Clock& clock) {
   if (options.robot_id.empty()) return core::Status::Error("a worker needs a robot id");
-  std::unique_ptr<WorkerNode> node(new WorkerNode(options));
-  auto bus = idl::Bus::Create(options.dds, options.robot_id);
-  if (!bus.ok()) return bus.status();
-  node->bus_ = std::move(bus).value();
-  node->started_ns_ = idl::NowNs();
+  std::unique_ptr<WorkerNode> node(new WorkerNode(options, clock));
+  node->bus_ = std::move(bus);
+  node->started_ns_ = clock.NowNs();
   WorkerNode* self = node.get();
   const std::string me = options.robot_id;
   node->bus_->Subscribe([self, me](const idl::JobAssignment& job) {

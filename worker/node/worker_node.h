@@ -17,7 +17,8 @@
 #include <string>
 #include <thread>
 
-#include <idl/transport.h>
+#include <core/clock.h>
+#include <idl/bus.h>
 #include <worker/guidance/remote_guidance.h>
 #include <worker/node/robot_provider.h>
 
@@ -25,14 +26,17 @@ namespace gf::worker::node {
 
 struct WorkerOptions {
   std::string robot_id;
-  idl::DdsOptions dds;
   // Not owned, outlives the node: where each job's robot comes from; null: simulated robots.
   RobotProvider* robot = nullptr;
 };
 
 class WorkerNode : private guidance::GuidanceChannel {
  public:
-  static core::Result<std::unique_ptr<WorkerNode>> Create(const WorkerOptions& options);
+  // Subscribes to `bus` (not yet started; speaking as the robot) and starts it. `clock` (the time
+  // stamps' clock) must outlive the node.
+  static core::Result<std::unique_ptr<WorkerNode>> Create(const WorkerOptions& options,
+                                                          std::unique_ptr<idl::Bus> bus,
+                                                          const core::Clock& clock);
   ~WorkerNode() override;
 
   // Serves jobs until `stop` reads true (checked at least every 100 ms).
@@ -46,7 +50,8 @@ class WorkerNode : private guidance::GuidanceChannel {
   const std::string& last_request_id() const { return last_request_; }
 
  private:
-  explicit WorkerNode(WorkerOptions options);
+  WorkerNode(WorkerOptions options, const core::Clock& clock)
+      : options_(std::move(options)), clock_(clock) {}
   Reply Ask(const guidance::Observation& observation, const std::string& observation_json,
             double timeout_s) override;
   void RunJob(const idl::JobAssignment& job);
@@ -58,6 +63,7 @@ class WorkerNode : private guidance::GuidanceChannel {
   void Deliver(const std::string& request_id, Reply reply);
 
   WorkerOptions options_;
+  const core::Clock& clock_;
   std::unique_ptr<idl::Bus> bus_;
   int64_t started_ns_ = 0;
   std::mutex mutex_;

@@ -1,0 +1,28 @@
+#include <nlohmann/json.hpp>
+
+#include <orchestrator/answer_check.h>
+
+namespace gf::orchestrator {
+
+core::Status CheckAnswer(const core::Scene& scene, const OperatorAnswer& a) {
+  if (a.reach) return core::Status::Ok();
+  const auto object = core::FindObject(scene, a.object);
+  if (!object) return core::Status::Error("the scene has no object '" + a.object + "'");
+  if (scene.objects[*object].goal) {
+    return core::Status::Error("'" + a.object + "' is the goal: answer \"reach\" to go for it");
+  }
+  const core::AxisBox in = core::Interior(scene.shelf);
+  if (!(a.x >= in.min.x() && a.x <= in.max.x() && a.y >= in.min.y() && a.y <= in.max.y())) {
+    return core::Status::Error("the target is off the shelf");
+  }
+  return core::Status::Ok();
+}
+
+std::string AnswerJson(const OperatorAnswer& a) {
+  const nlohmann::json json =
+      a.reach ? nlohmann::json{{"reach", true}}
+              : nlohmann::json{{"reach", false}, {"object", a.object}, {"x", a.x}, {"y", a.y}};
+  return json.dump();
+}
+
+}  // namespace gf::orchestrator
