@@ -5,7 +5,9 @@ gf_embed_text(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cc HEADER analytics/
               NAMESPACE gf::analytics SYMBOL kSchemaSql FILE ${CMAKE_CURRENT_SOURCE_DIR}/schema.sql)
 add_library(gf_analytics
   database.cc
+  job_store.cc
   recorder.cc
+  run_reader.cc
   sqlite_fleet_log.cc
   ${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cc
 )

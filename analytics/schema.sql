@@ -131,5 +131,5 @@ CREATE TABLE IF NOT EXISTS submissions (
   push_time_limit_s REAL NOT NULL,
   budget_clock TEXT NOT NULL,
   seed INTEGER NOT NULL,
-  status TEXT NOT NULL,           -- queued, taken
+  status TEXT NOT NULL,           -- queued, taken, refused
   job_id TEXT);

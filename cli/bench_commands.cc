@@ -175,7 +175,7 @@ void WriteCsv(const std::string& path, const std::vector<core::Scene>& scenes,
     out << fmt::format(
         "{},{},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{:.3f}\n",
         scenes[jobs[j].scene].name, configs[jobs[j].config].guidance,
-        configs[jobs[j].config].planner, jobs[j].run, r.seed, core::BudgetClockName(r.clock),
+        configs[jobs[j].config].planner, jobs[j].run, r.seed, core::kBudgetClockNames.Name(r.clock),
         r.time_limit_s, r.success ? 1 : 0,
         r.success ? "" : std::string(worker::grtc::RunFailureName(r.failure)), r.planning_time_s,
         r.guidance_time_s, r.phases.approach_s, r.phases.push_s, r.phases.reach_s,

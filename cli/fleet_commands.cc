@@ -47,7 +47,8 @@ struct OperatorArgs {
   std::string experiment;  // the reports at /reports cover this experiment (empty: all)
   int count = 0;           // synthetic operators; 0: the experiment's (1)
   void Register(CLI::App& app, const std::string& kind_help) {
-    app.add_option("--operator", kind, kind_help)->check(CLI::IsMember({"synthetic", "human"}));
+    app.add_option("--operator", kind, kind_help)
+        ->check(CLI::IsMember(core::kOperatorKindNames.Names()));
     app.add_option("--policy", policy,
                    "Queue priority policy: " + operator_queue::PolicyNames() +
                        " (switchable at the terminal)")
@@ -114,8 +115,8 @@ struct RunArgs {
   std::string log_level = "warn";
 };
 
-void PrintSummary(analytics::Database& db, int64_t experiment_id) {
-  auto summary = orchestrator::Summarize(db, experiment_id);
+void PrintSummary(analytics::JobStore& store, int64_t experiment_id) {
+  auto summary = orchestrator::Summarize(store, experiment_id);
   if (!summary.ok()) {
     fmt::print(stderr, "{}\n", summary.message());
     return;
@@ -239,10 +240,10 @@ int RunExperiment(const RunArgs& args) {
     fmt::print(stderr, "{}\n", experiment.message());
     return 2;
   }
-  if (!args.op.kind.empty()) experiment->operator_kind = args.op.kind;
+  if (!args.op.kind.empty()) experiment->operator_kind = *core::kOperatorKindNames.Parse(args.op.kind);
   if (!args.op.policy.empty()) experiment->policy = args.op.policy;
   OperatorArgs op = args.op;
-  op.kind = experiment->operator_kind;
+  op.kind = std::string(core::kOperatorKindNames.Name(experiment->operator_kind));
   op.policy = experiment->policy;
   op.experiment = experiment->name;
   if (op.count == 0) op.count = experiment->operator_count;
@@ -272,7 +273,7 @@ int RunExperiment(const RunArgs& args) {
     fmt::print("operator {}: {} answers, busy {:.1f} s of {:.1f} s\n", o->id(), o->answered(),
                o->busy_s(), report->wall_s);
   }
-  PrintSummary(session->ledger->db(), report->experiment_id);
+  PrintSummary(session->ledger->store(), report->experiment_id);
   fmt::print("\nmore: guidefleet report {} --experiment {} [--format html --out report.html]\n",
              args.db, experiment->name);
   return report->stopped ? 130 : 0;
@@ -354,10 +355,24 @@ core::Result<std::vector<Submission>> ReadJobsFile(const std::string& path,
     if (!s.scene.starts_with(sim::kBuiltinPrefix) && std::filesystem::path(s.scene).is_relative()) {
       s.scene = (base / s.scene).string();
     }
+    // An enum by name from the job's `key`, or the default; a bad name is refused with the list.
+    auto name = [&](const char* key, auto& field, const auto& names) -> core::Status {
+      if (!j.contains(key)) return core::Status::Ok();
+      const auto value = j[key].is_string() ? names.Parse(j[key].get<std::string>()) : std::nullopt;
+      if (!value) {
+        return core::Status::Error(at + ": " + key + ": " + j[key].dump() + " is not one of " +
+                                   names.List());
+      }
+      field = *value;
+      return core::Status::Ok();
+    };
+    for (const core::Status& st :
+         {name("guidance", s.settings.guidance, core::kJobGuidanceNames),
+          name("planner", s.settings.planner, core::kPlannerNames),
+          name("budget_clock", s.settings.budget_clock, core::kBudgetClockNames)}) {
+      if (!st.ok()) return st;
+    }
     try {
-      s.settings.guidance = j.value("guidance", s.settings.guidance);
-      s.settings.planner = j.value("planner", s.settings.planner);
-      s.settings.budget_clock = j.value("budget_clock", s.settings.budget_clock);
       s.settings.time_limit_s = j.value("time_limit_s", s.settings.time_limit_s);
       s.settings.push_time_limit_s = j.value("push_time_limit_s", s.settings.push_time_limit_s);
       s.seed = j.value("seed", s.seed);
@@ -372,7 +387,9 @@ core::Result<std::vector<Submission>> ReadJobsFile(const std::string& path,
 int RunSubmit(const SubmitArgs& args) {
   const Submission defaults{
       "",
-      {args.guidance, args.planner, args.budget_clock, args.time_limit_s, args.push_time_limit_s},
+      {*core::kJobGuidanceNames.Parse(args.guidance), *core::kPlannerNames.Parse(args.planner),
+       *core::kBudgetClockNames.Parse(args.budget_clock), args.time_limit_s,
+       args.push_time_limit_s},
       args.seed};
   std::vector<Submission> submissions;
   for (const std::string& scene : args.scenes) {
@@ -392,9 +409,9 @@ int RunSubmit(const SubmitArgs& args) {
     fmt::print(stderr, "guidefleet submit: give scenes or --jobs FILE\n");
     return 2;
   }
-  auto db = analytics::Database::Open(args.db);
-  if (!db.ok()) {
-    fmt::print(stderr, "{}\n", db.message());
+  auto store = analytics::JobStore::Open(args.db);
+  if (!store.ok()) {
+    fmt::print(stderr, "{}\n", store.message());
     return 1;
   }
   for (const Submission& s : submissions) {
@@ -403,12 +420,13 @@ int RunSubmit(const SubmitArgs& args) {
       fmt::print(stderr, "{}\n", scene.message());
       return 2;
     }
-    if (core::Status st = orchestrator::Submit(**db, *scene, s.settings, s.seed); !st.ok()) {
+    if (core::Status st = orchestrator::Submit(**store, *scene, s.settings, s.seed); !st.ok()) {
       fmt::print(stderr, "{}\n", st.message());
       return 1;
     }
-    fmt::print("submitted {} ({} guidance, {}, {:.0f} s)\n", scene->name, s.settings.guidance,
-               s.settings.planner, s.settings.time_limit_s);
+    fmt::print("submitted {} ({} guidance, {}, {:.0f} s)\n", scene->name,
+               core::kJobGuidanceNames.Name(s.settings.guidance),
+               core::kPlannerNames.Name(s.settings.planner), s.settings.time_limit_s);
   }
   return 0;
 }
@@ -470,11 +488,11 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
                      "Scene files, or builtin:paper-s1 ... builtin:paper-s10");
   submit->add_option("--jobs", submit_args->jobs_file, "A JSON list of jobs (docs/experiments.md)")
       ->check(CLI::ExistingFile);
-  submit->add_option("--guidance", submit_args->guidance, "operator, heuristic, namo or none")
-      ->check(CLI::IsMember({"operator", "heuristic", "namo", "none"}))
+  submit->add_option("--guidance", submit_args->guidance, core::kJobGuidanceNames.List())
+      ->check(CLI::IsMember(core::kJobGuidanceNames.Names()))
       ->capture_default_str();
-  submit->add_option("--planner", submit_args->planner, "rrt or kpiece")
-      ->check(CLI::IsMember({"rrt", "kpiece"}))
+  submit->add_option("--planner", submit_args->planner, core::kPlannerNames.List())
+      ->check(CLI::IsMember(core::kPlannerNames.Names()))
       ->capture_default_str();
   submit->add_option("--time-limit", submit_args->time_limit_s, "T_overall (s)")
       ->check(kPositive)
@@ -482,8 +500,8 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
   submit->add_option("--push-time-limit", submit_args->push_time_limit_s, "T_pushing (s)")
       ->check(kPositive)
       ->capture_default_str();
-  submit->add_option("--budget-clock", submit_args->budget_clock, "wall or cpu")
-      ->check(CLI::IsMember({"wall", "cpu"}))
+  submit->add_option("--budget-clock", submit_args->budget_clock, core::kBudgetClockNames.List())
+      ->check(CLI::IsMember(core::kBudgetClockNames.Names()))
       ->capture_default_str();
   submit->add_option("--seed", submit_args->seed, "Seed of the jobs")->capture_default_str();
   submit->add_option("--db", submit_args->db, "The database `guidefleet serve` uses")

@@ -60,7 +60,7 @@ void PrintSummary(const worker::grtc::RunResult& r, const core::Scene& scene) {
       r.scene,
       r.success ? "SUCCESS"
                 : "FAILURE (" + std::string(worker::grtc::RunFailureName(r.failure)) + ")",
-      r.planning_time_s, r.time_limit_s, core::BudgetClockName(r.clock), r.guidance_time_s,
+      r.planning_time_s, r.time_limit_s, core::kBudgetClockNames.Name(r.clock), r.guidance_time_s,
       r.actions_proposed, r.actions_succeeded);
   if (!r.failure_detail.empty()) fmt::print("  {}\n", r.failure_detail);
   int n = 0;
@@ -107,7 +107,7 @@ int RunPlan(const PlanArgs& args) {
              "{}: Guided-RTC with {} guidance and {}, T_overall {:.0f} s, T_pushing {:.0f} s ({} "
              "clock), seed {}\n",
              scene->name, (*source)->Name(), args.run.planner, options.time_limit_s,
-             options.push_time_limit_s, core::BudgetClockName(options.clock), options.seed);
+             options.push_time_limit_s, core::kBudgetClockNames.Name(options.clock), options.seed);
   const worker::grtc::RunResult result =
       worker::grtc::RunGrtc(**model, **source, options, &progress);
   if (args.json) {

@@ -7,7 +7,7 @@ namespace gf::cli {
 void RunOptions::Register(CLI::App& app, bool with_planner) {
   if (with_planner) {
     app.add_option("--planner", planner, "Low-level planner")
-        ->check(CLI::IsMember({"rrt", "kpiece"}))
+        ->check(CLI::IsMember(core::kPlannerNames.Names()))
         ->capture_default_str();
   }
   app.add_option("--time-limit", time_limit_s,
@@ -20,7 +20,7 @@ void RunOptions::Register(CLI::App& app, bool with_planner) {
       ->capture_default_str();
   app.add_option("--budget-clock", budget_clock,
                  "Clock the budgets run on: wall, or the planning thread's cpu")
-      ->check(CLI::IsMember({"wall", "cpu"}))
+      ->check(CLI::IsMember(core::kBudgetClockNames.Names()))
       ->capture_default_str();
   app.add_option("--seed", seed, "Seed of every random choice (recorded with the result)")
       ->capture_default_str();
@@ -53,7 +53,7 @@ worker::grtc::GrtcOptions RunOptions::ToGrtc(const std::string& planner_name,
       worker::planning::ParsePlanner(planner_name).value_or(worker::planning::PlannerKind::kRrt);
   o.time_limit_s = time_limit_s;
   o.push_time_limit_s = push_time_limit_s;
-  o.clock = core::ParseBudgetClock(budget_clock).value_or(core::BudgetClock::kWall);
+  o.clock = core::kBudgetClockNames.Parse(budget_clock).value_or(core::BudgetClock::kWall);
   o.seed = run_seed;
   o.threads = threads;
   o.max_iterations_per_call = iterations;

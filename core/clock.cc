@@ -7,16 +7,6 @@
 
 namespace gf::core {
 
-std::string_view BudgetClockName(BudgetClock clock) {
-  return clock == BudgetClock::kWall ? "wall" : "cpu";
-}
-
-std::optional<BudgetClock> ParseBudgetClock(std::string_view name) {
-  if (name == "wall") return BudgetClock::kWall;
-  if (name == "cpu") return BudgetClock::kCpu;
-  return std::nullopt;
-}
-
 double WallSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }

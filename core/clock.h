@@ -6,15 +6,14 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
-#include <string_view>
+
+#include <core/enum_names.h>
 
 namespace gf::core {
 
 enum class BudgetClock { kWall, kCpu };
-
-std::string_view BudgetClockName(BudgetClock clock);  // "wall" or "cpu"
-std::optional<BudgetClock> ParseBudgetClock(std::string_view name);
+inline constexpr EnumNames<BudgetClock, 2> kBudgetClockNames{
+    {{{BudgetClock::kWall, "wall"}, {BudgetClock::kCpu, "cpu"}}}};
 
 double WallSeconds();            // monotonic, arbitrary origin
 void SleepUntil(double wall_s);  // until WallSeconds() reaches wall_s (returns at once if past)

@@ -44,6 +44,8 @@ dds_qos_t* MakeQos(const QosSpec& spec) {
 }
 
 char* Str(const std::string& s) { return const_cast<char*>(s.c_str()); }
+// An enum's name: its table's string literals are null-terminated and live forever.
+char* Str(std::string_view name) { return const_cast<char*>(name.data()); }
 std::string Str(const char* s) { return s ? std::string(s) : std::string(); }
 
 template <typename C>
@@ -58,12 +60,20 @@ MessageHeader HeaderFromC(const C& c) {
   return {Str(c.robot_id), c.seq, c.stamp_ns};
 }
 
-// Per message type: its topic, QoS, DDS type and the conversions.
+// Per message type: its topic, QoS, DDS type and the conversions. NamesKnown says whether the
+// enums a sample carries by name are names the receiver knows (FromC needs them to be).
+struct TraitsBase {
+  template <typename C>
+  static bool NamesKnown(const C&) {
+    return true;
+  }
+};
+
 template <typename T>
 struct Traits;
 
 template <>
-struct Traits<WorkerAnnouncement> {
+struct Traits<WorkerAnnouncement> : TraitsBase {
   using C = gf_wire_WorkerAnnouncement;
   static constexpr Topic kTopic = Topic::kWorkerAnnouncement;
   static constexpr const char* kName = "gf_worker_announcement";
@@ -83,7 +93,7 @@ struct Traits<WorkerAnnouncement> {
 };
 
 template <>
-struct Traits<JobAssignment> {
+struct Traits<JobAssignment> : TraitsBase {
   using C = gf_wire_JobAssignment;
   static constexpr Topic kTopic = Topic::kJobAssignment;
   static constexpr const char* kName = "gf_job_assignment";
@@ -94,9 +104,9 @@ struct Traits<JobAssignment> {
     HeaderToC(c, m.header);
     c.job_id = Str(m.job_id);
     c.scene_json = Str(m.scene_json);
-    c.planner = Str(m.planner);
-    c.guidance = Str(m.guidance);
-    c.budget_clock = Str(m.budget_clock);
+    c.planner = Str(core::kPlannerNames.Name(m.planner));
+    c.guidance = Str(core::kJobGuidanceNames.Name(m.guidance));
+    c.budget_clock = Str(core::kBudgetClockNames.Name(m.budget_clock));
     c.time_limit_s = m.time_limit_s;
     c.push_time_limit_s = m.push_time_limit_s;
     c.seed = m.seed;
@@ -104,14 +114,26 @@ struct Traits<JobAssignment> {
     return c;
   }
   static JobAssignment FromC(const C& c) {
-    return {HeaderFromC(c),  Str(c.job_id),       Str(c.scene_json), Str(c.planner),
-            Str(c.guidance), Str(c.budget_clock), c.time_limit_s,    c.push_time_limit_s,
-            c.seed,          c.max_iterations};
+    return {HeaderFromC(c),
+            Str(c.job_id),
+            Str(c.scene_json),
+            core::kPlannerNames.Parse(Str(c.planner)).value_or(core::PlannerKind::kRrt),
+            core::kJobGuidanceNames.Parse(Str(c.guidance)).value_or(core::JobGuidance::kNone),
+            core::kBudgetClockNames.Parse(Str(c.budget_clock)).value_or(core::BudgetClock::kWall),
+            c.time_limit_s,
+            c.push_time_limit_s,
+            c.seed,
+            c.max_iterations};
+  }
+  static bool NamesKnown(const C& c) {
+    return core::kPlannerNames.Parse(Str(c.planner)) &&
+           core::kJobGuidanceNames.Parse(Str(c.guidance)) &&
+           core::kBudgetClockNames.Parse(Str(c.budget_clock));
   }
 };
 
 template <>
-struct Traits<JobCancel> {
+struct Traits<JobCancel> : TraitsBase {
   using C = gf_wire_JobCancel;
   static constexpr Topic kTopic = Topic::kJobCancel;
   static constexpr const char* kName = "gf_job_cancel";
@@ -128,7 +150,7 @@ struct Traits<JobCancel> {
 };
 
 template <>
-struct Traits<RobotStatus> {
+struct Traits<RobotStatus> : TraitsBase {
   using C = gf_wire_RobotStatus;
   static constexpr Topic kTopic = Topic::kRobotStatus;
   static constexpr const char* kName = "gf_robot_status";
@@ -138,7 +160,7 @@ struct Traits<RobotStatus> {
     C c{};
     HeaderToC(c, m.header);
     c.job_id = Str(m.job_id);
-    c.state = Str(m.state);
+    c.state = Str(core::kRobotStateNames.Name(m.state));
     c.phase = Str(m.phase);
     c.used_s = m.used_s;
     c.budget_s = m.budget_s;
@@ -147,13 +169,20 @@ struct Traits<RobotStatus> {
     return c;
   }
   static RobotStatus FromC(const C& c) {
-    return {HeaderFromC(c), Str(c.job_id), Str(c.state), Str(c.phase),
-            c.used_s,       c.budget_s,    c.actions,    Str(c.fault)};
+    return {HeaderFromC(c),
+            Str(c.job_id),
+            core::kRobotStateNames.Parse(Str(c.state)).value_or(core::RobotState::kIdle),
+            Str(c.phase),
+            c.used_s,
+            c.budget_s,
+            c.actions,
+            Str(c.fault)};
   }
+  static bool NamesKnown(const C& c) { return core::kRobotStateNames.Parse(Str(c.state)).has_value(); }
 };
 
 template <>
-struct Traits<GuidanceRequest> {
+struct Traits<GuidanceRequest> : TraitsBase {
   using C = gf_wire_GuidanceRequest;
   static constexpr Topic kTopic = Topic::kGuidanceRequest;
   static constexpr const char* kName = "gf_guidance_request";
@@ -179,7 +208,7 @@ struct Traits<GuidanceRequest> {
 };
 
 template <>
-struct Traits<GuidanceAnswer> {
+struct Traits<GuidanceAnswer> : TraitsBase {
   using C = gf_wire_GuidanceAnswer;
   static constexpr Topic kTopic = Topic::kGuidanceAnswer;
   static constexpr const char* kName = "gf_guidance_answer";
@@ -205,7 +234,7 @@ struct Traits<GuidanceAnswer> {
 };
 
 template <>
-struct Traits<RequestWithdrawal> {
+struct Traits<RequestWithdrawal> : TraitsBase {
   using C = gf_wire_RequestWithdrawal;
   static constexpr Topic kTopic = Topic::kRequestWithdrawal;
   static constexpr const char* kName = "gf_request_withdrawal";
@@ -226,7 +255,7 @@ struct Traits<RequestWithdrawal> {
 };
 
 template <>
-struct Traits<ActionReport> {
+struct Traits<ActionReport> : TraitsBase {
   using C = gf_wire_ActionReport;
   static constexpr Topic kTopic = Topic::kActionReport;
   static constexpr const char* kName = "gf_action_report";
@@ -246,7 +275,7 @@ struct Traits<ActionReport> {
 };
 
 template <>
-struct Traits<JobResult> {
+struct Traits<JobResult> : TraitsBase {
   using C = gf_wire_JobResult;
   static constexpr Topic kTopic = Topic::kJobResult;
   static constexpr const char* kName = "gf_job_result";
@@ -263,7 +292,7 @@ struct Traits<JobResult> {
 };
 
 template <>
-struct Traits<PoseSample> {
+struct Traits<PoseSample> : TraitsBase {
   using C = gf_wire_PoseSample;
   static constexpr Topic kTopic = Topic::kPoseSample;
   static constexpr const char* kName = "gf_pose_sample";
@@ -373,7 +402,10 @@ class TypedReader : public ReaderBase {
 
   void Drain() override {
     TakeEach<typename Traits<T>::C>(reader, [this](const auto& c, const dds_sample_info_t& info) {
-      if (info.valid_data) {
+      if (info.valid_data && !Traits<T>::NamesKnown(c)) {
+        ++bus_.malformed;
+        bus_.Log("malformed (an unknown name)", Traits<T>::kName, Str(c.robot_id));
+      } else if (info.valid_data) {
         Deliver(Traits<T>::FromC(c));
       } else if (info.instance_state != DDS_IST_ALIVE &&
                  Traits<T>::kTopic == Topic::kWorkerAnnouncement && bus_.on_lost &&

@@ -29,7 +29,7 @@ bool WellFormed(const JobAssignment& m) {
 bool WellFormed(const JobCancel& m) { return HeaderOk(m.header) && IdOk(m.job_id); }
 
 bool WellFormed(const RobotStatus& m) {
-  return HeaderOk(m.header) && !m.state.empty() && Finite({m.used_s, m.budget_s});
+  return HeaderOk(m.header) && Finite({m.used_s, m.budget_s});
 }
 
 bool WellFormed(const GuidanceRequest& m) {

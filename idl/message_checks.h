@@ -2,8 +2,8 @@
 // DDS bus and the tests' fake drop the same samples.
 // - WellFormed: the header has a robot id (non-empty, at most kMaxIdLength bytes) and a sequence
 //   number; ids the message carries are present and bounded; its numbers are finite; the fields
-//   that give it meaning are set (a job's time limits positive, an answer's object for a push, a
-//   status's state, pose pairs).
+//   that give it meaning are set (a job's time limits positive, an answer's object for a push,
+//   pose pairs). Enums carried by name are checked by the bus that decodes them.
 // - SequenceFilter: per sender, a sample whose sequence number is not above the last accepted one
 //   is stale or a duplicate.
 #pragma once

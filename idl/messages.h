@@ -1,12 +1,18 @@
 // The wire messages as C++ types (docs/wire.md). These are what every module outside idl/ sees;
 // only idl/transport.cc knows their DDS form. Every message has the robot id, a sequence number
 // (per sender and topic, strictly increasing; it starts from the sender's start time in
-// microseconds, so a restarted sender is never mistaken for a stale one) and a timestamp.
+// microseconds, so a restarted sender is never mistaken for a stale one) and a timestamp. Enums
+// travel as their names (core's name tables); a name the receiver does not know makes the sample
+// malformed.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include <core/clock.h>
+#include <core/job_kinds.h>
+#include <core/robot_state.h>
 
 namespace gf::idl {
 
@@ -27,9 +33,9 @@ struct JobAssignment {
   MessageHeader header;
   std::string job_id;
   std::string scene_json;
-  std::string planner;
-  std::string guidance;
-  std::string budget_clock;
+  core::PlannerKind planner = core::PlannerKind::kRrt;
+  core::JobGuidance guidance = core::JobGuidance::kOperator;
+  core::BudgetClock budget_clock = core::BudgetClock::kWall;
   double time_limit_s = 0.0;
   double push_time_limit_s = 0.0;
   uint64_t seed = 0;
@@ -45,7 +51,7 @@ struct JobCancel {
 struct RobotStatus {
   MessageHeader header;
   std::string job_id;
-  std::string state;
+  core::RobotState state = core::RobotState::kIdle;
   std::string phase;
   double used_s = 0.0;
   double budget_s = 0.0;

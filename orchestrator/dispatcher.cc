@@ -28,7 +28,7 @@ void Dispatcher::Step(double timeout_s) {
     if (it == running_.end() || it->second.job.id != finished->job_id) return;
     Dispatch& d = it->second;
     // Operator-guided jobs count the operators' claim-to-answer time as their guidance time.
-    const bool by_operator = d.order.settings.guidance == "operator";
+    const bool by_operator = d.order.settings.guidance == core::JobGuidance::kOperator;
     if (core::Status s = ledger_.MarkDone(
             d.job, finished->robot_id, finished->result_json,
             by_operator ? std::optional<double>(finished->operator_time_s) : std::nullopt);

@@ -111,6 +111,22 @@ void OneOf(const toml::table& table, const char* key, const std::string& prefix,
   }
 }
 
+// An enum given by name (core's name tables): left as it is when the key is absent.
+template <typename E, size_t N>
+void ReadName(const toml::table& table, const char* key, const std::string& prefix, E& out,
+              const core::EnumNames<E, N>& names, Problems& problems) {
+  const toml::node* node = table.get(key);
+  if (node == nullptr) return;
+  const auto text = node->value<std::string>();
+  if (!text) {
+    problems.Add(node, prefix + key, "expected one of " + names.List());
+  } else if (const auto value = names.Parse(*text)) {
+    out = *value;
+  } else {
+    problems.Add(node, prefix + key, "\"" + *text + "\" is not one of " + names.List());
+  }
+}
+
 bool NaturalLess(const std::string& a, const std::string& b) {
   return a.size() != b.size() ? a.size() < b.size() : a < b;
 }
@@ -271,13 +287,11 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   Read(root, "seed", "", x.seed, problems, "a non-negative integer");
   Read(root, "time_limit_s", "", x.time_limit_s, problems, "a number of seconds");
   Read(root, "push_time_limit_s", "", x.push_time_limit_s, problems, "a number of seconds");
-  Read(root, "planner", "", x.planner, problems, "\"rrt\" or \"kpiece\"");
-  Read(root, "budget_clock", "", x.budget_clock, problems, "\"wall\" or \"cpu\"");
+  ReadName(root, "planner", "", x.planner, core::kPlannerNames, problems);
+  ReadName(root, "budget_clock", "", x.budget_clock, core::kBudgetClockNames, problems);
   Read(root, "repetitions", "", x.repetitions, problems, "a positive integer");
   Read(root, "max_iterations", "", x.max_iterations, problems, "a non-negative integer");
   Read(root, "rerun_on_worker_loss", "", x.rerun_on_worker_loss, problems, "true or false");
-  OneOf(root, "planner", "", x.planner, {"rrt", "kpiece"}, problems);
-  OneOf(root, "budget_clock", "", x.budget_clock, {"wall", "cpu"}, problems);
   if (x.time_limit_s <= 0.0)
     problems.Add(root.get("time_limit_s"), "time_limit_s", "must be positive");
   if (x.push_time_limit_s <= 0.0)
@@ -289,11 +303,10 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
     if (x.operator_count < 1 || x.operator_count > 16) {
       problems.Add(op->get("count"), "operator.count", "must be 1 to 16 synthetic operators");
     }
-    Read(*op, "kind", "operator.", x.operator_kind, problems, "\"synthetic\" or \"human\"");
+    ReadName(*op, "kind", "operator.", x.operator_kind, core::kOperatorKindNames, problems);
     Read(*op, "policy", "operator.", x.policy, problems, "a queue policy");
     Read(*op, "switching_cost_s", "operator.", x.operator_switching_cost_s, problems,
          "a number of seconds");
-    OneOf(*op, "kind", "operator.", x.operator_kind, {"synthetic", "human"}, problems);
     if (!operator_queue::ParsePolicy(x.policy)) {
       problems.Add(op->get("policy"), "operator.policy",
                    "\"" + x.policy + "\" is not one of " + operator_queue::PolicyNames());
@@ -332,15 +345,11 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       }
       Read(*t, "robots", prefix, c.robots, problems, "a positive integer");
       if (c.robots < 1) problems.Add(t->get("robots"), prefix + "robots", "must be at least 1");
-      Read(*t, "guidance", prefix, c.guidance, problems, "operator, heuristic, namo or none");
-      OneOf(*t, "guidance", prefix, c.guidance, {"operator", "heuristic", "namo", "none"},
-            problems);
-      Read(*t, "planner", prefix, c.planner, problems, "\"rrt\" or \"kpiece\"");
-      OneOf(*t, "planner", prefix, c.planner, {"rrt", "kpiece"}, problems);
+      ReadName(*t, "guidance", prefix, c.guidance, core::kJobGuidanceNames, problems);
+      ReadName(*t, "planner", prefix, c.planner, core::kPlannerNames, problems);
       Read(*t, "time_limit_s", prefix, c.time_limit_s, problems, "a number of seconds");
       Read(*t, "push_time_limit_s", prefix, c.push_time_limit_s, problems, "a number of seconds");
-      Read(*t, "budget_clock", prefix, c.budget_clock, problems, "\"wall\" or \"cpu\"");
-      OneOf(*t, "budget_clock", prefix, c.budget_clock, {"wall", "cpu"}, problems);
+      ReadName(*t, "budget_clock", prefix, c.budget_clock, core::kBudgetClockNames, problems);
       ResolveScenes(t->get("scenes"), base_dir, prefix + "scenes", c, problems);
       x.conditions.push_back(std::move(c));
     }

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <core/clock.h>
+#include <core/job_kinds.h>
 #include <core/scene.h>
 #include <core/status.h>
 #include <orchestrator/robot_spec.h>
@@ -19,11 +21,11 @@ struct Condition {
   std::vector<std::string> scene_specs;  // resolved files or builtin:NAME, sorted naturally
   std::vector<core::Scene> scenes;       // loaded and checked
   int robots = 1;                        // how many run at once under the one operator
-  std::string guidance = "operator";     // operator | heuristic | namo | none
-  std::string planner;                   // inherits the experiment's
+  core::JobGuidance guidance = core::JobGuidance::kOperator;
+  core::PlannerKind planner = core::PlannerKind::kRrt;  // inherits the experiment's
   double time_limit_s = 0.0;
   double push_time_limit_s = 0.0;
-  std::string budget_clock;
+  core::BudgetClock budget_clock = core::BudgetClock::kWall;  // inherits the experiment's
 };
 
 struct Experiment {
@@ -33,12 +35,12 @@ struct Experiment {
   uint64_t seed = 1;
   double time_limit_s = 300.0;
   double push_time_limit_s = 10.0;
-  std::string planner = "rrt";
-  std::string budget_clock = "wall";
+  core::PlannerKind planner = core::PlannerKind::kRrt;
+  core::BudgetClock budget_clock = core::BudgetClock::kWall;
   int repetitions = 1;
   uint64_t max_iterations = 0;
   bool rerun_on_worker_loss = true;
-  std::string operator_kind = "synthetic";  // synthetic | human
+  core::OperatorKind operator_kind = core::OperatorKind::kSynthetic;
   std::string policy = "fifo";
   double operator_switching_cost_s = 0.0;
   int operator_count = 1;  // synthetic operators sharing the queue

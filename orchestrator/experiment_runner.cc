@@ -1,7 +1,7 @@
 #include <cmath>
-#include <cstdio>
 #include <map>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <core/clock.h>
@@ -15,14 +15,8 @@ namespace {
 constexpr double kNoWorkersTimeout_s = 30.0;
 
 std::string Duration(double s) {
-  char buffer[32];
-  if (s < 60.0) {
-    std::snprintf(buffer, sizeof buffer, "%.0f s", s);
-  } else {
-    std::snprintf(buffer, sizeof buffer, "%.0f min %02.0f s", std::floor(s / 60.0),
-                  std::fmod(s, 60.0));
-  }
-  return buffer;
+  if (s < 60.0) return fmt::format("{:.0f} s", s);
+  return fmt::format("{:.0f} min {:02.0f} s", std::floor(s / 60.0), std::fmod(s, 60.0));
 }
 
 // "[elapsed] finished/total jobs done, ~T left | each robot's state, phase and time used".
@@ -44,10 +38,9 @@ std::string ProgressLine(double elapsed_s, int finished, int total,
   }
   line += " |";
   for (const WorkerInfo& w : workers) {
-    char times[48];
-    std::snprintf(times, sizeof times, " %.0f/%.0f s", w.used_s, w.budget_s);
-    line += " " + w.robot_id + " " + (w.alive ? "" : "LOST ") + w.state +
-            (w.phase.empty() ? "" : ":" + w.phase) + times;
+    line += fmt::format(" {} {}{}{}{} {:.0f}/{:.0f} s", w.robot_id, w.alive ? "" : "LOST ",
+                        core::kRobotStateNames.Name(w.state), w.phase.empty() ? "" : ":",
+                        w.phase, w.used_s, w.budget_s);
   }
   return line;
 }

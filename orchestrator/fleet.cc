@@ -112,7 +112,8 @@ void Fleet::OnStatus(const idl::RobotStatus& m) {
   }
   FleetChanged();
   if (change->state) {
-    log_.RobotStateEntered({robot, m.job_id, m.state, m.phase, m.header.stamp_ns});
+    log_.RobotStateEntered({robot, m.job_id, std::string(core::kRobotStateNames.Name(m.state)),
+                            m.phase, m.header.stamp_ns});
   }
 }
 
@@ -132,7 +133,7 @@ void Fleet::OnRequest(const idl::GuidanceRequest& m) {
   r.last_outcome = m.last_outcome;
   r.created_ns = m.header.stamp_ns;
   const JobOrder* order = jobs_.Find(m.job_id);
-  if (order != nullptr && order->settings.budget_clock == "wall") {
+  if (order != nullptr && order->settings.budget_clock == core::BudgetClock::kWall) {
     r.deadline_ns = r.created_ns + static_cast<int64_t>(m.time_left_s * 1e9);
   }
   if (core::Status s = router_.Add(r); !s.ok()) {

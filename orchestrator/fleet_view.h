@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <core/robot_state.h>
+
 namespace gf::orchestrator {
 
 struct WorkerInfo {
@@ -14,7 +16,7 @@ struct WorkerInfo {
   int64_t pid = 0;
   bool alive = false;
   std::string job_id;  // the job it runs, empty when idle
-  std::string state;   // its last reported state
+  core::RobotState state = core::RobotState::kIdle;  // its last reported state
   std::string phase;
   double used_s = 0.0;
   double budget_s = 0.0;

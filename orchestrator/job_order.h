@@ -4,15 +4,17 @@
 #include <cstdint>
 #include <string>
 
+#include <core/clock.h>
+#include <core/job_kinds.h>
 #include <core/scene.h>
 
 namespace gf::orchestrator {
 
 // How a job runs, whoever ordered it (an experiment's condition or a `guidefleet submit`).
 struct JobSettings {
-  std::string guidance;
-  std::string planner;
-  std::string budget_clock;
+  core::JobGuidance guidance = core::JobGuidance::kOperator;
+  core::PlannerKind planner = core::PlannerKind::kRrt;
+  core::BudgetClock budget_clock = core::BudgetClock::kWall;
   double time_limit_s = 0.0;
   double push_time_limit_s = 0.0;
 };

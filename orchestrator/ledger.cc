@@ -1,18 +1,10 @@
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
-#include <core/clock.h>
 #include <orchestrator/ledger.h>
 #include <sim/scene_json.h>
 
 namespace gf::orchestrator {
-namespace {
-
-using analytics::AsInt;
-using analytics::AsText;
-using analytics::Row;
-using analytics::Value;
-
-}  // namespace
 
 std::vector<JobSpec> ExpandJobs(const Experiment& x) {
   std::vector<JobSpec> jobs;
@@ -37,38 +29,33 @@ std::vector<JobSpec> ExpandJobs(const Experiment& x) {
   return jobs;
 }
 
-core::Result<std::unique_ptr<Ledger>> Ledger::Open(const std::filesystem::path& db) {
-  auto opened = analytics::Database::Open(db);
-  if (!opened.ok()) return opened.status();
-  return std::unique_ptr<Ledger>(new Ledger(std::move(opened).value()));
+core::Result<std::unique_ptr<Ledger>> Ledger::Open(const std::filesystem::path& db,
+                                                   const core::Clock& clock) {
+  auto store = analytics::JobStore::Open(db);
+  if (!store.ok()) return store.status();
+  return std::unique_ptr<Ledger>(new Ledger(std::move(store).value(), clock));
 }
 
 core::Result<int64_t> Ledger::Begin(const Experiment& x, std::vector<JobSpec>& jobs, bool resume) {
-  analytics::Database& db = *db_;
+  analytics::JobStore& store = *store_;
   if (resume) {
-    auto found = db.Query(
-        "SELECT id FROM experiments WHERE name = ? AND status != 'finished' ORDER BY id DESC LIMIT "
-        "1",
-        {x.name});
+    auto found = store.FindUnfinishedExperiment(x.name);
     if (!found.ok()) return found.status();
-    if (found->empty())
+    if (!found->has_value())
       return core::Status::Error("nothing to resume: no unfinished experiment named '" + x.name +
                                  "'");
-    experiment_id_ = AsInt((*found)[0][0]);
-    auto conditions =
-        db.Query("SELECT id, name FROM conditions WHERE experiment_id = ?", {experiment_id_});
+    experiment_id_ = **found;
+    auto conditions = store.Conditions(experiment_id_);
     if (!conditions.ok()) return conditions.status();
-    for (const Row& row : *conditions) {
+    for (const analytics::ConditionName& row : *conditions) {
       for (size_t c = 0; c < x.conditions.size(); ++c) {
-        if (x.conditions[c].name == AsText(row[1])) condition_ids_[c] = AsInt(row[0]);
+        if (x.conditions[c].name == row.name) condition_ids_[c] = row.id;
       }
     }
-    auto rows =
-        db.Query("SELECT id, status, attempts FROM jobs WHERE experiment_id = ?", {experiment_id_});
-    if (!rows.ok()) return rows.status();
-    std::map<std::string, std::pair<std::string, int>> known;
-    for (const Row& row : *rows)
-      known[AsText(row[0])] = {AsText(row[1]), static_cast<int>(AsInt(row[2]))};
+    auto states = store.JobStates(experiment_id_);
+    if (!states.ok()) return states.status();
+    std::map<std::string, analytics::JobState> known;
+    for (const analytics::JobState& state : *states) known[state.id] = state;
     for (JobSpec& job : jobs) {
       auto it = known.find(job.id);
       if (it == known.end()) {
@@ -76,56 +63,52 @@ core::Result<int64_t> Ledger::Begin(const Experiment& x, std::vector<JobSpec>& j
             "cannot resume: job " + job.id +
             " is not in the database; the experiment file has changed since the run began");
       }
-      job.status = it->second.first == "done" ? "done" : "pending";
-      job.attempts = it->second.second;
-      if (it->second.first == "running") {
-        db.Execute(
-            "INSERT INTO job_interruptions (job_id, attempt, robot_id, reason, at_ns) "
-            "SELECT id, attempts, robot_id, 'the orchestrator stopped', ? FROM jobs WHERE id = ?",
-            {core::UnixTimeNs(), job.id});
+      job.status = it->second.status == "done" ? "done" : "pending";
+      job.attempts = it->second.attempts;
+      if (it->second.status == "running") {
+        (void)store.RecordInterruptionOfLatestAttempt(job.id, "the orchestrator stopped",
+                                                      clock_.NowNs());
       }
     }
-    db.Execute("UPDATE experiments SET status = 'running' WHERE id = ?", {experiment_id_});
+    if (core::Status s = store.SetExperimentRunning(experiment_id_); !s.ok()) return s;
     return experiment_id_;
   }
-  db.Begin();
-  db.Execute(
-      "INSERT INTO experiments (name, file, config, seed, started_ns, status) VALUES (?, ?, ?, ?, "
-      "?, 'running')",
-      {x.name, x.source, x.text, static_cast<int64_t>(x.seed), core::UnixTimeNs()});
-  experiment_id_ = db.LastInsertId();
+  if (core::Status s = store.Begin(); !s.ok()) return s;
+  auto experiment = store.AddExperiment({x.name, x.source, x.text, x.seed, clock_.NowNs()});
+  if (!experiment.ok()) {
+    store.Rollback();
+    return experiment.status();
+  }
+  experiment_id_ = *experiment;
   for (size_t c = 0; c < x.conditions.size(); ++c) {
     const Condition& k = x.conditions[c];
-    db.Execute(
-        "INSERT INTO conditions (experiment_id, name, robots, guidance, planner, time_limit_s, "
-        "push_time_limit_s, "
-        "budget_clock, operator_kind, policy) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-        {experiment_id_, k.name, int64_t{k.robots}, k.guidance, k.planner, k.time_limit_s,
-         k.push_time_limit_s, k.budget_clock, x.operator_kind, x.policy});
-    condition_ids_[c] = db.LastInsertId();
+    auto condition = store.AddCondition(
+        {experiment_id_, k.name, k.robots, std::string(core::kJobGuidanceNames.Name(k.guidance)),
+         std::string(core::kPlannerNames.Name(k.planner)), k.time_limit_s, k.push_time_limit_s,
+         std::string(core::kBudgetClockNames.Name(k.budget_clock)),
+         std::string(core::kOperatorKindNames.Name(x.operator_kind)), x.policy});
+    if (!condition.ok()) {
+      store.Rollback();
+      return condition.status();
+    }
+    condition_ids_[c] = *condition;
   }
   for (const JobSpec& job : jobs) {
-    core::Status s = db.Execute(
-        "INSERT INTO jobs (id, experiment_id, condition_id, group_index, repetition, scene_name, "
-        "scene_json, seed, "
-        "status) VALUES (?, ?, ?, ?, ?, ?, ?, ?, 'pending')",
-        {job.id, experiment_id_, condition_ids_[job.condition], int64_t{job.group},
-         int64_t{job.repetition}, job.scene_name, job.scene_json, static_cast<int64_t>(job.seed)});
+    core::Status s = store.AddJob({job.id, experiment_id_, condition_ids_[job.condition],
+                                   job.group, job.repetition, job.scene_name, job.scene_json,
+                                   job.seed});
     if (!s.ok()) {
-      db.Execute("ROLLBACK");
+      store.Rollback();
       return core::Status::Error(s.message() +
                                  " (job ids are unique per database: use a new --db or --resume)");
     }
   }
-  if (core::Status s = db.Commit(); !s.ok()) return s;
+  if (core::Status s = store.Commit(); !s.ok()) return s;
   return experiment_id_;
 }
 
 core::Status Ledger::MarkRunning(const JobSpec& job, const std::string& robot_id) {
-  return db_->Execute(
-      "UPDATE jobs SET status = 'running', robot_id = ?, attempts = ?, assigned_ns = ? WHERE id = "
-      "?",
-      {robot_id, int64_t{job.attempts}, core::UnixTimeNs(), job.id});
+  return store_->MarkJobRunning(job.id, robot_id, job.attempts, clock_.NowNs());
 }
 
 core::Status Ledger::MarkDone(const JobSpec& job, const std::string& robot_id,
@@ -134,135 +117,128 @@ core::Status Ledger::MarkDone(const JobSpec& job, const std::string& robot_id,
   const nlohmann::json r = nlohmann::json::parse(result_json, nullptr, false);
   if (!r.is_object())
     return core::Status::Error("job " + job.id + ": the result is not a JSON object");
-  analytics::Database& db = *db_;
-  const int64_t now = core::UnixTimeNs();
-  db.Begin();
-  const std::string failure =
+  analytics::JobResultRecord record;
+  record.job_id = job.id;
+  record.attempt = job.attempts;
+  record.robot_id = robot_id;
+  record.success = r.value("success", false);
+  record.failure =
       r.contains("failure") && r["failure"].is_string() ? r["failure"].get<std::string>() : "";
-  core::Status s = db.Execute(
-      "INSERT OR REPLACE INTO job_results (job_id, attempt, robot_id, success, failure, "
-      "planning_time_s, "
-      "guidance_time_s, idle_time_s, actions_proposed, actions_succeeded, result_json, "
-      "recorded_ns) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-      {job.id, int64_t{job.attempts}, robot_id, int64_t{r.value("success", false) ? 1 : 0},
-       failure.empty() ? Value(nullptr) : Value(failure), r.value("planning_time_s", 0.0),
-       operator_time_s.value_or(r.value("guidance_time_s", 0.0)), r.value("idle_time_s", 0.0),
-       int64_t{r.value("actions_proposed", 0)}, int64_t{r.value("actions_succeeded", 0)},
-       result_json, now});
+  record.planning_time_s = r.value("planning_time_s", 0.0);
+  record.guidance_time_s = operator_time_s.value_or(r.value("guidance_time_s", 0.0));
+  record.idle_time_s = r.value("idle_time_s", 0.0);
+  record.actions_proposed = r.value("actions_proposed", 0);
+  record.actions_succeeded = r.value("actions_succeeded", 0);
+  record.result_json = result_json;
+  record.recorded_ns = clock_.NowNs();
+  std::vector<analytics::PlanningCallRecord> calls;
   if (r.contains("planning_calls") && r["planning_calls"].is_array()) {
+    const std::string planner = r.value("planner", std::string());
     for (const auto& call : r["planning_calls"]) {
-      db.Execute(
-          "INSERT INTO planning_calls (job_id, robot_id, phase, planner, duration_s, result) "
-          "VALUES (?, ?, ?, ?, ?, ?)",
-          {job.id, robot_id, call.value("phase", std::string()), r.value("planner", std::string()),
-           call.value("duration_s", 0.0), call.value("status", std::string())});
+      calls.push_back({call.value("phase", std::string()), planner, call.value("duration_s", 0.0),
+                       call.value("status", std::string())});
     }
   }
-  db.Execute("UPDATE jobs SET status = 'done', finished_ns = ? WHERE id = ?", {now, job.id});
-  if (core::Status c = db.Commit(); !c.ok()) return c;
-  return s;
+  return store_->SaveResult(record, calls);
 }
 
 core::Status Ledger::MarkInterrupted(const JobSpec& job, const std::string& robot_id,
                                      const std::string& reason) {
-  db_->Execute(
-      "INSERT INTO job_interruptions (job_id, attempt, robot_id, reason, at_ns) VALUES (?, ?, ?, "
-      "?, ?)",
-      {job.id, int64_t{job.attempts}, robot_id, reason, core::UnixTimeNs()});
-  return db_->Execute("UPDATE jobs SET status = ? WHERE id = ?", {job.status, job.id});
+  return store_->RecordInterruption(job.id, job.attempts, robot_id, reason, clock_.NowNs(),
+                                    job.status);
 }
 
 core::Status Ledger::Finish(int64_t experiment_id, const std::string& status) {
-  return db_->Execute("UPDATE experiments SET status = ?, finished_ns = ? WHERE id = ?",
-                      {status, core::UnixTimeNs(), experiment_id});
+  return store_->FinishExperiment(experiment_id, status, clock_.NowNs());
 }
 
-core::Status Submit(analytics::Database& db, const core::Scene& scene, const JobSettings& f,
-                    uint64_t seed) {
-  return db.Execute(
-      "INSERT INTO submissions (submitted_ns, scene_name, scene_json, guidance, planner, "
-      "time_limit_s, "
-      "push_time_limit_s, budget_clock, seed, status) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 'queued')",
-      {core::UnixTimeNs(), scene.name, sim::WriteSceneJson(scene), f.guidance, f.planner, f.time_limit_s,
-       f.push_time_limit_s, f.budget_clock, static_cast<int64_t>(seed)});
+core::Status Submit(analytics::JobStore& store, const core::Scene& scene, const JobSettings& f,
+                    uint64_t seed, const core::Clock& clock) {
+  analytics::SubmissionRecord r;
+  r.submitted_ns = clock.NowNs();
+  r.scene_name = scene.name;
+  r.scene_json = sim::WriteSceneJson(scene);
+  r.guidance = core::kJobGuidanceNames.Name(f.guidance);
+  r.planner = core::kPlannerNames.Name(f.planner);
+  r.time_limit_s = f.time_limit_s;
+  r.push_time_limit_s = f.push_time_limit_s;
+  r.budget_clock = core::kBudgetClockNames.Name(f.budget_clock);
+  r.seed = seed;
+  return store.Submit(r);
 }
 
 core::Result<int64_t> Ledger::BeginService(const std::string& name) {
-  analytics::Database& db = *db_;
-  db.Begin();
-  db.Execute(
-      "INSERT INTO experiments (name, file, config, seed, started_ns, status) VALUES (?, 'serve', "
-      "'', 0, ?, 'running')",
-      {name, core::UnixTimeNs()});
-  experiment_id_ = db.LastInsertId();
-  db.Execute(
-      "INSERT INTO conditions (experiment_id, name, robots, guidance, planner, time_limit_s, "
-      "push_time_limit_s, "
-      "budget_clock, operator_kind, policy) VALUES (?, 'submitted', 1, 'various', 'various', 0, 0, "
-      "'various', "
-      "'synthetic', 'fifo')",
-      {experiment_id_});
-  condition_ids_[0] = db.LastInsertId();
-  if (core::Status s = db.Commit(); !s.ok()) return s;
+  analytics::JobStore& store = *store_;
+  if (core::Status s = store.Begin(); !s.ok()) return s;
+  auto experiment = store.AddExperiment({name, "serve", "", 0, clock_.NowNs()});
+  if (!experiment.ok()) {
+    store.Rollback();
+    return experiment.status();
+  }
+  experiment_id_ = *experiment;
+  auto condition = store.AddCondition({experiment_id_, "submitted", 1, "various", "various", 0.0,
+                                       0.0, "various", "synthetic", "fifo"});
+  if (!condition.ok()) {
+    store.Rollback();
+    return condition.status();
+  }
+  condition_ids_[0] = *condition;
+  if (core::Status s = store.Commit(); !s.ok()) return s;
   return experiment_id_;
 }
 
 core::Status Ledger::TakeSubmissions(std::vector<JobSpec>& jobs,
                                      std::vector<JobSettings>& settings) {
-  analytics::Database& db = *db_;
-  auto rows = db.Query(
-      "SELECT id, scene_name, scene_json, guidance, planner, time_limit_s, push_time_limit_s, "
-      "budget_clock, seed "
-      "FROM submissions WHERE status = 'queued' ORDER BY id");
-  if (!rows.ok()) return rows.status();
-  for (const Row& row : *rows) {
+  auto queued = store_->QueuedSubmissions();
+  if (!queued.ok()) return queued.status();
+  for (const analytics::SubmissionRecord& submission : *queued) {
+    // Submissions are written by `guidefleet submit` with known names; one that is not (an older
+    // or foreign writer) is refused, once, saying why.
+    const auto guidance = core::kJobGuidanceNames.Parse(submission.guidance);
+    const auto planner = core::kPlannerNames.Parse(submission.planner);
+    const auto clock = core::kBudgetClockNames.Parse(submission.budget_clock);
+    if (!guidance || !planner || !clock) {
+      spdlog::warn("submission {} refused: unknown guidance, planner or budget clock "
+                   "('{}', '{}', '{}')",
+                   submission.id, submission.guidance, submission.planner, submission.budget_clock);
+      if (core::Status s = store_->RefuseSubmission(submission.id); !s.ok()) return s;
+      continue;
+    }
     JobSpec job;
-    job.id = "serve" + std::to_string(experiment_id_) + "/" + std::to_string(AsInt(row[0])) + "-" +
-             AsText(row[1]);
-    job.scene_name = AsText(row[1]);
-    job.scene_json = AsText(row[2]);
-    job.seed = static_cast<uint64_t>(AsInt(row[8]));
-    JobSettings f{AsText(row[3]), AsText(row[4]), AsText(row[7]), analytics::AsDouble(row[5]),
-                  analytics::AsDouble(row[6])};
-    db.Begin();
-    db.Execute(
-        "INSERT INTO jobs (id, experiment_id, condition_id, group_index, repetition, scene_name, "
-        "scene_json, "
-        "seed, status) VALUES (?, ?, ?, 0, 0, ?, ?, ?, 'pending')",
-        {job.id, experiment_id_, condition_ids_[0], job.scene_name, job.scene_json,
-         static_cast<int64_t>(job.seed)});
-    db.Execute("UPDATE submissions SET status = 'taken', job_id = ? WHERE id = ?",
-               {job.id, AsInt(row[0])});
-    if (core::Status s = db.Commit(); !s.ok()) return s;
+    job.id = "serve" + std::to_string(experiment_id_) + "/" + std::to_string(submission.id) + "-" +
+             submission.scene_name;
+    job.scene_name = submission.scene_name;
+    job.scene_json = submission.scene_json;
+    job.seed = submission.seed;
+    if (core::Status s = store_->TakeSubmission(
+            submission.id, {job.id, experiment_id_, condition_ids_[0], 0, 0, job.scene_name,
+                            job.scene_json, job.seed});
+        !s.ok()) {
+      return s;
+    }
     jobs.push_back(job);
-    settings.push_back(f);
+    settings.push_back({*guidance, *planner, *clock,
+                        submission.time_limit_s, submission.push_time_limit_s});
   }
   return core::Status::Ok();
 }
 
-core::Result<std::vector<ConditionSummary>> Summarize(analytics::Database& db,
+core::Result<std::vector<ConditionSummary>> Summarize(analytics::JobStore& store,
                                                       int64_t experiment_id) {
-  auto rows = db.Query(
-      "SELECT c.name, r.success, r.guidance_time_s, r.planning_time_s, r.idle_time_s FROM "
-      "conditions c "
-      "JOIN jobs j ON j.condition_id = c.id JOIN job_results r ON r.job_id = j.id AND r.attempt = "
-      "j.attempts "
-      "WHERE c.experiment_id = ? AND j.status = 'done' ORDER BY c.id, j.id",
-      {experiment_id});
+  auto rows = store.ConditionResults(experiment_id);
   if (!rows.ok()) return rows.status();
   std::vector<ConditionSummary> out;
-  for (const Row& row : *rows) {
-    if (out.empty() || out.back().condition != AsText(row[0])) {
+  for (const analytics::ConditionResultRecord& row : *rows) {
+    if (out.empty() || out.back().condition != row.condition) {
       out.emplace_back();
-      out.back().condition = AsText(row[0]);
+      out.back().condition = row.condition;
     }
     ConditionSummary& s = out.back();
     ++s.runs;
-    s.successes += AsInt(row[1]) != 0;
-    s.guidance_s.push_back(analytics::AsDouble(row[2]));
-    s.planning_s.push_back(analytics::AsDouble(row[3]));
-    s.idle_s.push_back(analytics::AsDouble(row[4]));
+    s.successes += row.success;
+    s.guidance_s.push_back(row.guidance_time_s);
+    s.planning_s.push_back(row.planning_time_s);
+    s.idle_s.push_back(row.idle_time_s);
   }
   return out;
 }

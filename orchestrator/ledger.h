@@ -1,7 +1,8 @@
 // Ledger: the experiment's jobs and their fate, kept in the database so that a crashed run can be
 // resumed (`guidefleet run EXP --resume`) without repeating completed jobs. A job is done exactly
-// when its result is committed, in the same transaction as its status. Not thread-safe: the
-// experiment runner owns it.
+// when its result is committed, in the same transaction as its status. The rules live here (what
+// resuming means, which figures a result gives); the SQL is the JobStore's (analytics/). Not
+// thread-safe: the experiment runner owns it.
 #pragma once
 
 #include <filesystem>
@@ -11,7 +12,8 @@
 #include <string>
 #include <vector>
 
-#include <analytics/database.h>
+#include <analytics/job_store.h>
+#include <core/clock.h>
 #include <orchestrator/experiment.h>
 #include <orchestrator/job_order.h>
 
@@ -35,12 +37,15 @@ struct JobSpec {
 std::vector<JobSpec> ExpandJobs(const Experiment& experiment);
 
 // Queues a job for a running `guidefleet serve` (the submission is picked up within a second).
-core::Status Submit(analytics::Database& db, const core::Scene& scene, const JobSettings& settings,
-                    uint64_t seed);
+core::Status Submit(analytics::JobStore& store, const core::Scene& scene,
+                    const JobSettings& settings, uint64_t seed,
+                    const core::Clock& clock = core::SystemClock());
 
 class Ledger {
  public:
-  static core::Result<std::unique_ptr<Ledger>> Open(const std::filesystem::path& db);
+  // `clock` stamps what the ledger records and must outlive it.
+  static core::Result<std::unique_ptr<Ledger>> Open(
+      const std::filesystem::path& db, const core::Clock& clock = core::SystemClock());
 
   // A new experiment with its conditions and jobs; or, resuming, the newest unfinished experiment
   // of this name, its jobs' statuses loaded into `jobs` (running ones count as interrupted).
@@ -58,15 +63,17 @@ class Ledger {
 
   // `guidefleet serve`: one experiment row for the session, and jobs taken from `submissions`.
   core::Result<int64_t> BeginService(const std::string& name);
-  // Takes every queued submission, turning each into a pending job of the service; `orders` gets
+  // Takes every queued submission, turning each into a pending job of the service; `settings` gets
   // what the workers need to run them.
   core::Status TakeSubmissions(std::vector<JobSpec>& jobs, std::vector<JobSettings>& settings);
 
-  analytics::Database& db() { return *db_; }
+  analytics::JobStore& store() { return *store_; }
 
  private:
-  explicit Ledger(std::unique_ptr<analytics::Database> db) : db_(std::move(db)) {}
-  std::unique_ptr<analytics::Database> db_;
+  Ledger(std::unique_ptr<analytics::JobStore> store, const core::Clock& clock)
+      : store_(std::move(store)), clock_(clock) {}
+  std::unique_ptr<analytics::JobStore> store_;
+  const core::Clock& clock_;
   std::map<size_t, int64_t> condition_ids_;
   int64_t experiment_id_ = 0;
 };
@@ -79,7 +86,7 @@ struct ConditionSummary {
   std::vector<double> guidance_s, planning_s, idle_s;
 };
 
-core::Result<std::vector<ConditionSummary>> Summarize(analytics::Database& db,
+core::Result<std::vector<ConditionSummary>> Summarize(analytics::JobStore& store,
                                                       int64_t experiment_id);
 
 }  // namespace gf::orchestrator

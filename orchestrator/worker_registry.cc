@@ -10,7 +10,7 @@ bool WorkerRegistry::Join(const std::string& robot_id, const std::string& backen
   w.pid = pid;
   w.alive = true;
   w.job_id.clear();
-  w.state = "idle";
+  w.state = core::RobotState::kIdle;
   return rejoined;
 }
 
@@ -24,7 +24,7 @@ std::optional<std::string> WorkerRegistry::Lose(const std::string& robot_id) {
 }
 
 std::optional<StatusChange> WorkerRegistry::Report(const std::string& robot_id,
-                                                   const std::string& state,
+                                                   core::RobotState state,
                                                    const std::string& phase, double used_s,
                                                    double budget_s, uint32_t actions,
                                                    const std::string& fault) {

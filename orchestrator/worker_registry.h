@@ -28,7 +28,7 @@ class WorkerRegistry {
   // nullopt when it was unknown or already gone.
   std::optional<std::string> Lose(const std::string& robot_id);
   // Applies a status report of a known worker; nullopt for an unknown one.
-  std::optional<StatusChange> Report(const std::string& robot_id, const std::string& state,
+  std::optional<StatusChange> Report(const std::string& robot_id, core::RobotState state,
                                      const std::string& phase, double used_s, double budget_s,
                                      uint32_t actions, const std::string& fault);
 

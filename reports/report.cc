@@ -4,37 +4,20 @@
 #include <set>
 #include <tuple>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <reports/report.h>
 
+#include <analytics/run_reader.h>
 #include <core/clock.h>
 
 namespace gf::reports {
 namespace {
 
-using analytics::AsDouble;
-using analytics::AsInt;
-using analytics::AsText;
-using analytics::Row;
-using analytics::Value;
+using Request = analytics::RequestTimesRecord;
+using State = analytics::StateIntervalRecord;
 
 constexpr double kNs = 1e-9;
-
-// The selection every query shares: experiments by name (or all), conditions by name (or all).
-// `?1` is the experiment name, `?2` the condition name; both may be ''.
-constexpr const char* kSelectedJobs =
-    "SELECT j.id FROM jobs j JOIN experiments e ON e.id = j.experiment_id "
-    "JOIN conditions c ON c.id = j.condition_id "
-    "WHERE (?1 = '' OR e.name = ?1) AND (?2 = '' OR c.name = ?2)";
-
-struct Request {
-  std::string job_id, robot_id, operator_id;
-  int64_t created_ns = 0, claimed_ns = 0, answered_ns = 0, ended_ns = 0;  // 0: not (yet)
-};
-
-struct State {
-  std::string robot_id, job_id, state;
-  int64_t start_ns = 0, end_ns = 0;
-};
 
 // One field of each run, as numbers.
 template <typename Field>
@@ -55,40 +38,29 @@ std::string Source(const std::string& guidance, const std::string& operator_kind
   return guidance == "operator" ? "operator:" + operator_kind : guidance;
 }
 
-core::Result<std::vector<Run>> LoadRuns(analytics::Database& db, const Row& selection) {
-  auto rows = db.Query(
-      "SELECT e.name, c.name, c.guidance, c.operator_kind, c.planner, j.scene_name, r.robot_id, "
-      "r.success, r.failure, r.guidance_time_s, r.planning_time_s, r.idle_time_s, "
-      "r.actions_proposed, r.actions_succeeded, "
-      "COALESCE(json_extract(r.result_json, '$.backend'), 'sim'), "
-      "COALESCE(json_extract(r.result_json, '$.execution_failure'), '') "
-      "FROM jobs j JOIN experiments e ON e.id = j.experiment_id "
-      "JOIN conditions c ON c.id = j.condition_id "
-      "JOIN job_results r ON r.job_id = j.id AND r.attempt = j.attempts "
-      "WHERE j.status = 'done' AND (?1 = '' OR e.name = ?1) AND (?2 = '' OR c.name = ?2) "
-      "ORDER BY e.id, c.id, j.id",
-      selection);
-  if (!rows.ok()) return rows.status();
+core::Result<std::vector<Run>> LoadRuns(analytics::RunReader& reader,
+                                        const analytics::RunSelection& selection) {
+  auto records = reader.Runs(selection);
+  if (!records.ok()) return records.status();
   std::vector<Run> runs;
-  runs.reserve(rows->size());
-  for (const Row& r : *rows) {
+  runs.reserve(records->size());
+  for (const analytics::RunRecord& r : *records) {
     Run run;
-    run.experiment = AsText(r[0]);
-    run.condition = AsText(r[1]);
-    run.guidance = Source(AsText(r[2]), AsText(r[3]));
-    run.planner = AsText(r[4]);
-    run.scene = AsText(r[5]);
-    run.robot_id = AsText(r[6]);
-    run.success = AsInt(r[7]) != 0;
-    run.failure = AsText(r[8]);
-    run.guidance_s = AsDouble(r[9]);
-    run.planning_s = AsDouble(r[10]);
-    run.idle_s = AsDouble(r[11]);
-    run.proposed = static_cast<int>(AsInt(r[12]));
-    run.successful = static_cast<int>(AsInt(r[13]));
-    run.backend = AsText(r[14]);
-    if (run.backend.empty()) run.backend = "sim";
-    run.execution_failure = AsText(r[15]);
+    run.experiment = r.experiment;
+    run.condition = r.condition;
+    run.guidance = Source(r.guidance, r.operator_kind);
+    run.planner = r.planner;
+    run.scene = r.scene;
+    run.robot_id = r.robot_id;
+    run.success = r.success;
+    run.failure = r.failure;
+    run.guidance_s = r.guidance_time_s;
+    run.planning_s = r.planning_time_s;
+    run.idle_s = r.idle_time_s;
+    run.proposed = static_cast<int>(r.actions_proposed);
+    run.successful = static_cast<int>(r.actions_succeeded);
+    run.backend = r.backend;
+    run.execution_failure = r.execution_failure;
     runs.push_back(std::move(run));
   }
   return runs;
@@ -112,30 +84,25 @@ void AddBackends(const std::vector<Run>& runs, Report& report) {
   }
 }
 
-core::Status AddConditions(analytics::Database& db, const Row& selection,
+core::Status AddConditions(analytics::RunReader& reader, const analytics::RunSelection& selection,
                            const std::vector<Run>& runs, Report& report) {
-  auto rows = db.Query(
-      "SELECT e.name, c.name, c.guidance, c.operator_kind, c.planner, c.robots, "
-      "(SELECT COUNT(*) FROM jobs j WHERE j.condition_id = c.id AND j.status != 'done') "
-      "FROM conditions c JOIN experiments e ON e.id = c.experiment_id "
-      "WHERE (?1 = '' OR e.name = ?1) AND (?2 = '' OR c.name = ?2) ORDER BY e.id, c.id",
-      selection);
-  if (!rows.ok()) return rows.status();
+  auto records = reader.Conditions(selection);
+  if (!records.ok()) return records.status();
   // Repeated runs of one experiment pool into one row per (experiment, condition).
   std::map<std::pair<std::string, std::string>, size_t> index;
-  for (const Row& r : *rows) {
-    const auto key = std::make_pair(AsText(r[0]), AsText(r[1]));
+  for (const analytics::ConditionInfoRecord& r : *records) {
+    const auto key = std::make_pair(r.experiment, r.condition);
     auto [it, fresh] = index.emplace(key, report.conditions.size());
     if (fresh) {
       ConditionRow c;
       c.experiment = key.first;
       c.condition = key.second;
-      c.guidance = Source(AsText(r[2]), AsText(r[3]));
-      c.planner = AsText(r[4]);
-      c.robots = static_cast<int>(AsInt(r[5]));
+      c.guidance = Source(r.guidance, r.operator_kind);
+      c.planner = r.planner;
+      c.robots = r.robots;
       report.conditions.push_back(std::move(c));
     }
-    report.conditions[it->second].interrupted += static_cast<int>(AsInt(r[6]));
+    report.conditions[it->second].interrupted += r.unfinished_jobs;
   }
   std::vector<int> successes(report.conditions.size(), 0);
   for (const Run& run : runs) {
@@ -185,42 +152,6 @@ void AddGuidanceAndScenes(const std::vector<Run>& runs, Report& report) {
   });
 }
 
-core::Result<std::vector<Request>> LoadRequests(analytics::Database& db, const Row& selection) {
-  auto rows = db.Query(
-      std::string("SELECT g.job_id, g.robot_id, COALESCE(g.operator_id, ''), g.created_ns, "
-                  "COALESCE(g.claimed_ns, 0), COALESCE(g.answered_ns, 0), "
-                  "COALESCE(g.delivered_ns, g.answered_ns, g.withdrawn_ns, 0) "
-                  "FROM guidance_requests g WHERE g.job_id IN (") +
-          kSelectedJobs + ") ORDER BY g.created_ns, g.request_id",
-      selection);
-  if (!rows.ok()) return rows.status();
-  std::vector<Request> out;
-  out.reserve(rows->size());
-  for (const Row& r : *rows) {
-    out.push_back({AsText(r[0]), AsText(r[1]), AsText(r[2]), AsInt(r[3]), AsInt(r[4]), AsInt(r[5]),
-                   AsInt(r[6])});
-  }
-  return out;
-}
-
-core::Result<std::vector<State>> LoadStates(analytics::Database& db, const Row& selection,
-                                            int64_t now_ns) {
-  Row args = selection;
-  args.push_back(now_ns);
-  auto rows = db.Query(
-      std::string("SELECT s.robot_id, s.job_id, s.state, s.start_ns, COALESCE(s.end_ns, ?3) "
-                  "FROM robot_states s WHERE s.job_id IN (") +
-          kSelectedJobs + ") ORDER BY s.robot_id, s.start_ns",
-      args);
-  if (!rows.ok()) return rows.status();
-  std::vector<State> out;
-  out.reserve(rows->size());
-  for (const Row& r : *rows) {
-    out.push_back({AsText(r[0]), AsText(r[1]), AsText(r[2]), AsInt(r[3]), AsInt(r[4])});
-  }
-  return out;
-}
-
 void AddRobots(const std::vector<Run>& runs, const std::vector<Request>& requests,
                const std::vector<State>& states, Report& report) {
   std::map<std::string, RobotRow> robots;
@@ -266,15 +197,11 @@ void AddRobots(const std::vector<Run>& runs, const std::vector<Request>& request
   for (auto& [id, r] : robots) report.robots.push_back(r);
 }
 
-core::Status AddOperators(analytics::Database& db, const Row& selection,
+core::Status AddOperators(analytics::RunReader& reader, const analytics::RunSelection& selection,
                           const std::vector<Request>& requests, int64_t now_ns, Report& report) {
-  Row args = {selection[0], now_ns};
-  auto wall = db.Query(
-      "SELECT COALESCE(SUM(COALESCE(finished_ns, ?2) - started_ns), 0) FROM experiments "
-      "WHERE ?1 = '' OR name = ?1",
-      args);
+  auto wall = reader.ExperimentWallNs(selection.experiment, now_ns);
   if (!wall.ok()) return wall.status();
-  const double wall_s = static_cast<double>(AsInt((*wall)[0][0])) * kNs;
+  const double wall_s = static_cast<double>(*wall) * kNs;
   std::map<std::string, std::vector<const Request*>> answered;
   for (const Request& q : requests) {
     if (q.answered_ns != 0 && !q.operator_id.empty()) answered[q.operator_id].push_back(&q);
@@ -302,28 +229,23 @@ core::Status AddOperators(analytics::Database& db, const Row& selection,
   return core::Status::Ok();
 }
 
-core::Status AddTimelines(analytics::Database& db, const Row& selection,
+core::Status AddTimelines(analytics::RunReader& reader, const analytics::RunSelection& selection,
                           const std::vector<Request>& requests, const std::vector<State>& states,
                           int max_timelines, Report& report) {
-  auto rows = db.Query(
-      "SELECT j.id, e.name, e.id, c.name, j.repetition, j.group_index FROM jobs j "
-      "JOIN experiments e ON e.id = j.experiment_id JOIN conditions c ON c.id = j.condition_id "
-      "WHERE (?1 = '' OR e.name = ?1) AND (?2 = '' OR c.name = ?2) "
-      "ORDER BY e.id, c.id, j.repetition, j.group_index, j.id",
-      selection);
-  if (!rows.ok()) return rows.status();
+  auto jobs = reader.JobGroups(selection);
+  if (!jobs.ok()) return jobs.status();
   std::vector<std::string> titles;
   std::map<std::string, size_t> group_of;  // job id -> group
   std::string last_key;
-  for (const Row& r : *rows) {
-    const std::string key =
-        AsText(r[2]) + "/" + AsText(r[3]) + "/" + AsText(r[4]) + "/" + AsText(r[5]);
+  for (const analytics::JobGroupRecord& j : *jobs) {
+    const std::string key = fmt::format("{}/{}/{}/{}", j.experiment_id, j.condition,
+                                        j.repetition, j.group);
     if (key != last_key) {
-      titles.push_back(AsText(r[1]) + " #" + AsText(r[2]) + " / " + AsText(r[3]) +
-                       " / repetition " + AsText(r[4]) + " / group " + AsText(r[5]));
+      titles.push_back(fmt::format("{} #{} / {} / repetition {} / group {}", j.experiment,
+                                   j.experiment_id, j.condition, j.repetition, j.group));
       last_key = key;
     }
-    group_of[AsText(r[0])] = titles.size() - 1;
+    group_of[j.job_id] = titles.size() - 1;
   }
   // One pass over states and requests, bucketed by group.
   std::vector<std::vector<const State*>> group_states(titles.size());
@@ -446,41 +368,38 @@ Rate Proportion(int successes, int trials) {
 }
 
 core::Result<Report> BuildReport(analytics::Database& db, const ReportQuery& query) {
-  const Row selection = {query.experiment, query.condition};
+  analytics::RunReader reader(db);
+  const analytics::RunSelection selection{query.experiment, query.condition};
   Report report;
-  auto experiments =
-      db.Query("SELECT id, name FROM experiments WHERE ?1 = '' OR name = ?1 ORDER BY id",
-               {query.experiment});
+  auto experiments = reader.Experiments(query.experiment);
   if (!experiments.ok()) return experiments.status();
   if (experiments->empty()) {
-    auto names = db.Query("SELECT DISTINCT name FROM experiments ORDER BY name");
-    std::string known;
-    if (names.ok()) {
-      for (const Row& r : *names) known += (known.empty() ? "" : ", ") + AsText(r[0]);
-    }
+    auto names = reader.ExperimentNames();
+    const std::string known = names.ok() ? fmt::format("{}", fmt::join(*names, ", ")) : "";
     if (query.experiment.empty()) return core::Status::Error("the database has no experiments yet");
     return core::Status::Error("no experiment named '" + query.experiment + "'" +
                                (known.empty() ? "" : "; the database has: " + known));
   }
-  for (const Row& r : *experiments)
-    report.experiments.push_back(AsText(r[1]) + " #" + AsText(r[0]));
+  for (const analytics::ExperimentName& e : *experiments)
+    report.experiments.push_back(e.name + " #" + std::to_string(e.id));
   const int64_t now = core::UnixTimeNs();
-  auto runs = LoadRuns(db, selection);
+  auto runs = LoadRuns(reader, selection);
   if (!runs.ok()) return runs.status();
-  if (core::Status s = AddConditions(db, selection, *runs, report); !s.ok()) return s;
+  if (core::Status s = AddConditions(reader, selection, *runs, report); !s.ok()) return s;
   if (!query.condition.empty() && report.conditions.empty()) {
     return core::Status::Error("no condition named '" + query.condition +
                                "' in the selected experiments");
   }
   AddGuidanceAndScenes(*runs, report);
   AddBackends(*runs, report);
-  auto requests = LoadRequests(db, selection);
+  auto requests = reader.Requests(selection);
   if (!requests.ok()) return requests.status();
-  auto states = LoadStates(db, selection, now);
+  auto states = reader.States(selection, now);
   if (!states.ok()) return states.status();
   AddRobots(*runs, *requests, *states, report);
-  if (core::Status s = AddOperators(db, selection, *requests, now, report); !s.ok()) return s;
-  if (core::Status s = AddTimelines(db, selection, *requests, *states, query.max_timelines, report);
+  if (core::Status s = AddOperators(reader, selection, *requests, now, report); !s.ok()) return s;
+  if (core::Status s =
+          AddTimelines(reader, selection, *requests, *states, query.max_timelines, report);
       !s.ok()) {
     return s;
   }

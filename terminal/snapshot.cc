@@ -42,7 +42,7 @@ json RobotJson(const orchestrator::RobotView& v) {
       {"backend", w.backend},
       {"alive", w.alive},
       {"job_id", w.job_id},
-      {"state", w.state},
+      {"state", std::string(core::kRobotStateNames.Name(w.state))},
       {"phase", w.phase},
       {"used_s", w.used_s},
       {"budget_s", w.budget_s},

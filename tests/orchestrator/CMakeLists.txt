@@ -7,3 +7,9 @@ gf_add_test(NAME fleet_process_tests LABELS integration slow
   SOURCES fleet_process_test.cc
   LIBS gf_analytics gf_reports)
 add_dependencies(fleet_process_tests guidefleet)
+
+# SIGTERM in every phase of `run`, `serve` and `report`: a clean exit within seconds.
+gf_add_test(NAME stop_tests LABELS integration
+  SOURCES stop_test.cc
+  LIBS gf_analytics)
+add_dependencies(stop_tests guidefleet)

@@ -24,7 +24,7 @@ TEST(ExperimentTest, TheShippedExperimentsLoad) {
   ASSERT_EQ(quick->conditions.size(), 2u);
   EXPECT_EQ(quick->conditions[1].robots, 2);
   EXPECT_EQ(quick->conditions[1].scenes.size(), 2u);  // relative to the file
-  EXPECT_EQ(quick->conditions[1].planner, "rrt");     // inherited
+  EXPECT_EQ(quick->conditions[1].planner, core::PlannerKind::kRrt);  // inherited
 }
 
 TEST(ExperimentTest, ParallelScenesAreDealtIntoGroupsOfFour) {
@@ -94,8 +94,8 @@ TEST(ExperimentTest, TheBuiltInDefaultIsFourRobotsOnFourPaperScenes) {
   ASSERT_EQ(x.conditions.size(), 1u);
   EXPECT_EQ(x.conditions[0].robots, 4);
   EXPECT_EQ(x.conditions[0].scenes.size(), 4u);
-  EXPECT_EQ(x.conditions[0].guidance, "operator");
-  EXPECT_EQ(x.operator_kind, "synthetic");
+  EXPECT_EQ(x.conditions[0].guidance, core::JobGuidance::kOperator);
+  EXPECT_EQ(x.operator_kind, core::OperatorKind::kSynthetic);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 
 #include "../support/dds_domain.h"
 #include "../support/processes.h"
+#include "../support/scratch_dir.h"
 
 namespace gf {
 namespace {
@@ -27,20 +28,11 @@ using Clock = std::chrono::steady_clock;
 
 class FleetProcessTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("gf_fleet_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-    db_ = (dir_ / "fleet.db").string();
-    domain_ = static_cast<int>(gf::testing::ExclusiveDomain());
-  }
   void TearDown() override {
     if (pid_ > 0) {
       kill(pid_, SIGKILL);
       waitpid(pid_, nullptr, 0);
     }
-    fs::remove_all(dir_);
   }
 
   // Starts `guidefleet run quick.toml` with extra arguments.
@@ -100,9 +92,9 @@ class FleetProcessTest : public ::testing::Test {
     return rows.ok() && !rows->empty() ? AsInt((*rows)[0][0]) : -1;
   }
 
-  fs::path dir_;
-  std::string db_;
-  int domain_ = 0;
+  const gf::testing::ScratchDir dir_{"gf_fleet"};
+  const std::string db_ = (dir_ / "fleet.db").string();
+  const int domain_ = static_cast<int>(gf::testing::ExclusiveDomain());
   pid_t pid_ = 0;
 };
 

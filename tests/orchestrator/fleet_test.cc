@@ -39,7 +39,7 @@ class FleetTest : public ::testing::Test {
 
   // Announces `robot` (as r1, a sim worker) and gives it job `job_id` on `budget_clock`.
   ::testing::AssertionResult JoinWithJob(idl::Bus& robot, const std::string& job_id,
-                                         const std::string& budget_clock = "") {
+                                         core::BudgetClock budget_clock = core::BudgetClock::kCpu) {
     idl::WorkerAnnouncement hello;
     hello.backend = "sim";
     if (!robot.Publish(hello).ok()) return ::testing::AssertionFailure() << "cannot announce";
@@ -83,7 +83,7 @@ TEST_F(FleetTest, AnnouncedRobotsAreRegisteredAndTheirStatesRecorded) {
   EXPECT_TRUE(fleet_->IdleWorkers().empty());
   idl::RobotStatus status{};
   status.job_id = "j1";
-  status.state = "planning";
+  status.state = core::RobotState::kPlanning;
   status.phase = "reach";
   ASSERT_TRUE(robot->Publish(status).ok());
   ASSERT_TRUE(robot->Publish(status).ok());  // the same state again: no new interval
@@ -92,7 +92,7 @@ TEST_F(FleetTest, AnnouncedRobotsAreRegisteredAndTheirStatesRecorded) {
   EXPECT_EQ(states[0].state, "planning");
   EXPECT_EQ(states[0].start_ns, clock_.NowNs());
   ASSERT_EQ(fleet_->Robots().size(), 1u);
-  EXPECT_EQ(fleet_->Robots()[0].worker.state, "planning");
+  EXPECT_EQ(fleet_->Robots()[0].worker.state, core::RobotState::kPlanning);
 }
 
 TEST_F(FleetTest, ARequestStillOpenWhenItsJobEndsIsRecordedAsWithdrawn) {
@@ -116,7 +116,7 @@ TEST_F(FleetTest, ARequestStillOpenWhenItsJobEndsIsRecordedAsWithdrawn) {
 TEST_F(FleetTest, ARequestPastTheRobotsWallClockBudgetExpiresAndIsRecorded) {
   const auto robot = Robot("r1");
   const std::string job_id = "j1", request_id = "r1/j1/1";
-  ASSERT_TRUE(JoinWithJob(*robot, job_id, "wall"));
+  ASSERT_TRUE(JoinWithJob(*robot, job_id, core::BudgetClock::kWall));
   ASSERT_TRUE(robot->Publish(Request(request_id, job_id, 0.3)).ok());  // 0.3 s of budget left
   ASSERT_TRUE(fleet_->NextRequest("op", 0.0).has_value());
   clock_.Advance(0.29);
@@ -134,7 +134,7 @@ TEST_F(FleetTest, ARequestPastTheRobotsWallClockBudgetExpiresAndIsRecorded) {
 
 TEST_F(FleetTest, ACpuClockBudgetDoesNotRunWhileTheRobotWaits) {
   const auto robot = Robot("r1");
-  ASSERT_TRUE(JoinWithJob(*robot, "j1", "cpu"));
+  ASSERT_TRUE(JoinWithJob(*robot, "j1", core::BudgetClock::kCpu));
   ASSERT_TRUE(robot->Publish(Request("r1/j1/1", "j1", 0.3)).ok());
   clock_.Advance(3600.0);
   EXPECT_EQ(fleet_->OpenRequests().size(), 1u);

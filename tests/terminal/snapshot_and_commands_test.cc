@@ -48,7 +48,7 @@ TEST(SnapshotTest, RobotsCarryTheirSceneAndLatestPoses) {
   orchestrator::RobotView v;
   v.worker.robot_id = "r1";
   v.worker.alive = true;
-  v.worker.state = "executing";
+  v.worker.state = core::RobotState::kExecuting;
   v.scene_json = R"({"name": "paper-s1"})";
   v.objects_xy = {1.0, 2.0, 3.0, 4.0};
   v.robot_x = 1.2;

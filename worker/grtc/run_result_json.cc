@@ -50,7 +50,7 @@ std::string RunResultJson(const RunResult& r, const core::Scene& scene, int inde
   doc["actions_succeeded"] = r.actions_succeeded;
   doc["reach_status"] = r.reach_status;
   doc["seed"] = r.seed;
-  doc["budget_clock"] = std::string(core::BudgetClockName(r.clock));
+  doc["budget_clock"] = std::string(core::kBudgetClockNames.Name(r.clock));
   doc["time_limit_s"] = r.time_limit_s;
   doc["push_time_limit_s"] = r.push_time_limit_s;
   ordered_json params = ordered_json::object();

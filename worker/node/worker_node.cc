@@ -26,10 +26,11 @@ class JobObserver : public grtc::ProgressObserver {
       : node_(node), scene_(scene), remote_(remote) {}
 
   void OnProgress(const grtc::Progress& p) override {
-    std::string state = "planning";
-    if (p.phase == "guidance") state = remote_ ? "waiting" : "planning";
-    if (p.phase == "execute") state = "executing";
-    if (p.phase == "done") state = "done";
+    using core::RobotState;
+    RobotState state = RobotState::kPlanning;
+    if (p.phase == "guidance") state = remote_ ? RobotState::kWaiting : RobotState::kPlanning;
+    if (p.phase == "execute") state = RobotState::kExecuting;
+    if (p.phase == "done") state = RobotState::kDone;
     const double now = core::WallSeconds();
     if (state == state_ && p.phase == phase_ && now - last_ < 1.0) return;
     state_ = state;
@@ -77,7 +78,8 @@ class JobObserver : public grtc::ProgressObserver {
   WorkerNode& node_;
   const core::Scene& scene_;
   bool remote_;
-  std::string state_, phase_;
+  core::RobotState state_ = core::RobotState::kIdle;
+  std::string phase_;
   double last_ = 0.0, last_pose_ = 0.0;
   std::optional<idl::PoseSample> latest_;
   uint32_t actions_ = 0;
@@ -86,7 +88,8 @@ class JobObserver : public grtc::ProgressObserver {
 // The job's status as the robot's health overrides it: a fault pauses it, an emergency stop halts.
 idl::RobotStatus WithHealth(idl::RobotStatus status, const RobotHealth& health) {
   status.fault = health.fault;
-  if (!health.fault.empty()) status.state = health.halted ? "halted" : "paused";
+  if (!health.fault.empty())
+    status.state = health.halted ? core::RobotState::kHalted : core::RobotState::kPaused;
   return status;
 }
 
@@ -161,7 +164,7 @@ void WorkerNode::Deliver(const std::string& request_id, Reply reply) {
   changed_.notify_all();
 }
 
-void WorkerNode::PublishStatus(const std::string& state, const std::string& phase, double used_s,
+void WorkerNode::PublishStatus(core::RobotState state, const std::string& phase, double used_s,
                                double budget_s, uint32_t actions) {
   idl::RobotStatus status;
   {
@@ -252,8 +255,8 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     std::lock_guard<std::mutex> lock(mutex_);
     cancel_reason_.clear();
   }
-  spdlog::info("{}: job {} ({} guidance, {})", options_.robot_id, job.job_id, job.guidance,
-               job.planner);
+  spdlog::info("{}: job {} ({} guidance, {})", options_.robot_id, job.job_id,
+               core::kJobGuidanceNames.Name(job.guidance), core::kPlannerNames.Name(job.planner));
   auto publish = [&](const std::string& result_json) {
     idl::JobResult result;
     result.job_id = job.job_id;
@@ -270,26 +273,24 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     if (!parse.scene)
       return refuse("the job's scene is invalid: " + sim::FormatProblems(parse.problems, "scene"));
     const core::Scene& scene = *parse.scene;
-    const auto planner = planning::ParsePlanner(job.planner);
-    if (!planner) return refuse("unknown planner '" + job.planner + "'");
-    const auto clock = core::ParseBudgetClock(job.budget_clock);
-    if (!clock) return refuse("unknown budget clock '" + job.budget_clock + "'");
     auto model = sim::WorldModel::Create(scene, sim::PhysicsSettings::Fast());
     if (!model.ok()) return refuse(model.message());
     std::unique_ptr<guidance::GuidanceSource> source;
-    if (job.guidance == "operator") {
+    const bool remote = job.guidance == core::JobGuidance::kOperator;
+    if (remote) {
       guidance::GuidanceChannel& channel = *this;
-      source = std::make_unique<guidance::RemoteGuidance>(channel, *clock);
+      source = std::make_unique<guidance::RemoteGuidance>(channel, job.budget_clock);
     } else {
-      auto made = guidance::MakeGuidance(job.guidance, scene, job.seed);
+      auto made = guidance::MakeGuidance(std::string(core::kJobGuidanceNames.Name(job.guidance)),
+                                         scene, job.seed);
       if (!made.ok()) return refuse(made.message());
       source = std::move(made).value();
     }
     grtc::GrtcOptions o;
-    o.planner = *planner;
+    o.planner = job.planner;
     o.time_limit_s = job.time_limit_s;
     o.push_time_limit_s = job.push_time_limit_s;
-    o.clock = *clock;
+    o.clock = job.budget_clock;
     o.seed = job.seed;
     o.max_iterations_per_call = job.max_iterations;
     o.cancel = &cancel_;
@@ -300,7 +301,7 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
       robot = std::move(made).value();
       o.robot = robot.get();
     }
-    JobObserver observer(*this, scene, job.guidance == "operator");
+    JobObserver observer(*this, scene, remote);
     grtc::RunResult result = grtc::RunGrtc(**model, *source, o, &observer);
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -323,7 +324,7 @@ void WorkerNode::Run(const std::atomic<bool>& stop) {
   hello.version = GUIDEFLEET_VERSION;
   hello.pid = getpid();
   bus_->Publish(hello);
-  PublishStatus("idle", "", 0.0, 0.0, 0);
+  PublishStatus(core::RobotState::kIdle, "", 0.0, 0.0, 0);
   if (options_.robot != nullptr) health_thread_ = std::thread([this] { WatchHealth(); });
   while (!stop) {
     idl::JobAssignment job;
@@ -336,7 +337,7 @@ void WorkerNode::Run(const std::atomic<bool>& stop) {
       jobs_.pop_front();
     }
     RunJob(job);
-    PublishStatus("idle", "", 0.0, 0.0, 0);
+    PublishStatus(core::RobotState::kIdle, "", 0.0, 0.0, 0);
   }
   if (health_thread_.joinable()) health_thread_.join();
 }

@@ -43,7 +43,7 @@ class WorkerNode : private guidance::GuidanceChannel {
   void Run(const std::atomic<bool>& stop);
 
   // For the GRTC observer.
-  void PublishStatus(const std::string& state, const std::string& phase, double used_s,
+  void PublishStatus(core::RobotState state, const std::string& phase, double used_s,
                      double budget_s, uint32_t actions);
   idl::Bus& bus() { return *bus_; }
   const std::string& job_id() const { return job_id_; }

@@ -38,15 +38,6 @@ double GoalDistance(const sim::World& world, const Goal& goal) {
                       [&world](size_t i) { return world.ObjectPose(i).position(); });
 }
 
-std::string_view PlannerName(PlannerKind kind) {
-  return kind == PlannerKind::kRrt ? "rrt" : "kpiece";
-}
-
-std::optional<PlannerKind> ParsePlanner(std::string_view name) {
-  if (name == "rrt") return PlannerKind::kRrt;
-  if (name == "kpiece") return PlannerKind::kKpiece;
-  return std::nullopt;
-}
 
 std::string_view PlanStatusName(PlanStatus status) {
   switch (status) {

@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include <core/job_kinds.h>
 #include <core/pose2.h>
 #include <sim/world.h>
 
@@ -51,9 +52,11 @@ double GoalDistance(const Goal& goal, const core::Pose2& robot, std::optional<si
 // The same for `world`'s current state.
 double GoalDistance(const sim::World& world, const Goal& goal);
 
-enum class PlannerKind { kRrt, kKpiece };
-std::string_view PlannerName(PlannerKind kind);  // "rrt", "kpiece"
-std::optional<PlannerKind> ParsePlanner(std::string_view name);
+using core::PlannerKind;  // core/job_kinds.h, with its names (core::kPlannerNames)
+inline std::string_view PlannerName(PlannerKind kind) { return core::kPlannerNames.Name(kind); }
+inline std::optional<PlannerKind> ParsePlanner(std::string_view name) {
+  return core::kPlannerNames.Parse(name);
+}
 
 struct PlannerSettings {
   PlannerKind kind = PlannerKind::kRrt;
