@@ -72,6 +72,11 @@ bool Contains(const AxisBox& outer, const AxisBox& inner) {
          inner.max.x() <= outer.max.x() && inner.max.y() <= outer.max.y();
 }
 
+bool Contains(const AxisBox& box, const Vec2& p) {
+  return p.x() >= box.min.x() && p.x() <= box.max.x() && p.y() >= box.min.y() &&
+         p.y() <= box.max.y();
+}
+
 std::array<Vec2, 4> Corners(const OrientedBox& box) {
   const Pose2 frame{box.center.x(), box.center.y(), box.yaw};
   return {ToWorld(frame, {box.half_x, box.half_y}), ToWorld(frame, {-box.half_x, box.half_y}),

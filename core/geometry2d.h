@@ -42,6 +42,9 @@ AxisBox Bounds(const Shape2& shape);
 // True when `inner` lies inside `outer` (touching the border counts as inside).
 bool Contains(const AxisBox& outer, const AxisBox& inner);
 
+// True when the point lies inside the box or on its border (false when a coordinate is NaN).
+bool Contains(const AxisBox& box, const Vec2& p);
+
 // The four corners of a box, counter-clockwise.
 std::array<Vec2, 4> Corners(const OrientedBox& box);
 

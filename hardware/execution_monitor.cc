@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <core/geometry2d.h>
 #include <core/robot_geometry.h>
 #include <hardware/execution_monitor.h>
 #include <sim/world.h>
@@ -65,8 +66,7 @@ Verdict ExecutionMonitor::CheckObjects(const Observed& o) const {
   const core::AxisBox interior = core::Interior(scene_.shelf);
   for (size_t i = 0; i < o.objects.size() && i < scene_.objects.size(); ++i) {
     const core::Pose2& p = o.objects[i];
-    if (!(p.x >= interior.min.x() && p.x <= interior.max.x() && p.y >= interior.min.y() &&
-          p.y <= interior.max.y())) {
+    if (!core::Contains(interior, p.position())) {
       return {worker::grtc::ExecutionFailure::kObjectOffShelf,
               fmt::format("object {} left the shelf, at ({:.3f}, {:.3f})", scene_.objects[i].name,
                           p.x, p.y)};

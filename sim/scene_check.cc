@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include <core/format.h>
+#include <core/geometry2d.h>
 #include <core/robot_geometry.h>
 #include <sim/scene_check.h>
 
@@ -96,8 +97,7 @@ void CheckPlacement(const core::Scene& scene, SceneProblems& problems) {
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const core::SceneObject& object = scene.objects[i];
     const core::Vec2 c = object.pose.position();
-    if (c.x() < interior.min.x() || c.x() > interior.max.x() || c.y() < interior.min.y() ||
-        c.y() > interior.max.y()) {
+    if (!core::Contains(interior, c)) {
       problems.push_back({ObjectPath(i), "outside the shelf interior: its centre (" +
                                              Number(c.x()) + ", " + Number(c.y()) +
                                              ") must be within " + InteriorText(shelf)});
@@ -146,8 +146,7 @@ void CheckRobot(const core::Scene& scene, SceneProblems& problems) {
                                            Number(robot.yaw)});
   }
   const core::AxisBox interior = core::Interior(shelf);
-  if (robot.x < interior.min.x() || robot.x > interior.max.x() || robot.y < interior.min.y() ||
-      robot.y > interior.max.y()) {
+  if (!core::Contains(interior, robot.position())) {
     problems.push_back({"$.robot", "the end-effector start (" + Number(robot.x) + ", " +
                                        Number(robot.y) + ") must be inside the shelf interior, " +
                                        InteriorText(shelf)});

@@ -7,6 +7,7 @@
 
 #include <core/check.h>
 #include <core/format.h>
+#include <core/geometry2d.h>
 #include <core/robot_geometry.h>
 #include <sim/world.h>
 
@@ -186,8 +187,7 @@ Validity World::CheckPositions() const {
   const core::AxisBox interior = core::Interior(model_.scene().shelf);
   for (size_t i = 0; i < model_.object_count(); ++i) {
     const core::Pose2 p = ObjectPose(i);
-    if (!(p.x >= interior.min.x() && p.x <= interior.max.x() && p.y >= interior.min.y() &&
-          p.y <= interior.max.y())) {
+    if (!core::Contains(interior, p.position())) {
       return {Violation::kObjectOffShelf, static_cast<int>(i)};
     }
     const double tilt = ObjectTilt(i);

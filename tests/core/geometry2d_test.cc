@@ -43,6 +43,18 @@ TEST(Geometry2dTest, BoundsOfRotatedBoxAndContainment) {
   EXPECT_FALSE(Contains({{0.95, 1.6}, {1.2, 2.4}}, bounds));
 }
 
+TEST(Geometry2dTest, PointInBoxCountsTheBorderAsInside) {
+  const AxisBox box{{1.0, -0.5}, {2.0, 0.5}};
+  EXPECT_TRUE(Contains(box, Vec2(1.5, 0.0)));
+  EXPECT_TRUE(Contains(box, Vec2(1.0, -0.5)));  // a corner
+  EXPECT_TRUE(Contains(box, Vec2(2.0, 0.2)));   // an edge
+  EXPECT_FALSE(Contains(box, Vec2(0.999, 0.0)));
+  EXPECT_FALSE(Contains(box, Vec2(2.001, 0.0)));
+  EXPECT_FALSE(Contains(box, Vec2(1.5, -0.501)));
+  EXPECT_FALSE(Contains(box, Vec2(1.5, 0.501)));
+  EXPECT_FALSE(Contains(box, Vec2(std::nan(""), 0.0)));
+}
+
 TEST(Geometry2dTest, CornersAreCounterClockwise) {
   const auto c = Corners(OrientedBox{{0, 0}, 0.0, 2.0, 1.0});
   EXPECT_DOUBLE_EQ(c[0].x(), 2.0);

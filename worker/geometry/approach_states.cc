@@ -2,6 +2,7 @@
 #include <numbers>
 #include <optional>
 
+#include <core/geometry2d.h>
 #include <core/robot_geometry.h>
 #include <worker/geometry/approach_states.h>
 
@@ -23,10 +24,7 @@ std::optional<core::Pose2> Admissible(const core::Scene& scene, core::Pose2 pose
   if (std::abs(turn) > core::kRobotYawLimit) return std::nullopt;
   pose.yaw = inward + turn;
   const core::AxisBox reach = core::InteriorWithRoomInFront(scene.shelf, kRoomInFront);
-  if (pose.x < reach.min.x() || pose.x > reach.max.x() || pose.y < reach.min.y() ||
-      pose.y > reach.max.y()) {
-    return std::nullopt;
-  }
+  if (!core::Contains(reach, pose.position())) return std::nullopt;
   for (const core::OrientedBox& part : core::RobotFootprint(pose)) {
     for (const core::Wall& wall : core::Walls(scene.shelf)) {
       if (core::Gap(part, wall.box) < 0.0) return std::nullopt;
