@@ -3,6 +3,7 @@
 # guidance/ the sources of high-level actions; grtc/ is Guided-RTC (Algorithm 1) on top of them.
 # worker -> sim, idl, core.
 find_package(ompl REQUIRED)
+find_package(fmt REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS serialization filesystem system)
 add_library(gf_ompl INTERFACE)
 target_include_directories(gf_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
@@ -29,5 +30,5 @@ add_library(gf_worker
 )
 target_link_libraries(gf_worker
   PUBLIC gf_sim gf_idl gf_core
-  PRIVATE gf_warnings gf_ompl nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)
+  PRIVATE gf_warnings gf_ompl nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads)
 target_compile_definitions(gf_worker PRIVATE GUIDEFLEET_VERSION="${PROJECT_VERSION}")

@@ -1,9 +1,11 @@
 #include <algorithm>
 #include <atomic>
-#include <cstdio>
 #include <mutex>
 #include <thread>
 
+#include <fmt/format.h>
+
+#include <core/geometry2d.h>
 #include <worker/geometry/approach_states.h>
 #include <worker/grtc/grtc.h>
 #include <worker/planning/kinodynamic_planner.h>
@@ -16,12 +18,6 @@ using geometry::ApproachStates;
 using planning::KinodynamicPlanner;
 using planning::PlanResult;
 using planning::PlanStatus;
-
-std::string Format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
-  char buffer[160];
-  std::snprintf(buffer, sizeof buffer, fmt, a, b, c);
-  return buffer;
-}
 
 core::Pose2 RobotIn(const sim::WorldModel& model, const sim::WorldState& state) {
   const double* q = state.qpos.data() + model.robot_qpos();
@@ -66,6 +62,8 @@ class Run {
         robot_(options.robot != nullptr ? *options.robot : *own_robot_),
         view_(model) {}
 
+  // Algorithm 1: while T_overall lasts, ask for the next high-level action and try each push
+  // (NextAction, Push); a reach ends guidance; then the final reach (FinalReach).
   RunResult Go();
 
  private:
@@ -93,7 +91,36 @@ class Run {
                         std::atomic<bool>* done);
   ActionPlan PlanAction(const sim::WorldState& q, const core::HighLevelAction& a,
                         const std::vector<ApproachState>& candidates);
-  void Reach(RunResult& result);
+
+  // The steps of Go. A step that can end the run early says so and sets the run's failure.
+
+  // The run's description (scene, planner, guidance, limits, backend), before anything happens.
+  RunResult Describe() const;
+  // Activates the robot and records where it starts; false when it is not ready.
+  bool Activate(RunResult& result);
+  // Appends a decided action to the run and tells the observer.
+  void Log(RunResult& result, const ActionRecord& record);
+  // Asks the guidance source for the next high-level action; its decision time counts against
+  // T_overall.
+  ActionRecord NextAction(const guidance::Observation& obs, RunResult& result);
+  // "push o4 -> (1.550, 0.120)" ("push ?" for an object that cannot be moved), for progress.
+  std::string Label(const core::HighLevelAction& a) const;
+  // Why a proposed push cannot be tried (appended to its note), or none.
+  std::optional<std::string> Rejection(const core::HighLevelAction& a) const;
+  // One proposed push from state q: checked, approach + push planned within T_pushing and, when
+  // both are found, executed; logs the record with its outcome. True when the run must end.
+  bool Push(const sim::WorldState& q, const guidance::Observation& obs, ActionRecord& record,
+            RunResult& result);
+  // Executes a planned approach and push and backs off; sets record.outcome. True when the run
+  // must end (a safety violation or an emergency stop).
+  bool ExecutePush(const ActionPlan& plan, const std::string& label, ActionRecord& record,
+                   RunResult& result);
+  // After guidance: plans the reach with what is left of T_overall and executes it, unless the
+  // run was cancelled or T_overall is spent.
+  void FinalReach(RunResult& result);
+  // Executes the reach plan; success when the goal ends in the gripper.
+  void ExecuteReach(const PlanResult& reach, RunResult& result);
+  // Deactivates the robot and fills the run's final state, path and times.
   void Finish(RunResult& result);
 
   const sim::WorldModel& model_;
@@ -224,17 +251,158 @@ ActionPlan Run::PlanAction(const sim::WorldState& q, const core::HighLevelAction
   return result;
 }
 
-void Run::Reach(RunResult& result) {
+RunResult Run::Describe() const {
+  RunResult result;
+  result.scene = model_.scene().name;
+  result.planner = std::string(planning::PlannerName(o_.planner));
+  result.guidance = source_.Name();
+  result.guidance_parameters = source_.Parameters();
+  result.seed = o_.seed;
+  result.clock = o_.clock;
+  result.time_limit_s = o_.time_limit_s;
+  result.push_time_limit_s = o_.push_time_limit_s;
+  result.backend = std::string(robot_.Name());
+  return result;
+}
+
+bool Run::Activate(RunResult& result) {
+  const core::Status ready = robot_.Activate();
+  path_.push_back(robot_.world().RobotPose().position());
+  if (ready.ok()) return true;
+  result.failure = RunFailure::kCancelled;
+  result.failure_detail = ready.message();
+  return false;
+}
+
+void Run::Log(RunResult& result, const ActionRecord& record) {
+  result.actions.push_back(record);
+  if (observer_ != nullptr) observer_->OnAction(record);
+}
+
+ActionRecord Run::NextAction(const guidance::Observation& obs, RunResult& result) {
+  Report("guidance", "asking " + source_.Name() + " for the next action");
+  const core::Stopwatch decide;
+  const guidance::Decision decision = source_.Next(obs);
+  const double decision_time = decide.Elapsed(o_.clock) + decision.extra_time_s;
+  used_ += decision_time;
+  result.phases.guidance_s += decision_time;
+
   ActionRecord record;
-  record.action = core::HighLevelAction::Reach();
+  record.action = decision.action;
   record.source = source_.Name();
+  record.note = decision.note;
+  record.decision_time_s = decision_time;
+  return record;
+}
+
+std::string Run::Label(const core::HighLevelAction& a) const {
+  const core::Scene& scene = model_.scene();
+  const bool known = a.object < scene.objects.size() && !scene.objects[a.object].goal;
+  return fmt::format("push {} -> ({:.3f}, {:.3f})", known ? scene.objects[a.object].name : "?",
+                     a.target.x(), a.target.y());
+}
+
+std::optional<std::string> Run::Rejection(const core::HighLevelAction& a) const {
+  const core::Scene& scene = model_.scene();
+  if (a.object >= scene.objects.size() || scene.objects[a.object].goal) {
+    return " (not a movable object)";
+  }
+  if (!core::Contains(core::Interior(scene.shelf), a.target)) return " (target off the shelf)";
+  return std::nullopt;
+}
+
+bool Run::Push(const sim::WorldState& q, const guidance::Observation& obs, ActionRecord& record,
+               RunResult& result) {
+  const core::HighLevelAction& a = record.action;
+  const std::string label = Label(a);
+  if (const std::optional<std::string> why = Rejection(a)) {
+    record.outcome = core::ActionOutcome::kRejected;
+    record.note += *why;
+    Log(result, record);
+    Report("guidance", label + ": rejected");
+    return false;
+  }
+  const std::vector<ApproachState> candidates =
+      ApproachStates(model_.scene(), a.object, obs.objects[a.object], a.target);
+  if (candidates.empty()) {
+    record.outcome = core::ActionOutcome::kNoApproach;
+    Log(result, record);
+    Report("approach", label + ": no approaching state clear of the shelf");
+    return false;
+  }
+  Report("approach", label + ": planning");
+  const ActionPlan plan = PlanAction(q, a, candidates);
+  used_ += plan.approach_s + plan.push_s;
+  result.phases.approach_s += plan.approach_s;
+  result.phases.push_s += plan.push_s;
+  record.planning_time_s = plan.approach_s + plan.push_s;
+  record.approach_kind = plan.approach_kind;
+  record.outcome = plan.outcome;
+  const bool aborted =
+      plan.outcome == core::ActionOutcome::kSucceeded && ExecutePush(plan, label, record, result);
+  Report("execute", label + ": " + std::string(core::ActionOutcomeName(*record.outcome)));
+  Log(result, record);
+  return aborted;
+}
+
+bool Run::ExecutePush(const ActionPlan& plan, const std::string& label, ActionRecord& record,
+                      RunResult& result) {
+  Report("execute", label + ": executing");
+  Execution exec = robot_.Execute(plan.approach.controls, PoseSink());
+  Executed(exec);
+  if (exec.ok()) {
+    exec = robot_.Execute(plan.push.controls, PoseSink());
+    Executed(exec);
+  }
+  if (IsSafetyViolation(exec.failure)) {
+    record.outcome = core::ActionOutcome::kExecutionInvalid;
+    result.failure = RunFailure::kExecution;
+    result.execution_failure = std::string(ExecutionFailureName(exec.failure));
+    result.failure_detail = "executing " + label + ": " + exec.detail;
+    return true;
+  }
+  if (exec.failure == ExecutionFailure::kEmergencyStop) {
+    record.outcome = core::ActionOutcome::kExecutionMissed;
+    record.note += " (stopped: " + exec.detail + ")";
+    result.failure = RunFailure::kCancelled;
+    result.failure_detail = "executing " + label + ": " + exec.detail;
+    return true;
+  }
+  if (!exec.ok()) {
+    // Stopped on the way (deviation, motion capture lost): the robot goes on from where it
+    // stands, as after a push that missed.
+    record.outcome = core::ActionOutcome::kExecutionMissed;
+    record.note += " (stopped: " + exec.detail + ")";
+  } else if (planning::GoalDistance(robot_.world(), planning::PushGoal{record.action.object,
+                                                                       record.action.target,
+                                                                       planning::kPushRadius,
+                                                                       {}}) > 0.0) {
+    record.outcome = core::ActionOutcome::kExecutionMissed;
+  } else {
+    ++result.actions_succeeded;
+  }
+  robot_.BackOff(o_.backoff_m);
+  return false;
+}
+
+void Run::FinalReach(RunResult& result) {
+  if (Cancelled()) {
+    result.failure = RunFailure::kCancelled;
+    result.failure_detail = "cancelled";
+    return;
+  }
+  if (Left() <= 0.0 && (result.actions.empty() || !result.actions.back().action.is_reach())) {
+    result.failure = RunFailure::kTimeLimit;
+    result.failure_detail = "T_overall was spent during guidance and pushing";
+    return;
+  }
   const double budget = Left();
   if (budget <= 0.0) {
     result.failure = RunFailure::kTimeLimit;
     result.failure_detail = "T_overall was spent before the reach could be planned";
     return;
   }
-  Report("reach", Format("planning the reach with %.1f s left", budget));
+  Report("reach", fmt::format("planning the reach with {:.1f} s left", budget));
   const std::optional<sim::WorldState> q = Read(result);
   if (!q) return;
   KinodynamicPlanner planner(model_, Settings(o_, o_.reach_speed, o_.reach_goal_bias, true));
@@ -256,6 +424,10 @@ void Run::Reach(RunResult& result) {
                             (reach.problem.empty() ? "" : ": " + reach.problem);
     return;
   }
+  ExecuteReach(reach, result);
+}
+
+void Run::ExecuteReach(const PlanResult& reach, RunResult& result) {
   Report("execute", "executing the reach");
   const Execution exec = robot_.Execute(reach.plan.controls, PoseSink());
   Executed(exec);
@@ -280,8 +452,8 @@ void Run::Reach(RunResult& result) {
   }
   result.failure_detail =
       !exec.ok() ? "executing the reach: " + exec.detail
-                 : Format("the reach ends %.3f m short of the goal",
-                          planning::GoalDistance(robot_.world(), planning::ReachGoal{}));
+                 : fmt::format("the reach ends {:.3f} m short of the goal",
+                               planning::GoalDistance(robot_.world(), planning::ReachGoal{}));
 }
 
 void Run::Finish(RunResult& result) {
@@ -298,141 +470,29 @@ void Run::Finish(RunResult& result) {
 
 RunResult Run::Go() {
   const core::Stopwatch watch;
-  RunResult result;
-  result.scene = model_.scene().name;
-  result.planner = std::string(planning::PlannerName(o_.planner));
-  result.guidance = source_.Name();
-  result.guidance_parameters = source_.Parameters();
-  result.seed = o_.seed;
-  result.clock = o_.clock;
-  result.time_limit_s = o_.time_limit_s;
-  result.push_time_limit_s = o_.push_time_limit_s;
-  result.backend = std::string(robot_.Name());
-  bool aborted = false;  // the run ends early, its failure already set
-  if (core::Status ready = robot_.Activate(); !ready.ok()) {
-    result.failure = RunFailure::kCancelled;
-    result.failure_detail = ready.message();
-    aborted = true;
-  }
-  path_.push_back(robot_.world().RobotPose().position());
-
+  RunResult result = Describe();
+  bool aborted = !Activate(result);  // the run ends early, its failure already set
   std::optional<core::ActionOutcome> last;
   while (!aborted) {
     if (Left() <= 0.0 || Cancelled()) break;
-    const std::optional<sim::WorldState> read = Read(result);
-    if (!read) {
+    const std::optional<sim::WorldState> q = Read(result);
+    if (!q) {
       aborted = true;
       break;
     }
-    const sim::WorldState& q = *read;
-    guidance::Observation obs = Observe(q);
+    guidance::Observation obs = Observe(*q);
     obs.actions_so_far = static_cast<size_t>(result.actions_proposed);
     obs.last_outcome = last;
-    Report("guidance", "asking " + source_.Name() + " for the next action");
-    const core::Stopwatch decide;
-    const guidance::Decision decision = source_.Next(obs);
-    const double decision_time = decide.Elapsed(o_.clock) + decision.extra_time_s;
-    used_ += decision_time;
-    result.phases.guidance_s += decision_time;
-
-    ActionRecord record;
-    record.action = decision.action;
-    record.source = source_.Name();
-    record.note = decision.note;
-    record.decision_time_s = decision_time;
-    if (decision.action.is_reach()) {
-      result.actions.push_back(record);
-      if (observer_ != nullptr) observer_->OnAction(record);
+    ActionRecord record = NextAction(obs, result);
+    if (record.action.is_reach()) {
+      Log(result, record);
       break;
     }
     ++result.actions_proposed;
-    const core::HighLevelAction& a = decision.action;
-    const core::Scene& scene = model_.scene();
-    const core::AxisBox interior = core::Interior(scene.shelf);
-    const bool known = a.object < scene.objects.size() && !scene.objects[a.object].goal;
-    const bool on_shelf = a.target.x() >= interior.min.x() && a.target.x() <= interior.max.x() &&
-                          a.target.y() >= interior.min.y() && a.target.y() <= interior.max.y();
-    std::string label = known ? "push " + scene.objects[a.object].name : "push ?";
-    char target[64];
-    std::snprintf(target, sizeof target, " -> (%.3f, %.3f)", a.target.x(), a.target.y());
-    label += target;
-    if (!known || !on_shelf) {
-      record.outcome = core::ActionOutcome::kRejected;
-      record.note += known ? " (target off the shelf)" : " (not a movable object)";
-      result.actions.push_back(record);
-      if (observer_ != nullptr) observer_->OnAction(record);
-      last = record.outcome;
-      Report("guidance", label + ": rejected");
-      continue;
-    }
-    const std::vector<ApproachState> candidates =
-        ApproachStates(scene, a.object, obs.objects[a.object], a.target);
-    if (candidates.empty()) {
-      record.outcome = core::ActionOutcome::kNoApproach;
-      result.actions.push_back(record);
-      if (observer_ != nullptr) observer_->OnAction(record);
-      last = record.outcome;
-      Report("approach", label + ": no approaching state clear of the shelf");
-      continue;
-    }
-    Report("approach", label + ": planning");
-    const ActionPlan plan = PlanAction(q, a, candidates);
-    used_ += plan.approach_s + plan.push_s;
-    result.phases.approach_s += plan.approach_s;
-    result.phases.push_s += plan.push_s;
-    record.planning_time_s = plan.approach_s + plan.push_s;
-    record.approach_kind = plan.approach_kind;
-    record.outcome = plan.outcome;
-    if (plan.outcome == core::ActionOutcome::kSucceeded) {
-      Report("execute", label + ": executing");
-      Execution exec = robot_.Execute(plan.approach.controls, PoseSink());
-      Executed(exec);
-      if (exec.ok()) {
-        exec = robot_.Execute(plan.push.controls, PoseSink());
-        Executed(exec);
-      }
-      if (IsSafetyViolation(exec.failure)) {
-        record.outcome = core::ActionOutcome::kExecutionInvalid;
-        result.failure = RunFailure::kExecution;
-        result.execution_failure = std::string(ExecutionFailureName(exec.failure));
-        result.failure_detail = "executing " + label + ": " + exec.detail;
-        aborted = true;
-      } else if (exec.failure == ExecutionFailure::kEmergencyStop) {
-        record.outcome = core::ActionOutcome::kExecutionMissed;
-        record.note += " (stopped: " + exec.detail + ")";
-        result.failure = RunFailure::kCancelled;
-        result.failure_detail = "executing " + label + ": " + exec.detail;
-        aborted = true;
-      } else if (!exec.ok()) {
-        // Stopped on the way (deviation, motion capture lost): the robot goes on from where it
-        // stands, as after a push that missed.
-        record.outcome = core::ActionOutcome::kExecutionMissed;
-        record.note += " (stopped: " + exec.detail + ")";
-      } else if (planning::GoalDistance(
-                     robot_.world(),
-                     planning::PushGoal{a.object, a.target, planning::kPushRadius, {}}) > 0.0) {
-        record.outcome = core::ActionOutcome::kExecutionMissed;
-      } else {
-        ++result.actions_succeeded;
-      }
-      if (!aborted) robot_.BackOff(o_.backoff_m);
-    }
-    Report("execute", label + ": " + std::string(core::ActionOutcomeName(*record.outcome)));
+    aborted = Push(*q, obs, record, result);
     last = record.outcome;
-    result.actions.push_back(record);
-    if (observer_ != nullptr) observer_->OnAction(record);
   }
-  if (!aborted && Cancelled()) {
-    result.failure = RunFailure::kCancelled;
-    result.failure_detail = "cancelled";
-  } else if (!aborted) {
-    if (Left() <= 0.0 && (result.actions.empty() || !result.actions.back().action.is_reach())) {
-      result.failure = RunFailure::kTimeLimit;
-      result.failure_detail = "T_overall was spent during guidance and pushing";
-    } else {
-      Reach(result);
-    }
-  }
+  if (!aborted) FinalReach(result);
   Finish(result);
   result.wall_time_s = watch.wall_s();
   Report("done",

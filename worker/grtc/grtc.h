@@ -57,8 +57,8 @@ enum class RunFailure {
   kTimeLimit,  // T_overall ran out before the reach could be planned
   kCancelled,  // stopped from outside (options.cancel)
 };
-std::string_view RunFailureName(
-    RunFailure failure);  // "none", "planning", "execution", "time_limit"
+// "none", "planning", "execution", "time_limit", "cancelled".
+std::string_view RunFailureName(RunFailure failure);
 
 struct ActionRecord {
   core::HighLevelAction action;
