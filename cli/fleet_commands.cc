@@ -90,7 +90,7 @@ orchestrator::DecideFn SyntheticDecide(uint64_t seed) {
     auto& op = shared->by_robot[r.robot_id];
     if (!op)
       op = std::make_unique<worker::guidance::SyntheticOperator>(
-          seed + std::hash<std::string>{}(r.robot_id));
+          seed + core::StableHash(r.robot_id));
     const worker::guidance::Decision d = op->Next(parsed->observation);
     orchestrator::AutomaticDecision out;
     out.think_s = d.extra_time_s;

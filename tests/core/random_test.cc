@@ -34,5 +34,14 @@ TEST(RngTest, UniformStaysInRangeAndBelowIsUnbiasedEnough) {
   for (int c : counts) EXPECT_NEAR(c, 10000, 500);
 }
 
+TEST(StableHashTest, IsFnv1a64) {
+  // The published FNV-1a 64-bit test vectors: a change here changes every seed derived from a
+  // name (the synthetic operators' per-robot seeds).
+  EXPECT_EQ(StableHash(""), 0xcbf29ce484222325ULL);
+  EXPECT_EQ(StableHash("a"), 0xaf63dc4c8601ec8cULL);
+  EXPECT_EQ(StableHash("foobar"), 0x85944171f73967e8ULL);
+  EXPECT_NE(StableHash("r1"), StableHash("r2"));
+}
+
 }  // namespace
 }  // namespace gf::core
