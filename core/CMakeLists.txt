@@ -1,4 +1,6 @@
-# gf_core: value types every module shares. Depends on Eigen only.
+# gf_core: value types every module shares. Depends on Eigen only, and on Boost.Math's header-only
+# distributions (Student's t quantile in statistics.cc).
+find_package(Boost 1.74 REQUIRED)
 add_library(gf_core
   check.cc
   clock.cc
@@ -12,4 +14,4 @@ add_library(gf_core
   statistics.cc
 )
 target_include_directories(gf_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gf_core PUBLIC Eigen3::Eigen PRIVATE gf_warnings)
+target_link_libraries(gf_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers gf_warnings)

@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <boost/math/distributions/students_t.hpp>
+
 #include <core/statistics.h>
 
 namespace gf::core {
@@ -31,22 +33,9 @@ Interval WilsonInterval(int successes, int trials, double z) {
 }
 
 double StudentT975(double df) {
-  // t_{0.975} for df = 1..30.
-  static constexpr double kTable[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
-                                      2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
-                                      2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
-                                      2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
-  constexpr double kInfinity = 1.959964;
-  if (!(df > 0.0)) return kTable[0];
-  if (df <= 1.0) return kTable[0];
-  // Linear in 1/df between neighbours (and between df 30 and infinity).
-  auto at = [&](int d) { return d <= 30 ? kTable[d - 1] : kInfinity; };
-  const int lo = static_cast<int>(std::floor(df));
-  if (lo >= 30) {
-    return kInfinity + (kTable[29] - kInfinity) * (30.0 / df);
-  }
-  const double x = 1.0 / df, x0 = 1.0 / lo, x1 = 1.0 / (lo + 1);
-  return at(lo + 1) + (at(lo) - at(lo + 1)) * (x - x1) / (x0 - x1);
+  // Boost.Math throws for df <= 0 or NaN; those get the quantile at df = 1, as before.
+  const boost::math::students_t t(df > 0.0 ? df : 1.0);
+  return boost::math::quantile(t, 0.975);
 }
 
 Interval MeanInterval(const std::vector<double>& values) {

@@ -18,8 +18,9 @@ struct Interval {
 // The 95% (z = 1.96) Wilson score interval for `successes` out of `trials` (0..1 for no trials).
 Interval WilsonInterval(int successes, int trials, double z = 1.959963984540054);
 
-// The two-sided 95% quantile of Student's t with `df` degrees of freedom (df > 0, not necessarily
-// whole): exact to 3 decimals at whole df up to 30, interpolated in 1/df between and beyond.
+// The 0.975 quantile of Student's t with `df` degrees of freedom (the two-sided 95% critical
+// value; df > 0, not necessarily whole, infinity gives the normal's 1.959964), from Boost.Math to
+// full double precision. df <= 0 or NaN gives the value at df = 1.
 double StudentT975(double df);
 
 // The 95% interval of the mean of `values` (t with n - 1 df); NaN bounds (unknown) for fewer than

@@ -7,11 +7,15 @@ cd "$root" || exit 2
 status=0
 
 # forbid WHAT PATTERN DIRS...: no file under DIRS may include a header matching PATTERN.
+# With ALLOW=REGEX set for the call, includes of headers matching ALLOW are exempt.
 forbid() {
   local what=$1 pattern=$2
   shift 2
   local hits
   hits=$(grep -rnE --include='*.h' --include='*.cc' "^#include <${pattern}" "$@" 2>/dev/null)
+  if [ -n "${ALLOW:-}" ] && [ -n "$hits" ]; then
+    hits=$(echo "$hits" | grep -vE "^[^:]+:[0-9]+:#include <${ALLOW}")
+  fi
   if [ -n "$hits" ]; then
     echo "violation: $what"
     echo "$hits" | sed 's/^/  /'
@@ -26,8 +30,9 @@ forbid "only sim/ calls MuJoCo" 'mujoco/' $(others sim)
 forbid "only idl/ includes dds/dds.h" 'dds/' $(others idl)
 forbid "only worker/planning/ sees OMPL" 'ompl/' $(others worker) $(ls -d worker/* 2>/dev/null | grep -v '^worker/planning$')
 forbid "only analytics/ touches SQLite" 'sqlite3' $(others analytics)
-forbid "core depends on Eigen only" '(sim|worker|hardware|idl|operator_queue|orchestrator|analytics|cli)/' core
-forbid "core depends on Eigen only" '(spdlog|nlohmann|CLI|mujoco|ompl|dds|boost)' core
+forbid "core depends on Eigen (and Boost.Math) only" '(sim|worker|hardware|idl|operator_queue|orchestrator|analytics|cli)/' core
+forbid "core depends on Eigen (and Boost.Math) only" '(spdlog|fmt|nlohmann|CLI|mujoco|ompl|dds|toml)' core
+ALLOW='boost/math/' forbid "core uses no Boost but Boost.Math" 'boost' core
 forbid "sim depends on core only" '(worker|hardware|idl|operator_queue|orchestrator|analytics|cli)/' sim
 forbid "operator_queue and orchestrator never include worker" 'worker/' operator_queue orchestrator
 forbid "operator_queue is pure logic below orchestrator" '(orchestrator|worker|hardware|sim)/' operator_queue

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -30,9 +31,20 @@ TEST(StatisticsTest, StudentTQuantilesAtWholeAndFractionalDegreesOfFreedom) {
   EXPECT_NEAR(StudentT975(30), 2.042, 1e-3);
   EXPECT_NEAR(StudentT975(120), 1.980, 2e-3);  // tables: 1.980
   EXPECT_NEAR(StudentT975(1e9), 1.960, 1e-3);
-  EXPECT_NEAR(StudentT975(5.882), 2.459, 3e-3);  // R: qt(0.975, 5.882) = 2.4593
+  EXPECT_NEAR(StudentT975(5.882), 2.459, 3e-3);  // qt(0.975, 5.882) = 2.45886
   EXPECT_GT(StudentT975(4.5), StudentT975(5));
   EXPECT_LT(StudentT975(4.5), StudentT975(4));
+}
+
+TEST(StatisticsTest, StudentTQuantilesAreExact) {
+  // The quantiles to 1e-9, computed independently (mpmath: the root of the regularized incomplete
+  // beta's t distribution function at 0.975, 30 digits).
+  EXPECT_NEAR(StudentT975(4), 2.776445105, 1e-9);
+  EXPECT_NEAR(StudentT975(30), 2.042272456, 1e-9);
+  EXPECT_NEAR(StudentT975(120), 1.979930405, 1e-9);
+  EXPECT_NEAR(StudentT975(5.882), 2.458860313, 1e-9);
+  EXPECT_NEAR(StudentT975(std::numeric_limits<double>::infinity()), 1.959963985, 1e-9);
+  EXPECT_EQ(StudentT975(0.0), StudentT975(1.0));  // outside the domain: the value at df = 1
 }
 
 TEST(StatisticsTest, MeanIntervalUsesStudentsT) {
