@@ -5,9 +5,11 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <cli/commands.h>
@@ -58,10 +60,10 @@ int RunPush(const PushArgs& args) {
   if (!args.object.empty()) {
     const auto found = core::FindObject(*scene, args.object);
     if (!found) {
-      std::string names;
-      for (const auto& o : scene->objects) names += (names.empty() ? "" : ", ") + o.name;
+      std::vector<std::string_view> names;
+      for (const auto& o : scene->objects) names.push_back(o.name);
       fmt::print(stderr, "guidefleet sim push: {} has no object '{}'; its objects are {}\n",
-                 scene->name, args.object, names);
+                 scene->name, args.object, fmt::join(names, ", "));
       return 2;
     }
     target = *found;

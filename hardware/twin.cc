@@ -1,8 +1,11 @@
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
@@ -110,15 +113,15 @@ core::Result<std::unique_ptr<Twin>> Twin::Create(const TwinOptions& options) {
 
 core::Status Twin::Reset(const core::Scene& scene) {
   core::Scene perturbed = scene;
-  std::string described;
+  std::vector<std::string> perturbations;
   for (core::SceneObject& o : perturbed.objects) {
     const double f = rng_.Uniform(options_.friction_scale.min, options_.friction_scale.max);
     const double m = rng_.Uniform(options_.mass_scale.min, options_.mass_scale.max);
     o.friction = o.surface_friction() * f;
     o.mass *= m;
-    described += fmt::format("{}{} friction x{:.2f} mass x{:.2f}", described.empty() ? "" : ", ",
-                             o.name, f, m);
+    perturbations.push_back(fmt::format("{} friction x{:.2f} mass x{:.2f}", o.name, f, m));
   }
+  const std::string described = fmt::format("{}", fmt::join(perturbations, ", "));
   auto model = sim::WorldModel::Create(perturbed, sim::PhysicsSettings::Fast());
   if (!model.ok()) return model.status();
   world_.reset();

@@ -1,5 +1,10 @@
 #include <algorithm>
+#include <string_view>
 #include <tuple>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <operator_queue/policy.h>
 
@@ -66,9 +71,9 @@ std::optional<Policy> ParsePolicy(std::string_view name) {
 }
 
 std::string PolicyNames() {
-  std::string out;
-  for (const auto& [policy, name] : kNames) out += (out.empty() ? "" : ", ") + std::string(name);
-  return out;
+  std::vector<std::string_view> names;
+  for (const auto& [policy, name] : kNames) names.push_back(name);
+  return fmt::format("{}", fmt::join(names, ", "));
 }
 
 void Order(Policy policy, const PolicyContext& c, std::vector<Request>& requests) {

@@ -4,6 +4,7 @@
 #include <map>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <reports/report_html.h>
 #include <reports/report_tables.h>
 
@@ -249,8 +250,7 @@ std::string ReportHtml(const Report& r, bool live) {
     planning[it->second].by_scene[s.scene] = {s.planning_s.mean, s.planning_s.ci.low,
                                               s.planning_s.ci.high};
   }
-  std::string experiments;
-  for (const std::string& e : r.experiments) experiments += (experiments.empty() ? "" : ", ") + e;
+  const std::string experiments = fmt::format("{}", fmt::join(r.experiments, ", "));
   std::string out =
       "<!doctype html><html lang=\"en\"><head><meta charset=\"utf-8\">"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">";

@@ -1,6 +1,9 @@
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <reports/report_tables.h>
 
 namespace gf::reports {
@@ -143,9 +146,8 @@ std::vector<Table> ReportTables(const Report& r) {
 
   Builder backends("backends", "Per robot backend (the paper's real-robot table)");
   for (const BackendRow& b : r.backends) {
-    std::string kinds;
-    for (const auto& [kind, n] : b.execution_kinds)
-      kinds += fmt::format("{}{} {}", kinds.empty() ? "" : ", ", kind, n);
+    std::vector<std::string> kinds;
+    for (const auto& [kind, n] : b.execution_kinds) kinds.push_back(fmt::format("{} {}", kind, n));
     backends.Row()
         .Text("backend", b.backend)
         .Text("source", b.source)
@@ -153,7 +155,8 @@ std::vector<Table> ReportTables(const Report& r) {
         .Count("successes", b.success.successes)
         .RateCell("success", b.success)
         .Failures(b.failures)
-        .Text("execution failures by kind", kinds.empty() ? "-" : kinds);
+        .Text("execution failures by kind",
+              kinds.empty() ? "-" : fmt::format("{}", fmt::join(kinds, ", ")));
   }
   out.push_back(backends.Take());
 

@@ -2,6 +2,7 @@
 #include <fstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <reports/report_tables.h>
 #include <reports/report_text.h>
 
@@ -34,9 +35,7 @@ std::string CsvTable(const Table& t) {
 
 std::string ReportText(const Report& report) {
   std::string out = "guidefleet report: " + report.database + "\n";
-  std::string list;
-  for (const std::string& e : report.experiments) list += (list.empty() ? "" : ", ") + e;
-  out += "experiments: " + list + "\n";
+  out += fmt::format("experiments: {}\n", fmt::join(report.experiments, ", "));
   for (const Table& t : ReportTables(report)) {
     out += "\n" + t.title + "\n";
     if (t.rows.empty()) {

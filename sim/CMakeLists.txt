@@ -1,5 +1,6 @@
 # gf_sim: scene files, the randomizer, rendering, MJCF generation and the MuJoCo World.
 # The only module that calls MuJoCo.
+find_package(fmt REQUIRED)
 # Natural order: paper-s1 ... paper-s10.
 set(GF_PAPER_SCENES)
 foreach(i RANGE 1 10)
@@ -25,4 +26,4 @@ add_library(gf_sim
 )
 target_link_libraries(gf_sim
   PUBLIC gf_core
-  PRIVATE gf_warnings mujoco::mujoco spdlog::spdlog nlohmann_json::nlohmann_json PkgConfig::RSVG)
+  PRIVATE gf_warnings mujoco::mujoco spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json PkgConfig::RSVG)

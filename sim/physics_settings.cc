@@ -1,4 +1,4 @@
-#include <cstdio>
+#include <fmt/format.h>
 
 #include <sim/physics_settings.h>
 
@@ -20,11 +20,9 @@ std::string PhysicsSettings::Describe() const {
   const char* solver_name = solver == Solver::kNewton ? "Newton"
                             : solver == Solver::kCG   ? "CG"
                                                       : "PGS";
-  char buffer[160];
-  std::snprintf(buffer, sizeof buffer, "dt %g s, %s, %s x%d tol %g", timestep_s,
-                sphere_proxies ? "sphere proxies" : "exact cylinder contacts", solver_name,
-                solver_iterations, solver_tolerance);
-  return buffer;
+  return fmt::format("dt {:g} s, {}, {} x{} tol {:g}", timestep_s,
+                     sphere_proxies ? "sphere proxies" : "exact cylinder contacts", solver_name,
+                     solver_iterations, solver_tolerance);
 }
 
 }  // namespace gf::sim

@@ -1,7 +1,8 @@
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <numbers>
+
+#include <fmt/format.h>
 
 #include <core/format.h>
 #include <core/geometry2d.h>
@@ -21,14 +22,8 @@ std::string Named(const core::Scene& scene, size_t i) {
 }
 
 std::string Length(double metres) {
-  char buffer[64];
   const double mm = std::abs(metres) * 1000.0;
-  if (mm < 10.0) {
-    std::snprintf(buffer, sizeof buffer, "%.1f mm", mm);
-  } else {
-    std::snprintf(buffer, sizeof buffer, "%.1f cm", mm / 10.0);
-  }
-  return buffer;
+  return mm < 10.0 ? fmt::format("{:.1f} mm", mm) : fmt::format("{:.1f} cm", mm / 10.0);
 }
 
 std::string Number(double v) { return core::FormatNumber(v, 4); }

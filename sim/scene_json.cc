@@ -5,6 +5,8 @@
 #include <sstream>
 #include <system_error>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <core/format.h>
@@ -202,9 +204,8 @@ class FieldReader {
       bool known = false;
       for (const char* key : allowed) known = known || it.key() == key;
       if (known) continue;
-      std::string list;
-      for (const char* key : allowed) list += std::string(list.empty() ? "" : ", ") + key;
-      Problem(it.key(), "unknown field" + hint + "; expected one of " + list);
+      Problem(it.key(),
+              fmt::format("unknown field{}; expected one of {}", hint, fmt::join(allowed, ", ")));
     }
   }
 

@@ -1,9 +1,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
+
+#include <fmt/format.h>
 
 #include <core/format.h>
 #include <core/robot_geometry.h>
@@ -24,11 +25,7 @@ constexpr const char* kObjectStroke = "#1f2d3d";
 constexpr const char* kRobotFill = "#e08a2c";
 constexpr const char* kRobotStroke = "#7a4410";
 
-std::string Num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.1f", v);
-  return buffer;
-}
+std::string Num(double v) { return fmt::format("{:.1f}", v); }
 
 // World metres -> picture pixels, with the open side at the bottom.
 class View {

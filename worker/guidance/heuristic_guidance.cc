@@ -1,4 +1,4 @@
-#include <cstdio>
+#include <fmt/format.h>
 
 #include <core/format.h>
 #include <worker/geometry/approach_states.h>
@@ -52,10 +52,9 @@ Decision HeuristicGuidance::Next(const Observation& obs) {
     if (geometry::FreePlacement(scene, obs.objects, b, target, options_.margin_m, {&probe}, 0.0) &&
         !geometry::ApproachStates(scene, b, obs.objects[b], target).empty()) {
       last_ = {b, target};
-      char note[128];
-      std::snprintf(note, sizeof note, "%s blocks the straight reach %.2f m along; draw %d",
-                    scene.objects[b].name.c_str(), blockers.front().along_m, draw + 1);
-      return {core::HighLevelAction::Push(b, target), 0.0, note};
+      return {core::HighLevelAction::Push(b, target), 0.0,
+              fmt::format("{} blocks the straight reach {:.2f} m along; draw {}",
+                          scene.objects[b].name, blockers.front().along_m, draw + 1)};
     }
   }
   return {core::HighLevelAction::Reach(), 0.0, "no free target for " + scene.objects[b].name};

@@ -1,7 +1,8 @@
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <set>
+
+#include <fmt/format.h>
 
 #include <core/format.h>
 #include <core/robot_geometry.h>
@@ -101,14 +102,11 @@ bool NamoGuidance::Plan(const Observation& obs) {
       }
     }
     if (!placed) {
-      char why[240];
-      std::snprintf(why, sizeof why,
-                    "no placement for %s outside the accumulated swept volume (%zu sweeps covering "
-                    "%.0f%% of the "
-                    "shelf) after planning %zu pushes, %d objects deep",
-                    scene.objects[o].name.c_str(), volume.size(),
-                    100.0 * CoveredShare(scene, volume), planned.size(), depth);
-      last_failure_ = why;
+      last_failure_ = fmt::format(
+          "no placement for {} outside the accumulated swept volume ({} sweeps covering {:.0f}% of "
+          "the shelf) after planning {} pushes, {} objects deep",
+          scene.objects[o].name, volume.size(), 100.0 * CoveredShare(scene, volume), planned.size(),
+          depth);
       return false;
     }
   }

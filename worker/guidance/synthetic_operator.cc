@@ -1,8 +1,9 @@
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
+
+#include <fmt/format.h>
 
 #include <core/format.h>
 #include <core/robot_geometry.h>
@@ -86,10 +87,9 @@ Decision SyntheticOperator::Next(const Observation& obs) {
   last_time_left_s_ = obs.time_left_s;
   const double left_after = obs.time_left_s - time;
   if (left_after < options_.reach_budget_fraction * run_budget_s_) {
-    char note[96];
-    std::snprintf(note, sizeof note, "%.0f s of %.0f s left: reaching for the goal now",
-                  std::max(left_after, 0.0), run_budget_s_);
-    return {core::HighLevelAction::Reach(), time, note};
+    return {core::HighLevelAction::Reach(), time,
+            fmt::format("{:.0f} s of {:.0f} s left: reaching for the goal now",
+                        std::max(left_after, 0.0), run_budget_s_)};
   }
   const geometry::Corridor corridor = geometry::StraightReach(
       scene, obs.robot, obs.objects[*goal].position(), geometry::SweptParts::kHand);
@@ -133,11 +133,9 @@ Decision SyntheticOperator::Next(const Observation& obs) {
       if (std::isfinite(best_push)) {
         last_object_ = b;
         last_target_ = best;
-        char note[160];
-        std::snprintf(note, sizeof note,
-                      "%s blocks the corridor %.2f m along; pushing it %.2f m aside",
-                      scene.objects[b].name.c_str(), blocker.along_m, best_push);
-        return {core::HighLevelAction::Push(b, best), time, note};
+        return {core::HighLevelAction::Push(b, best), time,
+                fmt::format("{} blocks the corridor {:.2f} m along; pushing it {:.2f} m aside",
+                            scene.objects[b].name, blocker.along_m, best_push)};
       }
     }
   }
