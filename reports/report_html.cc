@@ -5,10 +5,10 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <reports/report_html.h>
-#include <reports/report_tables.h>
 
 #include <core/format.h>
+#include <reports/report_html.h>
+#include <reports/report_tables.h>
 
 namespace gf::reports {
 namespace {

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
 #include <reports/report_tables.h>
 
 namespace gf::reports {

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
 #include <reports/report_tables.h>
 #include <reports/report_text.h>
 
