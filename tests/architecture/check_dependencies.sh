@@ -1,20 +1,22 @@
 #!/usr/bin/env bash
-# The dependency rules of docs/architecture.md, checked on the sources: which module may include
-# which third-party headers and which other modules. Prints every violation; exits 1 if any.
+# The dependency rules of docs/layout.md, checked on the sources: which module may include
+# which third-party headers and which other modules, in either include form (<...> or "...").
+# Prints every violation; exits 1 if any.
 set -u
 root=${1:?usage: check_dependencies.sh SOURCE_DIR}
 cd "$root" || exit 2
 status=0
 
-# forbid WHAT PATTERN DIRS...: no file under DIRS may include a header matching PATTERN.
-# With ALLOW=REGEX set for the call, includes of headers matching ALLOW are exempt.
+# forbid WHAT PATTERN DIRS...: no file under DIRS may include a header matching PATTERN, as
+# #include <PATTERN...> or #include "PATTERN...". With ALLOW=REGEX set for the call, includes of
+# headers matching ALLOW are exempt.
 forbid() {
   local what=$1 pattern=$2
   shift 2
   local hits
-  hits=$(grep -rnE --include='*.h' --include='*.cc' "^#include <${pattern}" "$@" 2>/dev/null)
+  hits=$(grep -rnE --include='*.h' --include='*.cc' "^#include [<\"]${pattern}" "$@" 2>/dev/null)
   if [ -n "${ALLOW:-}" ] && [ -n "$hits" ]; then
-    hits=$(echo "$hits" | grep -vE "^[^:]+:[0-9]+:#include <${ALLOW}")
+    hits=$(echo "$hits" | grep -vE "^[^:]+:[0-9]+:#include [<\"]${ALLOW}")
   fi
   if [ -n "$hits" ]; then
     echo "violation: $what"
@@ -38,6 +40,10 @@ forbid "operator_queue and orchestrator never include worker" 'worker/' operator
 forbid "operator_queue is pure logic below orchestrator" '(orchestrator|worker|hardware|sim)/' operator_queue
 forbid "idl depends on core only" '(sim|worker|hardware|operator_queue|orchestrator|analytics|cli)/' idl
 forbid "analytics depends on core only" '(sim|worker|hardware|idl|operator_queue|orchestrator|cli)/' analytics
+forbid "worker/geometry depends on core only" '(sim|hardware|idl|operator_queue|orchestrator|analytics|reports|terminal|cli|mujoco|ompl|dds)/' worker/geometry
+# worker's other parts (planning, grtc, guidance, node, ...).
+worker_parts=$(find worker -mindepth 1 -maxdepth 1 -type d ! -name geometry -printf '%f\n' 2>/dev/null | sort | paste -sd '|')
+[ -n "$worker_parts" ] && forbid "worker/geometry depends on core only" "worker/(${worker_parts})/" worker/geometry
 forbid "worker does not include the modules above it" '(hardware|operator_queue|orchestrator|analytics|cli)/' worker
 forbid "nothing includes the CLI" 'cli/' $(others cli)
 forbid "only the CLI (and benchmarks) plug in the hardware" 'hardware/' core sim worker idl operator_queue orchestrator analytics reports terminal
