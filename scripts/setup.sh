@@ -16,9 +16,10 @@ packages=(
   librsvg2-dev fonts-dejavu-core
   libgtest-dev libgmock-dev
 )
-# The browser tests of the operator terminal: headless Chromium driven through chromedriver.
+# The browser tests of the operator terminal: headless Chromium driven through chromedriver; the
+# format check (tests/architecture/).
 if [ "${1:-}" = "--tests" ]; then
-  packages+=(chromium chromium-driver python3 python3-selenium)
+  packages+=(chromium chromium-driver python3 python3-selenium clang-format)
 fi
 
 missing=()

@@ -44,3 +44,8 @@ add_subdirectory(reports)
 add_test(NAME architecture.DependencyRules
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_dependencies.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.DependencyRules PROPERTIES LABELS unit TIMEOUT 60)
+
+# Formatting (.clang-format, Debian's clang-format 14) of every module, benchmark and test file.
+add_test(NAME architecture.Format
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture.Format PROPERTIES LABELS unit TIMEOUT 120)
