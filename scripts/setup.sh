@@ -17,9 +17,9 @@ packages=(
   libgtest-dev libgmock-dev
 )
 # The browser tests of the operator terminal: headless Chromium driven through chromedriver; the
-# format check (tests/architecture/).
+# format and clang-tidy checks (tests/architecture/).
 if [ "${1:-}" = "--tests" ]; then
-  packages+=(chromium chromium-driver python3 python3-selenium clang-format)
+  packages+=(chromium chromium-driver python3 python3-selenium clang-format clang-tidy)
 fi
 
 missing=()

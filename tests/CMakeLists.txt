@@ -49,3 +49,10 @@ set_tests_properties(architecture.DependencyRules PROPERTIES LABELS unit TIMEOUT
 add_test(NAME architecture.Format
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.Format PROPERTIES LABELS unit TIMEOUT 120)
+
+# clang-tidy (.clang-tidy, Debian's clang-tidy 14) over the project's non-test sources, through
+# this build's compile_commands.json; see check_tidy.sh for what it covers and what it costs.
+add_test(NAME architecture.ClangTidy
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_tidy.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(architecture.ClangTidy PROPERTIES LABELS unit TIMEOUT 600)
