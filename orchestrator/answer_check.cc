@@ -11,8 +11,7 @@ core::Status CheckAnswer(const core::Scene& scene, const OperatorAnswer& a) {
   if (scene.objects[*object].goal) {
     return core::Status::Error("'" + a.object + "' is the goal: answer \"reach\" to go for it");
   }
-  const core::AxisBox in = core::Interior(scene.shelf);
-  if (!(a.x >= in.min.x() && a.x <= in.max.x() && a.y >= in.min.y() && a.y <= in.max.y())) {
+  if (!core::Contains(core::Interior(scene.shelf), core::Vec2(a.x, a.y))) {
     return core::Status::Error("the target is off the shelf");
   }
   return core::Status::Ok();

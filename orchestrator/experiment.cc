@@ -5,6 +5,8 @@
 #include <sstream>
 #include <tuple>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <toml++/toml.h>
 
 #include <core/check.h>
@@ -65,9 +67,8 @@ void RejectUnknown(const toml::table& table, std::initializer_list<const char*> 
   for (const auto& [key, node] : table) {
     const std::string k(key.str());
     if (std::none_of(known.begin(), known.end(), [&](const char* n) { return k == n; })) {
-      std::string list;
-      for (const char* n : known) list += (list.empty() ? "" : ", ") + std::string(n);
-      problems.Add(&node, prefix + k, "unknown key; expected one of " + list);
+      problems.Add(&node, prefix + k,
+                   fmt::format("unknown key; expected one of {}", fmt::join(known, ", ")));
     }
   }
 }
@@ -105,9 +106,8 @@ void OneOf(const toml::table& table, const char* key, const std::string& prefix,
            const std::string& value, std::initializer_list<const char*> allowed,
            Problems& problems) {
   if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return value == a; })) {
-    std::string list;
-    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-    problems.Add(table.get(key), prefix + key, "\"" + value + "\" is not one of " + list);
+    problems.Add(table.get(key), prefix + key,
+                 fmt::format("\"{}\" is not one of {}", value, fmt::join(allowed, ", ")));
   }
 }
 
