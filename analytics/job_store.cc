@@ -59,7 +59,8 @@ core::Result<int64_t> JobStore::AddCondition(const ConditionRecord& r) {
 }
 
 core::Result<std::vector<ConditionName>> JobStore::Conditions(int64_t experiment_id) {
-  auto rows = db_->Query("SELECT id, name FROM conditions WHERE experiment_id = ?", {experiment_id});
+  auto rows =
+      db_->Query("SELECT id, name FROM conditions WHERE experiment_id = ?", {experiment_id});
   if (!rows.ok()) return rows.status();
   std::vector<ConditionName> out;
   for (const Row& row : *rows) out.push_back({AsInt(row[0]), AsText(row[1])});
@@ -70,8 +71,8 @@ core::Status JobStore::AddJob(const JobRecord& r) {
   return db_->Execute(
       "INSERT INTO jobs (id, experiment_id, condition_id, group_index, repetition, scene_name, "
       "scene_json, seed, status) VALUES (?, ?, ?, ?, ?, ?, ?, ?, 'pending')",
-      {r.id, r.experiment_id, r.condition_id, int64_t{r.group}, int64_t{r.repetition},
-       r.scene_name, r.scene_json, Signed(r.seed)});
+      {r.id, r.experiment_id, r.condition_id, int64_t{r.group}, int64_t{r.repetition}, r.scene_name,
+       r.scene_json, Signed(r.seed)});
 }
 
 core::Result<std::vector<JobState>> JobStore::JobStates(int64_t experiment_id) {
@@ -100,9 +101,9 @@ core::Status JobStore::SaveResult(const JobResultRecord& r,
       "INSERT OR REPLACE INTO job_results (job_id, attempt, robot_id, success, failure, "
       "planning_time_s, guidance_time_s, idle_time_s, actions_proposed, actions_succeeded, "
       "result_json, recorded_ns) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-      {r.job_id, int64_t{r.attempt}, r.robot_id, int64_t{r.success ? 1 : 0},
-       NullIfEmpty(r.failure), r.planning_time_s, r.guidance_time_s, r.idle_time_s,
-       r.actions_proposed, r.actions_succeeded, r.result_json, r.recorded_ns});
+      {r.job_id, int64_t{r.attempt}, r.robot_id, int64_t{r.success ? 1 : 0}, NullIfEmpty(r.failure),
+       r.planning_time_s, r.guidance_time_s, r.idle_time_s, r.actions_proposed, r.actions_succeeded,
+       r.result_json, r.recorded_ns});
   for (const PlanningCallRecord& call : calls) {
     if (!s.ok()) break;
     s = db_->Execute(
@@ -133,8 +134,7 @@ core::Status JobStore::RecordInterruption(const std::string& job_id, int attempt
 }
 
 core::Status JobStore::RecordInterruptionOfLatestAttempt(const std::string& job_id,
-                                                         const std::string& reason,
-                                                         int64_t at_ns) {
+                                                         const std::string& reason, int64_t at_ns) {
   return db_->Execute(
       "INSERT INTO job_interruptions (job_id, attempt, robot_id, reason, at_ns) "
       "SELECT id, attempts, robot_id, ?, ? FROM jobs WHERE id = ?",
@@ -191,8 +191,7 @@ core::Status JobStore::TakeSubmission(int64_t submission_id, const JobRecord& jo
   return db_->Commit();
 }
 
-core::Result<std::vector<ConditionResultRecord>> JobStore::ConditionResults(
-    int64_t experiment_id) {
+core::Result<std::vector<ConditionResultRecord>> JobStore::ConditionResults(int64_t experiment_id) {
   auto rows = db_->Query(
       "SELECT c.name, r.success, r.guidance_time_s, r.planning_time_s, r.idle_time_s "
       "FROM conditions c JOIN jobs j ON j.condition_id = c.id "
@@ -202,8 +201,8 @@ core::Result<std::vector<ConditionResultRecord>> JobStore::ConditionResults(
   if (!rows.ok()) return rows.status();
   std::vector<ConditionResultRecord> out;
   for (const Row& row : *rows) {
-    out.push_back({AsText(row[0]), AsInt(row[1]) != 0, AsDouble(row[2]), AsDouble(row[3]),
-                   AsDouble(row[4])});
+    out.push_back(
+        {AsText(row[0]), AsInt(row[1]) != 0, AsDouble(row[2]), AsDouble(row[3]), AsDouble(row[4])});
   }
   return out;
 }

@@ -128,8 +128,8 @@ class JobStore {
   // A new job, "pending"; refused when its id is taken.
   core::Status AddJob(const JobRecord& r);
   core::Result<std::vector<JobState>> JobStates(int64_t experiment_id);
-  core::Status MarkJobRunning(const std::string& job_id, const std::string& robot_id,
-                              int attempts, int64_t at_ns);
+  core::Status MarkJobRunning(const std::string& job_id, const std::string& robot_id, int attempts,
+                              int64_t at_ns);
   // The result of an attempt (replacing an earlier record of the same attempt), its planning
   // calls, and the job marked done, in one transaction.
   core::Status SaveResult(const JobResultRecord& r, const std::vector<PlanningCallRecord>& calls);

@@ -82,8 +82,8 @@ core::Result<std::vector<ConditionInfoRecord>> RunReader::Conditions(const RunSe
   if (!rows.ok()) return rows.status();
   std::vector<ConditionInfoRecord> out;
   for (const Row& r : *rows) {
-    out.push_back({AsText(r[0]), AsText(r[1]), AsText(r[2]), AsText(r[3]), AsText(r[4]),
-                   Int(r[5]), Int(r[6])});
+    out.push_back({AsText(r[0]), AsText(r[1]), AsText(r[2]), AsText(r[3]), AsText(r[4]), Int(r[5]),
+                   Int(r[6])});
   }
   return out;
 }

@@ -57,8 +57,8 @@ void SqliteFleetLog::RequestClaimed(const std::string& request_id, const std::st
       {at_ns, operator_id, request_id});
 }
 
-void SqliteFleetLog::RequestAnswered(const std::string& request_id,
-                                     const std::string& answer_json, int64_t at_ns) {
+void SqliteFleetLog::RequestAnswered(const std::string& request_id, const std::string& answer_json,
+                                     int64_t at_ns) {
   recorder_.Execute(
       "UPDATE guidance_requests SET answered_ns = ?, answer_json = ? WHERE request_id = ?",
       {at_ns, answer_json, request_id});

@@ -1,7 +1,8 @@
 // How fast the emergency stop halts a robot: a hardware twin in this process, driven at 0.05 m/s
 // over /b1/cmd_vel, gets a true on /b1/estop; the latency is from publishing the stop to the
 // first motion-capture sample that shows the end-effector standing for good (the twin's own
-// stamps, 120 Hz; a sample taken up to one tick after the stop). Repeated, released in between. Target (issue 7): within 100 ms.
+// stamps, 120 Hz; a sample taken up to one tick after the stop). Repeated, released in between.
+// Target (issue 7): within 100 ms.
 //   build/bench/estop [--presses N]   (default 20; DDS on loopback, domain 201)
 #include <algorithm>
 #include <atomic>

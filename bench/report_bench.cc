@@ -10,12 +10,11 @@
 #include <random>
 #include <string>
 
+#include <analytics/database.h>
 #include <reports/report.h>
 #include <reports/report_html.h>
 #include <reports/report_json.h>
 #include <reports/report_text.h>
-
-#include <analytics/database.h>
 
 namespace {
 

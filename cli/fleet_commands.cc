@@ -10,11 +10,8 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <reports/report_html.h>
-#include <reports/report_json.h>
 #include <signal.h>
 #include <spdlog/spdlog.h>
-#include <terminal/server.h>
 #include <unistd.h>
 
 #include <analytics/recorder.h>
@@ -30,7 +27,10 @@
 #include <orchestrator/experiment_runner.h>
 #include <orchestrator/local_workers.h>
 #include <orchestrator/service.h>
+#include <reports/report_html.h>
+#include <reports/report_json.h>
 #include <sim/builtin_scenes.h>
+#include <terminal/server.h>
 #include <worker/guidance/observation_json.h>
 #include <worker/guidance/synthetic_operator.h>
 
@@ -89,8 +89,8 @@ orchestrator::DecideFn SyntheticDecide(uint64_t seed) {
     const std::lock_guard<std::mutex> lock(shared->mutex);
     auto& op = shared->by_robot[r.robot_id];
     if (!op)
-      op = std::make_unique<worker::guidance::SyntheticOperator>(
-          seed + core::StableHash(r.robot_id));
+      op = std::make_unique<worker::guidance::SyntheticOperator>(seed +
+                                                                 core::StableHash(r.robot_id));
     const worker::guidance::Decision d = op->Next(parsed->observation);
     orchestrator::AutomaticDecision out;
     out.think_s = d.extra_time_s;
@@ -240,7 +240,8 @@ int RunExperiment(const RunArgs& args) {
     fmt::print(stderr, "{}\n", experiment.message());
     return 2;
   }
-  if (!args.op.kind.empty()) experiment->operator_kind = *core::kOperatorKindNames.Parse(args.op.kind);
+  if (!args.op.kind.empty())
+    experiment->operator_kind = *core::kOperatorKindNames.Parse(args.op.kind);
   if (!args.op.policy.empty()) experiment->policy = args.op.policy;
   OperatorArgs op = args.op;
   op.kind = std::string(core::kOperatorKindNames.Name(experiment->operator_kind));

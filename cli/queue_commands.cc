@@ -6,11 +6,11 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <terminal/http_client.h>
 #include <unistd.h>
 
 #include <cli/commands.h>
 #include <cli/stop_signal.h>
+#include <terminal/http_client.h>
 
 namespace gf::cli {
 namespace {

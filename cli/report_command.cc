@@ -3,12 +3,12 @@
 #include <fstream>
 
 #include <fmt/format.h>
-#include <reports/report_html.h>
-#include <reports/report_json.h>
-#include <reports/report_text.h>
 
 #include <cli/commands.h>
 #include <cli/report_source.h>
+#include <reports/report_html.h>
+#include <reports/report_json.h>
+#include <reports/report_text.h>
 
 namespace gf::cli {
 namespace {

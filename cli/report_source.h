@@ -5,9 +5,8 @@
 #include <filesystem>
 #include <string>
 
-#include <reports/report.h>
-
 #include <analytics/database.h>
+#include <reports/report.h>
 
 namespace gf::cli {
 

@@ -19,8 +19,8 @@
 #include <hardware/execution_monitor.h>
 #include <hardware/motion_capture.h>
 #include <hardware/topics.h>
-#include <idl/ros2.h>
 #include <idl/dds_bus.h>
+#include <idl/ros2.h>
 #include <sim/world.h>
 #include <worker/node/robot_provider.h>
 

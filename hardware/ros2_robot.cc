@@ -78,7 +78,8 @@ core::Status Ros2Robot::WaitUntil(const std::function<std::string(const Observed
 core::Status Ros2Robot::Activate() {
   link_.Stop();
   static std::atomic<uint64_t> requests{0};
-  const std::string request = fmt::format("{}/{}-{}", link_.options().ns, core::UnixTimeNs(), ++requests);
+  const std::string request =
+      fmt::format("{}/{}-{}", link_.options().ns, core::UnixTimeNs(), ++requests);
   const double tolerance = link_.options().setup_tolerance_m;
   const core::Scene& scene = model_.scene();
   double asked = -1e9;

@@ -19,8 +19,8 @@
 #include <core/scene.h>
 #include <core/status.h>
 #include <hardware/topics.h>
-#include <idl/ros2.h>
 #include <idl/dds_bus.h>
+#include <idl/ros2.h>
 #include <sim/world.h>
 
 namespace gf::hardware {

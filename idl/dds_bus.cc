@@ -178,7 +178,9 @@ struct Traits<RobotStatus> : TraitsBase {
             c.actions,
             Str(c.fault)};
   }
-  static bool NamesKnown(const C& c) { return core::kRobotStateNames.Parse(Str(c.state)).has_value(); }
+  static bool NamesKnown(const C& c) {
+    return core::kRobotStateNames.Parse(Str(c.state)).has_value();
+  }
 };
 
 template <>
@@ -398,7 +400,8 @@ namespace {
 template <typename T>
 class TypedReader : public ReaderBase {
  public:
-  TypedReader(DdsBus::Impl& bus, Bus::Handler<T> handler) : bus_(bus), handler_(std::move(handler)) {}
+  TypedReader(DdsBus::Impl& bus, Bus::Handler<T> handler)
+      : bus_(bus), handler_(std::move(handler)) {}
 
   void Drain() override {
     TakeEach<typename Traits<T>::C>(reader, [this](const auto& c, const dds_sample_info_t& info) {
@@ -463,7 +466,8 @@ void AddReader(DdsBus::Impl& impl, Bus::Handler<T> handler) {
 
 DdsBus::DdsBus(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
-core::Result<std::unique_ptr<Bus>> DdsBus::Create(const DdsOptions& options, std::string sender_id) {
+core::Result<std::unique_ptr<Bus>> DdsBus::Create(const DdsOptions& options,
+                                                  std::string sender_id) {
   auto impl = std::make_unique<Impl>();
   impl->sender = std::move(sender_id);
   impl->domain_id = options.domain_id;
@@ -504,7 +508,9 @@ void DdsBus::Subscribe(Handler<RequestWithdrawal> h) { AddReader(*impl_, std::mo
 void DdsBus::Subscribe(Handler<ActionReport> h) { AddReader(*impl_, std::move(h)); }
 void DdsBus::Subscribe(Handler<JobResult> h) { AddReader(*impl_, std::move(h)); }
 void DdsBus::Subscribe(Handler<PoseSample> h) { AddReader(*impl_, std::move(h)); }
-void DdsBus::OnWorkerLost(std::function<void(const std::string&)> h) { impl_->on_lost = std::move(h); }
+void DdsBus::OnWorkerLost(std::function<void(const std::string&)> h) {
+  impl_->on_lost = std::move(h);
+}
 
 core::Status DdsBus::Start() {
   Impl& i = *impl_;

@@ -39,8 +39,8 @@ std::string ProgressLine(double elapsed_s, int finished, int total,
   line += " |";
   for (const WorkerInfo& w : workers) {
     line += fmt::format(" {} {}{}{}{} {:.0f}/{:.0f} s", w.robot_id, w.alive ? "" : "LOST ",
-                        core::kRobotStateNames.Name(w.state), w.phase.empty() ? "" : ":",
-                        w.phase, w.used_s, w.budget_s);
+                        core::kRobotStateNames.Name(w.state), w.phase.empty() ? "" : ":", w.phase,
+                        w.used_s, w.budget_s);
   }
   return line;
 }

@@ -60,8 +60,7 @@ void Fleet::OnAnnouncement(const idl::WorkerAnnouncement& m) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const bool rejoined = workers_.Join(robot, m.backend, m.pid);
-    log_.WorkerJoined(
-        {experiment_id_, robot, m.backend, m.version, m.pid, m.header.stamp_ns});
+    log_.WorkerJoined({experiment_id_, robot, m.backend, m.version, m.pid, m.header.stamp_ns});
     if (rejoined) spdlog::info("worker {} rejoined", robot);
     view_.Forget(robot);
     FleetChanged();
@@ -188,8 +187,7 @@ std::vector<WorkerInfo> Fleet::Workers() {
 }
 
 bool Fleet::WaitForWorkers(int count, double timeout_s, const std::atomic<bool>& stop) {
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   std::unique_lock<std::mutex> lock(mutex_);
   while (workers_.AliveCount() < count) {
     if (stop || std::chrono::steady_clock::now() >= deadline) return false;
@@ -284,8 +282,7 @@ core::Status Fleet::Answer(const std::string& request_id, const std::string& ope
     auto answered = router_.Answer(request_id, operator_id, AnswerJson(a), now);
     if (!answered.ok()) return answered.status();
     robot = answered->robot_id;
-    jobs_.AddOperatorTime(answered->job_id,
-                          static_cast<double>(now - answered->claimed_ns) * 1e-9);
+    jobs_.AddOperatorTime(answered->job_id, static_cast<double>(now - answered->claimed_ns) * 1e-9);
     QueueChanged();
   }
   // Delivered when it is sent: the robot may act on it before Publish returns.

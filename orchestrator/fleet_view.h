@@ -15,7 +15,7 @@ struct WorkerInfo {
   std::string backend;
   int64_t pid = 0;
   bool alive = false;
-  std::string job_id;  // the job it runs, empty when idle
+  std::string job_id;                                // the job it runs, empty when idle
   core::RobotState state = core::RobotState::kIdle;  // its last reported state
   std::string phase;
   double used_s = 0.0;

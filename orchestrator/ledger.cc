@@ -94,9 +94,8 @@ core::Result<int64_t> Ledger::Begin(const Experiment& x, std::vector<JobSpec>& j
     condition_ids_[c] = *condition;
   }
   for (const JobSpec& job : jobs) {
-    core::Status s = store.AddJob({job.id, experiment_id_, condition_ids_[job.condition],
-                                   job.group, job.repetition, job.scene_name, job.scene_json,
-                                   job.seed});
+    core::Status s = store.AddJob({job.id, experiment_id_, condition_ids_[job.condition], job.group,
+                                   job.repetition, job.scene_name, job.scene_json, job.seed});
     if (!s.ok()) {
       store.Rollback();
       return core::Status::Error(s.message() +
@@ -198,9 +197,10 @@ core::Status Ledger::TakeSubmissions(std::vector<JobSpec>& jobs,
     const auto planner = core::kPlannerNames.Parse(submission.planner);
     const auto clock = core::kBudgetClockNames.Parse(submission.budget_clock);
     if (!guidance || !planner || !clock) {
-      spdlog::warn("submission {} refused: unknown guidance, planner or budget clock "
-                   "('{}', '{}', '{}')",
-                   submission.id, submission.guidance, submission.planner, submission.budget_clock);
+      spdlog::warn(
+          "submission {} refused: unknown guidance, planner or budget clock "
+          "('{}', '{}', '{}')",
+          submission.id, submission.guidance, submission.planner, submission.budget_clock);
       if (core::Status s = store_->RefuseSubmission(submission.id); !s.ok()) return s;
       continue;
     }
@@ -210,15 +210,15 @@ core::Status Ledger::TakeSubmissions(std::vector<JobSpec>& jobs,
     job.scene_name = submission.scene_name;
     job.scene_json = submission.scene_json;
     job.seed = submission.seed;
-    if (core::Status s = store_->TakeSubmission(
-            submission.id, {job.id, experiment_id_, condition_ids_[0], 0, 0, job.scene_name,
-                            job.scene_json, job.seed});
+    if (core::Status s =
+            store_->TakeSubmission(submission.id, {job.id, experiment_id_, condition_ids_[0], 0, 0,
+                                                   job.scene_name, job.scene_json, job.seed});
         !s.ok()) {
       return s;
     }
     jobs.push_back(job);
-    settings.push_back({*guidance, *planner, *clock,
-                        submission.time_limit_s, submission.push_time_limit_s});
+    settings.push_back(
+        {*guidance, *planner, *clock, submission.time_limit_s, submission.push_time_limit_s});
   }
   return core::Status::Ok();
 }

@@ -44,8 +44,8 @@ core::Status Submit(analytics::JobStore& store, const core::Scene& scene,
 class Ledger {
  public:
   // `clock` stamps what the ledger records and must outlive it.
-  static core::Result<std::unique_ptr<Ledger>> Open(
-      const std::filesystem::path& db, const core::Clock& clock = core::SystemClock());
+  static core::Result<std::unique_ptr<Ledger>> Open(const std::filesystem::path& db,
+                                                    const core::Clock& clock = core::SystemClock());
 
   // A new experiment with its conditions and jobs; or, resuming, the newest unfinished experiment
   // of this name, its jobs' statuses loaded into `jobs` (running ones count as interrupted).

@@ -6,8 +6,8 @@ using operator_queue::Request;
 
 core::Status RequestRouter::Add(const Request& r) {
   if (core::Status s = queue_.Add(r); !s.ok()) return s;
-  log_.RequestCreated({r.request_id, r.job_id, r.robot_id, r.time_left_s,
-                       int64_t{r.actions_so_far}, r.created_ns});
+  log_.RequestCreated(
+      {r.request_id, r.job_id, r.robot_id, r.time_left_s, int64_t{r.actions_so_far}, r.created_ns});
   return core::Status::Ok();
 }
 
@@ -67,8 +67,8 @@ core::Result<Request> RequestRouter::Answer(const std::string& request_id,
                                             const std::string& answer_json, int64_t now_ns) {
   const std::optional<Request> before = queue_.Find(request_id);
   if (!before) return core::Status::Error("no request " + request_id);
-  const bool held = before->state == operator_queue::RequestState::kClaimed &&
-                    before->operator_id == operator_id;
+  const bool held =
+      before->state == operator_queue::RequestState::kClaimed && before->operator_id == operator_id;
   if (queue_.Claim(request_id, operator_id, now_ns).ok() && !held) {
     log_.RequestClaimed(request_id, operator_id, now_ns);
   }

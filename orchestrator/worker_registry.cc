@@ -24,9 +24,8 @@ std::optional<std::string> WorkerRegistry::Lose(const std::string& robot_id) {
 }
 
 std::optional<StatusChange> WorkerRegistry::Report(const std::string& robot_id,
-                                                   core::RobotState state,
-                                                   const std::string& phase, double used_s,
-                                                   double budget_s, uint32_t actions,
+                                                   core::RobotState state, const std::string& phase,
+                                                   double used_s, double budget_s, uint32_t actions,
                                                    const std::string& fault) {
   auto it = workers_.find(robot_id);
   if (it == workers_.end()) return std::nullopt;

@@ -6,10 +6,10 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <reports/report.h>
 
 #include <analytics/run_reader.h>
 #include <core/clock.h>
+#include <reports/report.h>
 
 namespace gf::reports {
 namespace {
@@ -238,8 +238,8 @@ core::Status AddTimelines(analytics::RunReader& reader, const analytics::RunSele
   std::map<std::string, size_t> group_of;  // job id -> group
   std::string last_key;
   for (const analytics::JobGroupRecord& j : *jobs) {
-    const std::string key = fmt::format("{}/{}/{}/{}", j.experiment_id, j.condition,
-                                        j.repetition, j.group);
+    const std::string key =
+        fmt::format("{}/{}/{}/{}", j.experiment_id, j.condition, j.repetition, j.group);
     if (key != last_key) {
       titles.push_back(fmt::format("{} #{} / {} / repetition {} / group {}", j.experiment,
                                    j.experiment_id, j.condition, j.repetition, j.group));

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+
 #include <reports/report.h>
 
 namespace gf::reports {

@@ -4,9 +4,8 @@
 #include <filesystem>
 #include <string>
 
-#include <reports/report.h>
-
 #include <core/status.h>
+#include <reports/report.h>
 
 namespace gf::reports {
 

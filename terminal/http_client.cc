@@ -4,6 +4,7 @@
 
 #include <boost/asio.hpp>
 #include <boost/beast.hpp>
+
 #include <terminal/http_client.h>
 
 namespace gf::terminal {

@@ -9,12 +9,12 @@
 #include <boost/asio.hpp>
 #include <boost/beast.hpp>
 #include <spdlog/spdlog.h>
+
+#include <core/clock.h>
 #include <terminal/assets.h>
 #include <terminal/operator_commands.h>
 #include <terminal/server.h>
 #include <terminal/snapshot.h>
-
-#include <core/clock.h>
 
 namespace gf::terminal {
 namespace {

@@ -1,7 +1,6 @@
-#include <terminal/snapshot.h>
-
 #include <core/high_level_action.h>
 #include <operator_queue/policy.h>
+#include <terminal/snapshot.h>
 
 namespace gf::terminal {
 namespace {

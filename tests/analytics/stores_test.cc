@@ -24,8 +24,8 @@ class StoresTest : public ::testing::Test {
   int64_t OneJob(JobStore& store) {
     auto e = store.AddExperiment({"exp", "x.toml", "text", 7, 1000});
     EXPECT_TRUE(e.ok()) << e.message();
-    auto c = store.AddCondition({*e, "cond", 2, "operator", "kpiece", 300.0, 10.0, "cpu",
-                                 "synthetic", "fifo"});
+    auto c = store.AddCondition(
+        {*e, "cond", 2, "operator", "kpiece", 300.0, 10.0, "cpu", "synthetic", "fifo"});
     EXPECT_TRUE(c.ok()) << c.message();
     EXPECT_TRUE(store.AddJob({"j1", *e, *c, 0, 0, "paper-s1", "{}", 3}).ok());
     return *e;
@@ -134,13 +134,14 @@ TEST_F(StoresTest, ASubmissionBecomesAJobOnce) {
   ASSERT_TRUE(queued.ok() && queued->size() == 1);
   EXPECT_EQ((*queued)[0].scene_name, "paper-s2");
   EXPECT_EQ((*queued)[0].seed, 11u);
-  ASSERT_TRUE((*store)->TakeSubmission((*queued)[0].id, {"j2", experiment, 1, 0, 0, "paper-s2",
-                                                          "{}", 11})
-                  .ok());
+  ASSERT_TRUE(
+      (*store)
+          ->TakeSubmission((*queued)[0].id, {"j2", experiment, 1, 0, 0, "paper-s2", "{}", 11})
+          .ok());
   EXPECT_TRUE((*store)->QueuedSubmissions()->empty());
   // Taken again under a job id already used: refused, and the submission stays taken.
-  EXPECT_FALSE((*store)->TakeSubmission((*queued)[0].id, {"j2", experiment, 1, 0, 0, "x", "{}", 1})
-                   .ok());
+  EXPECT_FALSE(
+      (*store)->TakeSubmission((*queued)[0].id, {"j2", experiment, 1, 0, 0, "x", "{}", 1}).ok());
   EXPECT_EQ((*store)->JobStates(experiment)->size(), 2u);
 }
 

@@ -22,12 +22,12 @@ TEST(RobotGeometryTest, FootprintFollowsThePose) {
 
 TEST(RobotGeometryTest, GraspRegionIsInFrontOfThePalmWithinTheFingers) {
   const Pose2 ee{1.0, 0.0, 0.0};
-  EXPECT_EQ(GraspDistance(ee, {1.0, 0.0}), 0.0);     // on the end-effector point
-  EXPECT_EQ(GraspDistance(ee, {1.04, 0.03}), 0.0);   // near a finger tip, inside
-  EXPECT_EQ(GraspDistance(ee, {1.065, 0.0}), 0.0);   // just past the tips, within 0.07 m
-  EXPECT_NEAR(GraspDistance(ee, {1.09, 0.0}), 0.02, 1e-12);   // 2 cm beyond 0.07 m
-  EXPECT_NEAR(GraspDistance(ee, {1.0, 0.06}), 0.02, 1e-12);   // beside a finger: inside the disc
-  EXPECT_NEAR(GraspDistance(ee, {0.95, 0.0}), 0.01, 1e-12);   // behind the palm face
+  EXPECT_EQ(GraspDistance(ee, {1.0, 0.0}), 0.0);             // on the end-effector point
+  EXPECT_EQ(GraspDistance(ee, {1.04, 0.03}), 0.0);           // near a finger tip, inside
+  EXPECT_EQ(GraspDistance(ee, {1.065, 0.0}), 0.0);           // just past the tips, within 0.07 m
+  EXPECT_NEAR(GraspDistance(ee, {1.09, 0.0}), 0.02, 1e-12);  // 2 cm beyond 0.07 m
+  EXPECT_NEAR(GraspDistance(ee, {1.0, 0.06}), 0.02, 1e-12);  // beside a finger: inside the disc
+  EXPECT_NEAR(GraspDistance(ee, {0.95, 0.0}), 0.01, 1e-12);  // behind the palm face
   // The region turns with the hand.
   EXPECT_EQ(GraspDistance({1.0, 0.0, 1.5707963267948966}, {1.0, 0.04}), 0.0);
   EXPECT_GT(GraspDistance({1.0, 0.0, 1.5707963267948966}, {1.05, 0.0}), 0.0);

@@ -9,12 +9,12 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <terminal/http_client.h>
 #include <tests/support/dds_domain.h>
 #include <tests/support/processes.h>
 
 #include <analytics/database.h>
 #include <idl/ros2.h>
+#include <terminal/http_client.h>
 
 namespace gf {
 namespace {

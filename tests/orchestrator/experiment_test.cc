@@ -23,7 +23,7 @@ TEST(ExperimentTest, TheShippedExperimentsLoad) {
   const auto quick = LoadExperiment(kExperiments / "quick.toml");
   ASSERT_EQ(quick->conditions.size(), 2u);
   EXPECT_EQ(quick->conditions[1].robots, 2);
-  EXPECT_EQ(quick->conditions[1].scenes.size(), 2u);  // relative to the file
+  EXPECT_EQ(quick->conditions[1].scenes.size(), 2u);                 // relative to the file
   EXPECT_EQ(quick->conditions[1].planner, core::PlannerKind::kRrt);  // inherited
 }
 

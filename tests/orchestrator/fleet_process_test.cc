@@ -6,12 +6,12 @@
 #include <thread>
 
 #include <gtest/gtest.h>
-#include <reports/report.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <analytics/database.h>
+#include <reports/report.h>
 
 #include "../support/dds_domain.h"
 #include "../support/processes.h"

@@ -83,7 +83,9 @@ class StopTest : public ::testing::Test {
     return {code, std::chrono::duration<double>(Clock::now() - start).count()};
   }
 
-  std::string Quick() const { return std::string(GUIDEFLEET_SOURCE_DIR) + "/experiments/quick.toml"; }
+  std::string Quick() const {
+    return std::string(GUIDEFLEET_SOURCE_DIR) + "/experiments/quick.toml";
+  }
 
   const gf::testing::ScratchDir dir_{"gf_stop"};
   const std::string db_ = (dir_ / "fleet.db").string();
@@ -110,8 +112,8 @@ TEST_F(StopTest, RunWaitingForExternalWorkersStops) {
 
 TEST_F(StopTest, ARunningExperimentStopsAndItsRunningJobsAreInterrupted) {
   Start({"run", Quick(), "--robots", "2"});
-  ASSERT_TRUE(WaitFor([&] { return Count("SELECT COUNT(*) FROM jobs WHERE status = 'running'") > 0; },
-                      120.0))
+  ASSERT_TRUE(WaitFor(
+      [&] { return Count("SELECT COUNT(*) FROM jobs WHERE status = 'running'") > 0; }, 120.0))
       << Err();
   const auto [code, took_s] = Terminate(15.0);
   EXPECT_EQ(code, 130) << Err();

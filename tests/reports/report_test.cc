@@ -3,6 +3,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
 #include <reports/report.h>
 #include <reports/report_html.h>
 #include <reports/report_json.h>

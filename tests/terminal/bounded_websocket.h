@@ -55,9 +55,8 @@ class BoundedWebSocket {
   }
 
   void Close(double timeout_s = 5.0) {
-    Run(timeout_s, [&](auto done) {
-      ws_.async_close(boost::beast::websocket::close_code::normal, done);
-    });
+    Run(timeout_s,
+        [&](auto done) { ws_.async_close(boost::beast::websocket::close_code::normal, done); });
   }
 
  private:

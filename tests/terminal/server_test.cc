@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
 #include <terminal/http_client.h>
 #include <terminal/server.h>
 

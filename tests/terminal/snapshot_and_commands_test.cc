@@ -1,5 +1,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
 #include <terminal/operator_commands.h>
 #include <terminal/snapshot.h>
 

@@ -122,9 +122,9 @@ TEST(KinodynamicPlannerTest, ReplayRejectsADoctoredPlan) {
   Plan into_wall = r.plan;
   // Sideways into the y_min wall: the robot, or an object it drags along, meets the shelf.
   into_wall.controls.push_back({{0.0, -0.1, 0.0}, 5.0});
-  EXPECT_THAT(ReplayProblem(*model, start.GetState(), into_wall, ReachGoal{}, false),
-              ::testing::AllOf(::testing::HasSubstr("replay: control"),
-                               ::testing::HasSubstr("shelf")));
+  EXPECT_THAT(
+      ReplayProblem(*model, start.GetState(), into_wall, ReachGoal{}, false),
+      ::testing::AllOf(::testing::HasSubstr("replay: control"), ::testing::HasSubstr("shelf")));
 }
 
 TEST(KinodynamicPlannerTest, InvalidStartAndCancel) {

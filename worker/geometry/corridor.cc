@@ -12,7 +12,8 @@ constexpr double kStep = 0.01;
 
 }  // namespace
 
-Corridor StraightReach(const core::Scene& scene, const core::Pose2& robot, const core::Vec2& goal, SweptParts parts) {
+Corridor StraightReach(const core::Scene& scene, const core::Pose2& robot, const core::Vec2& goal,
+                       SweptParts parts) {
   Corridor c;
   c.from = robot;
   const core::Vec2 delta = goal - robot.position();
@@ -27,7 +28,8 @@ Corridor StraightReach(const core::Scene& scene, const core::Pose2& robot, const
   for (int k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) / steps;
     const core::Vec2 p = robot.position() + t * delta;
-    std::vector<core::OrientedBox> footprint = core::RobotFootprint({p.x(), p.y(), robot.yaw + t * turn});
+    std::vector<core::OrientedBox> footprint =
+        core::RobotFootprint({p.x(), p.y(), robot.yaw + t * turn});
     if (parts == SweptParts::kHand) footprint.pop_back();  // the forearm is the last part
     c.sweep.push_back(std::move(footprint));
   }

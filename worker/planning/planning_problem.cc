@@ -2,9 +2,8 @@
 #include <cmath>
 #include <limits>
 
-#include <worker/planning/planning_problem.h>
-
 #include <core/robot_geometry.h>
+#include <worker/planning/planning_problem.h>
 
 namespace gf::worker::planning {
 
@@ -37,7 +36,6 @@ double GoalDistance(const sim::World& world, const Goal& goal) {
   return GoalDistance(goal, world.RobotPose(), world.model().goal_index(),
                       [&world](size_t i) { return world.ObjectPose(i).position(); });
 }
-
 
 std::string_view PlanStatusName(PlanStatus status) {
   switch (status) {
