@@ -25,8 +25,16 @@ function(gf_add_test)
   target_compile_definitions(${ARG_NAME} PRIVATE
     GUIDEFLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GUIDEFLEET_BINARY="$<TARGET_FILE:guidefleet>")
-  gtest_discover_tests(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
-                       DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(${ARG_NAME} PROPERTIES TIMEOUT ${ARG_TIMEOUT} DISCOVERY_TIMEOUT 30)
+  # The labels go on in a CTest include of their own, read after the discovered tests: passed
+  # through gtest_discover_tests, a list ("integration;slow") is split into a label and a stray
+  # property name.
+  set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${ARG_NAME}_labels.cmake)
+  file(WRITE ${labels_file}
+       "if(DEFINED ${ARG_NAME}_TESTS)\n"
+       "  set_tests_properties(\${${ARG_NAME}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\n"
+       "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
 endfunction()
 
 add_subdirectory(core)
