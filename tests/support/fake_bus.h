@@ -81,7 +81,10 @@ class FakeBus final : public idl::Bus {
   int MatchedReaders(idl::Topic) const override { return 1; }
   bool WaitForReaders(idl::Topic, int, double) const override { return true; }
 
-  idl::BusStats stats() const override { return stats_; }
+  idl::BusStats stats() const override {
+    std::lock_guard<std::recursive_mutex> lock(wire_.mutex_);  // counted during deliveries
+    return stats_;
+  }
 
  private:
   friend class FakeWire;
