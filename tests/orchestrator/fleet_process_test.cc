@@ -245,9 +245,13 @@ TEST_F(FleetProcessTest, ServeRunsSubmittedJobsAndStopsCleanlyOnCtrlC) {
   const pid_t submit =
       Start({"submit", "builtin:paper-s1", "--guidance", "none", "--time-limit", "300"});
   ASSERT_EQ(Wait(submit, 30.0), 0);
+  // Running, and the robot's planning state recorded: the job is assigned (and recorded running)
+  // before its worker reports anything, so a stop right after the assignment may come before the
+  // robot's first state.
   ASSERT_TRUE(WaitFor(
       [&](analytics::Database& d) {
-        return Count(d, "SELECT COUNT(*) FROM jobs WHERE status = 'running'") == 1;
+        return Count(d, "SELECT COUNT(*) FROM jobs WHERE status = 'running'") == 1 &&
+               Count(d, "SELECT COUNT(*) FROM robot_states WHERE robot_id = 'r1'") > 0;
       },
       60.0))
       << "serve said:\n"
