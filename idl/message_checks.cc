@@ -13,44 +13,102 @@ bool Finite(std::initializer_list<double> values) {
   return true;
 }
 
-bool IdOk(const std::string& id) { return !id.empty() && id.size() <= kMaxIdLength; }
+bool Text(std::initializer_list<const std::string*> texts) {
+  for (const std::string* t : texts) {
+    if (!ValidUtf8(*t)) return false;
+  }
+  return true;
+}
+
+bool IdOk(const std::string& id) {
+  return !id.empty() && id.size() <= kMaxIdLength && ValidUtf8(id);
+}
 
 bool HeaderOk(const MessageHeader& h) { return IdOk(h.robot_id) && h.seq != 0; }
 
 }  // namespace
 
-bool WellFormed(const WorkerAnnouncement& m) { return HeaderOk(m.header); }
-
-bool WellFormed(const JobAssignment& m) {
-  return HeaderOk(m.header) && IdOk(m.job_id) && Finite({m.time_limit_s, m.push_time_limit_s}) &&
-         m.time_limit_s > 0.0 && m.push_time_limit_s > 0.0;
+bool ValidUtf8(std::string_view text) {
+  size_t i = 0;
+  const size_t n = text.size();
+  while (i < n) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    size_t extra = 0;
+    uint32_t code = 0;
+    if (c >= 0xC2 && c <= 0xDF) {
+      extra = 1;
+      code = c & 0x1F;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      extra = 2;
+      code = c & 0x0F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      extra = 3;
+      code = c & 0x07;
+    } else {
+      return false;  // a continuation byte first, an overlong 2-byte lead, or above U+10FFFF
+    }
+    if (n - i <= extra) return false;
+    for (size_t k = 1; k <= extra; ++k) {
+      const auto cc = static_cast<unsigned char>(text[i + k]);
+      if ((cc & 0xC0) != 0x80) return false;
+      code = (code << 6) | (cc & 0x3F);
+    }
+    if ((extra == 2 && code < 0x800) || (extra == 3 && code < 0x10000) || code > 0x10FFFF ||
+        (code >= 0xD800 && code <= 0xDFFF)) {
+      return false;
+    }
+    i += extra + 1;
+  }
+  return true;
 }
 
-bool WellFormed(const JobCancel& m) { return HeaderOk(m.header) && IdOk(m.job_id); }
+bool WellFormed(const WorkerAnnouncement& m) {
+  return HeaderOk(m.header) && Text({&m.backend, &m.version});
+}
+
+bool WellFormed(const JobAssignment& m) {
+  return HeaderOk(m.header) && IdOk(m.job_id) && Text({&m.scene_json}) &&
+         Finite({m.time_limit_s, m.push_time_limit_s}) && m.time_limit_s > 0.0 &&
+         m.push_time_limit_s > 0.0;
+}
+
+bool WellFormed(const JobCancel& m) {
+  return HeaderOk(m.header) && IdOk(m.job_id) && Text({&m.reason});
+}
 
 bool WellFormed(const RobotStatus& m) {
-  return HeaderOk(m.header) && Finite({m.used_s, m.budget_s});
+  return HeaderOk(m.header) && Text({&m.job_id, &m.phase, &m.fault}) &&
+         Finite({m.used_s, m.budget_s});
 }
 
 bool WellFormed(const GuidanceRequest& m) {
-  return HeaderOk(m.header) && IdOk(m.request_id) && Finite({m.time_left_s});
+  return HeaderOk(m.header) && IdOk(m.request_id) &&
+         Text({&m.job_id, &m.observation_json, &m.last_outcome}) && Finite({m.time_left_s});
 }
 
 bool WellFormed(const GuidanceAnswer& m) {
-  return HeaderOk(m.header) && IdOk(m.request_id) && Finite({m.x, m.y}) &&
-         (m.reach || !m.object.empty());
+  return HeaderOk(m.header) && IdOk(m.request_id) && Text({&m.object, &m.operator_id}) &&
+         Finite({m.x, m.y}) && (m.reach || !m.object.empty());
 }
 
-bool WellFormed(const RequestWithdrawal& m) { return HeaderOk(m.header) && IdOk(m.request_id); }
+bool WellFormed(const RequestWithdrawal& m) {
+  return HeaderOk(m.header) && IdOk(m.request_id) && Text({&m.reason});
+}
 
-bool WellFormed(const ActionReport& m) { return HeaderOk(m.header) && IdOk(m.job_id); }
+bool WellFormed(const ActionReport& m) {
+  return HeaderOk(m.header) && IdOk(m.job_id) && Text({&m.request_id, &m.action_json});
+}
 
 bool WellFormed(const JobResult& m) {
-  return HeaderOk(m.header) && IdOk(m.job_id) && !m.result_json.empty();
+  return HeaderOk(m.header) && IdOk(m.job_id) && !m.result_json.empty() && Text({&m.result_json});
 }
 
 bool WellFormed(const PoseSample& m) {
-  if (!HeaderOk(m.header) || !Finite({m.robot_x, m.robot_y, m.robot_yaw}) ||
+  if (!HeaderOk(m.header) || !Text({&m.job_id}) || !Finite({m.robot_x, m.robot_y, m.robot_yaw}) ||
       m.objects_xy.size() % 2 != 0) {
     return false;
   }

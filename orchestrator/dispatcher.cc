@@ -33,7 +33,14 @@ void Dispatcher::Step(double timeout_s) {
             d.job, finished->robot_id, finished->result_json,
             by_operator ? std::optional<double>(finished->operator_time_s) : std::nullopt);
         !s.ok()) {
+      // A result that cannot be recorded (malformed, or the database refused it): the job is
+      // interrupted with the reason, so that the ledger stays true and --resume runs it again.
       spdlog::error("{}", s.message());
+      d.job.status = "interrupted";
+      ledger_.MarkInterrupted(d.job, finished->robot_id, s.message());
+      ++interrupted_;
+      running_.erase(it);
+      return;
     }
     ++done_;
     progress_("finished " + d.job.id + " on " + finished->robot_id);

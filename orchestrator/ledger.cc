@@ -110,13 +110,20 @@ core::Status Ledger::MarkRunning(const JobSpec& job, const std::string& robot_id
   return store_->MarkJobRunning(job.id, robot_id, job.attempts, clock_.NowNs());
 }
 
-core::Status Ledger::MarkDone(const JobSpec& job, const std::string& robot_id,
-                              const std::string& result_json,
-                              std::optional<double> operator_time_s) {
-  const nlohmann::json r = nlohmann::json::parse(result_json, nullptr, false);
-  if (!r.is_object())
-    return core::Status::Error("job " + job.id + ": the result is not a JSON object");
-  analytics::JobResultRecord record;
+namespace {
+
+struct ResultRows {
+  analytics::JobResultRecord result;
+  std::vector<analytics::PlanningCallRecord> calls;
+};
+
+// What a robot's result record (an object) puts in the database; throws
+// nlohmann::json::exception when a field has the wrong type.
+ResultRows ReadResult(const JobSpec& job, const std::string& robot_id, const nlohmann::json& r,
+                      const std::string& result_json, std::optional<double> operator_time_s,
+                      int64_t now_ns) {
+  ResultRows rows;
+  analytics::JobResultRecord& record = rows.result;
   record.job_id = job.id;
   record.attempt = job.attempts;
   record.robot_id = robot_id;
@@ -129,16 +136,32 @@ core::Status Ledger::MarkDone(const JobSpec& job, const std::string& robot_id,
   record.actions_proposed = r.value("actions_proposed", 0);
   record.actions_succeeded = r.value("actions_succeeded", 0);
   record.result_json = result_json;
-  record.recorded_ns = clock_.NowNs();
-  std::vector<analytics::PlanningCallRecord> calls;
+  record.recorded_ns = now_ns;
   if (r.contains("planning_calls") && r["planning_calls"].is_array()) {
     const std::string planner = r.value("planner", std::string());
     for (const auto& call : r["planning_calls"]) {
-      calls.push_back({call.value("phase", std::string()), planner, call.value("duration_s", 0.0),
-                       call.value("status", std::string())});
+      rows.calls.push_back({call.value("phase", std::string()), planner,
+                            call.value("duration_s", 0.0), call.value("status", std::string())});
     }
   }
-  return store_->SaveResult(record, calls);
+  return rows;
+}
+
+}  // namespace
+
+core::Status Ledger::MarkDone(const JobSpec& job, const std::string& robot_id,
+                              const std::string& result_json,
+                              std::optional<double> operator_time_s) {
+  const nlohmann::json r = nlohmann::json::parse(result_json, nullptr, false);
+  if (!r.is_object())
+    return core::Status::Error("job " + job.id + ": the result is not a JSON object");
+  try {
+    const ResultRows rows =
+        ReadResult(job, robot_id, r, result_json, operator_time_s, clock_.NowNs());
+    return store_->SaveResult(rows.result, rows.calls);
+  } catch (const nlohmann::json::exception& e) {
+    return core::Status::Error("job " + job.id + ": malformed result: " + e.what());
+  }
 }
 
 core::Status Ledger::MarkInterrupted(const JobSpec& job, const std::string& robot_id,

@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <terminal/operator_commands.h>
 
 namespace gf::terminal {
@@ -61,17 +63,56 @@ core::Status Execute(orchestrator::OperatorClient& client, const std::string& op
                              "\"; expected claim, answer, later, drawn or policy");
 }
 
+// How deeply arrays and objects nest in `text` (JSON), counted without parsing it; stops
+// counting past `limit`.
+int NestingDepth(const std::string& text, int limit) {
+  int depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped) {
+        escaped = false;
+      } else if (c == '\\') {
+        escaped = true;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+      if (deepest > limit) break;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
 }  // namespace
 
 json RunCommand(orchestrator::OperatorClient& client, const std::string& operator_id,
                 const std::string& text, bool watch_only) {
   json reply = {{"type", "result"}, {"ok", false}};
+  if (text.size() > kMaxCommandBytes) {
+    reply["error"] = "a command is at most " + std::to_string(kMaxCommandBytes) + " bytes";
+    return reply;
+  }
+  if (NestingDepth(text, kMaxCommandDepth) > kMaxCommandDepth) {
+    reply["error"] = "a command nests at most " + std::to_string(kMaxCommandDepth) + " levels";
+    return reply;
+  }
   const json command = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (command.is_discarded() || !command.is_object()) {
     reply["error"] = "a command must be a JSON object";
     return reply;
   }
-  if (command.contains("seq")) reply["seq"] = command["seq"];
+  if (command.contains("seq")) {
+    const json& seq = command["seq"];
+    if (seq.is_number() || (seq.is_string() && seq.get<std::string>().size() <= 64)) {
+      reply["seq"] = seq;
+    }
+  }
   if (!command.contains("op") || !command["op"].is_string()) {
     reply["error"] = "a command needs \"op\"";
     return reply;

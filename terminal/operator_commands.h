@@ -22,8 +22,13 @@
 
 namespace gf::terminal {
 
-// Parses and carries out one command for `operator_id`; never throws: malformed commands get a
-// reply with ok false and the reason.
+// A command is at most this long, and nested at most this deep (arrays and objects).
+inline constexpr size_t kMaxCommandBytes = 64 * 1024;
+inline constexpr int kMaxCommandDepth = 8;
+
+// Parses and carries out one command for `operator_id`; never throws: malformed commands (not an
+// object, too long, too deeply nested, a field of the wrong type) get a reply with ok false and
+// the reason. Only a number or a short string is echoed as "seq".
 // A page that only watches may report what it drew and nothing else.
 nlohmann::json RunCommand(orchestrator::OperatorClient& client, const std::string& operator_id,
                           const std::string& text, bool watch_only = false);

@@ -12,6 +12,7 @@
 
 #include <core/clock.h>
 #include <terminal/assets.h>
+#include <terminal/json_text.h>
 #include <terminal/operator_commands.h>
 #include <terminal/server.h>
 #include <terminal/snapshot.h>
@@ -188,13 +189,14 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 void WsSession::Run(http::request<http::string_body> request) {
   beast::get_lowest_layer(ws_).expires_never();
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+  ws_.read_message_max(kMaxCommandBytes);  // a longer message closes the page's connection
   ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
     if (ec) return;
     self->server_.Register(self);
     spdlog::info("terminal: operator {} connected", self->operator_id_);
     nlohmann::json hello = {
         {"type", "hello"}, {"operator", self->operator_id_}, {"watch", self->watch_}};
-    self->Send(std::make_shared<const std::string>(hello.dump()));
+    self->Send(std::make_shared<const std::string>(JsonText(hello)));
     self->Send(self->server_.CurrentSnapshot());
     self->DoRead();
   });
@@ -211,7 +213,7 @@ void WsSession::DoRead() {
     const nlohmann::json reply =
         RunCommand(self->server_.client(), self->operator_id_, text, self->watch_);
     if (reply.value("op", "") != "drawn" || !reply.value("ok", false))
-      self->Send(std::make_shared<const std::string>(reply.dump()));
+      self->Send(std::make_shared<const std::string>(JsonText(reply)));
     self->DoRead();
   });
 }
@@ -276,10 +278,9 @@ void Server::Accept() {
 }
 
 std::shared_ptr<const std::string> Server::CurrentSnapshot() {
-  return std::make_shared<const std::string>(Snapshot(client_.OpenRequests(),
-                                                      client_.RecentlyClosed(), view_.Robots(),
-                                                      client_.policy(), core::UnixTimeNs())
-                                                 .dump());
+  return std::make_shared<const std::string>(
+      JsonText(Snapshot(client_.OpenRequests(), client_.RecentlyClosed(), view_.Robots(),
+                        client_.policy(), core::UnixTimeNs())));
 }
 
 void Server::BroadcastLoop(orchestrator::FleetVersion sent) {
@@ -296,10 +297,16 @@ void Server::BroadcastLoop(orchestrator::FleetVersion sent) {
     }
     sent = now;
     last = Clock::now();
-    auto frame = CurrentSnapshot();
-    net::post(ioc_, [this, frame] {
-      for (const auto& s : sessions_) s->Send(frame);
-    });
+    // The thread's top level: a snapshot that cannot be made is logged and skipped; the pages
+    // get the next one.
+    try {
+      auto frame = CurrentSnapshot();
+      net::post(ioc_, [this, frame] {
+        for (const auto& s : sessions_) s->Send(frame);
+      });
+    } catch (const std::exception& e) {
+      spdlog::error("terminal: a snapshot for the pages failed: {}", e.what());
+    }
   }
 }
 
@@ -338,7 +345,7 @@ http::response<http::string_body> Server::Handle(const http::request<http::strin
     if (name.empty()) name = "cli";
     const nlohmann::json reply = RunCommand(client_, name, request.body());
     return respond(reply.value("ok", false) ? http::status::ok : http::status::conflict,
-                   "application/json", reply.dump());
+                   "application/json", JsonText(reply));
   }
   return respond(http::status::not_found, "text/plain", "no such page: " + path + "\n");
 }

@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <terminal/json_text.h>
 #include <terminal/operator_commands.h>
 #include <terminal/snapshot.h>
 
@@ -11,6 +12,7 @@ namespace {
 
 using nlohmann::json;
 using ::testing::HasSubstr;
+using ::testing::Not;
 constexpr int64_t kSecond = 1'000'000'000;
 
 TEST(SnapshotTest, ListsRequestsInTheGivenOrderWithLiveTimes) {
@@ -97,6 +99,39 @@ TEST_F(CommandsTest, MalformedCommandsAreRefusedWithTheReason) {
               HasSubstr("\"reach\" must be true or false"));
   EXPECT_THAT(error(R"({"op": "drawn", "request_ids": "a"})"), HasSubstr("must be an array"));
   EXPECT_TRUE(fleet.answers().empty());
+}
+
+// The attacks of issue 13 on the command protocol: a 200 KB command of nested arrays in "seq"
+// (it overflowed the stack when copied and dumped), an oversized one, a seq not worth echoing.
+TEST_F(CommandsTest, HostileCommandsAreRefusedWithoutHarm) {
+  auto nested = [](int levels) {
+    return R"({"op": "claim", "request_id": "a", "seq": )" + std::string(levels, '[') +
+           std::string(levels, ']') + "}";
+  };
+  json reply = Run("op", nested(100'000));  // 200 KB
+  EXPECT_FALSE(reply["ok"].get<bool>());
+  EXPECT_THAT(reply.value("error", ""), HasSubstr("at most 65536 bytes"));
+  reply = Run("op", nested(30'000));  // 60 KB: within the size, far too deep
+  EXPECT_FALSE(reply["ok"].get<bool>());
+  EXPECT_THAT(reply.value("error", ""), HasSubstr("at most 8 levels"));
+  reply = Run("op", R"({"op": "claim", "request_id": "a", "seq": [[[[[[[[[1]]]]]]]]]})");
+  EXPECT_THAT(reply.value("error", ""), HasSubstr("at most 8 levels"));
+  // Brackets inside strings are text, not nesting.
+  reply = Run("op", R"({"op": "claim", "request_id": "[[[[[[[[[[a]]]]]]]]]]", "seq": 1})");
+  EXPECT_THAT(reply.value("error", ""), Not(HasSubstr("levels")));
+  const std::string huge =
+      R"({"op": "claim", "request_id": ")" + std::string(70'000, 'a') + R"("})";
+  EXPECT_THAT(Run("op", huge).value("error", ""), HasSubstr("at most 65536 bytes"));
+  reply = Run("op", R"({"op": "claim", "request_id": "a", "seq": {"big": [1, 2, 3]}})");
+  EXPECT_TRUE(reply["ok"].get<bool>()) << reply.dump();
+  EXPECT_FALSE(reply.contains("seq"));  // only numbers and short strings are echoed
+  EXPECT_TRUE(fleet.answers().empty());
+}
+
+TEST(JsonTextTest, InvalidUtf8BecomesReplacementCharactersInsteadOfAnException) {
+  const json doc = {{"robot_id", "r\xff"}, {"ok", true}};
+  EXPECT_THROW((void)doc.dump(), json::exception);
+  EXPECT_EQ(JsonText(doc), "{\"ok\":true,\"robot_id\":\"r\xef\xbf\xbd\"}");
 }
 
 TEST_F(CommandsTest, RepliesEchoTheSequenceNumber) {
