@@ -18,6 +18,7 @@
 #include <core/clock.h>
 #include <core/statistics.h>
 #include <sim/builtin_scenes.h>
+#include <sim/world.h>
 #include <worker/guidance/guidance_factory.h>
 
 namespace gf::cli {
@@ -68,7 +69,9 @@ core::Result<std::vector<Config>> ParseConfigs(const std::string& list) {
   return configs;
 }
 
-core::Result<std::vector<core::Scene>> LoadScenes(const std::string& where) {
+// The scenes of `where` (builtin, or a directory of scene files), with --hand's hand if given.
+core::Result<std::vector<core::Scene>> LoadScenes(const std::string& where,
+                                                  const RunOptions& hand) {
   std::vector<std::string> specs;
   if (where == "builtin") {
     for (const auto& s : sim::BuiltinScenes())
@@ -90,7 +93,7 @@ core::Result<std::vector<core::Scene>> LoadScenes(const std::string& where) {
   for (const std::string& spec : specs) {
     auto scene = sim::LoadSceneSpec(spec);
     if (!scene.ok()) return scene.status();
-    scenes.push_back(std::move(scene).value());
+    scenes.push_back(hand.WithHand(std::move(scene).value()));
   }
   return scenes;
 }
@@ -144,6 +147,29 @@ void PrintTables(const std::vector<core::Scene>& scenes, const std::vector<Confi
     }
     fmt::print("\n");
   }
+  // How much each configuration searched and which rules its searches ran into.
+  fmt::print("\nPropagations per run and the share each validity rule rejected\n");
+  fmt::print("{:<16} {:>14}", "guidance+planner", "propagations");
+  for (const auto& [violation, name] : sim::kViolationNames.entries()) {
+    if (violation != sim::Violation::kNone) fmt::print(" {:>20}", name);
+  }
+  fmt::print("\n");
+  for (size_t c = 0; c < configs.size(); ++c) {
+    sim::PropagationCounts total;
+    std::vector<double> per_run;
+    for (size_t j = 0; j < jobs.size(); ++j) {
+      if (jobs[j].config != c) continue;
+      total += results[j].counts;
+      per_run.push_back(static_cast<double>(results[j].counts.propagations));
+    }
+    fmt::print("{:<16} {:>14}", configs[c].label(), MeanSd(per_run, 0));
+    for (const auto& [violation, name] : sim::kViolationNames.entries()) {
+      if (violation == sim::Violation::kNone) continue;
+      fmt::print(" {:>19.1f}%", 100.0 * static_cast<double>(total.Rejected(violation)) /
+                                    static_cast<double>(std::max<uint64_t>(1, total.propagations)));
+    }
+    fmt::print("\n");
+  }
   // How runs failed, per configuration.
   fmt::print("\nFailures by kind\n");
   for (size_t c = 0; c < configs.size(); ++c) {
@@ -167,19 +193,29 @@ void WriteCsv(const std::string& path, const std::vector<core::Scene>& scenes,
               const std::vector<Config>& configs, const std::vector<Job>& jobs,
               const std::vector<worker::grtc::RunResult>& results) {
   std::ofstream out(path);
-  out << "scene,guidance,planner,run,seed,budget_clock,time_limit_s,success,failure,planning_time_"
-         "s,guidance_time_s,"
-         "approach_s,push_s,reach_s,actions_proposed,actions_succeeded,reach_status,wall_time_s\n";
+  out << "scene,hand,physics,guidance,planner,run,seed,budget_clock,time_limit_s,success,failure,"
+         "planning_time_s,guidance_time_s,approach_s,push_s,reach_s,actions_proposed,actions_"
+         "succeeded,reach_status,wall_time_s,propagations";
+  for (const auto& [violation, name] : sim::kViolationNames.entries()) {
+    if (violation != sim::Violation::kNone) out << ",rejected_" << name;
+  }
+  out << "\n";
   for (size_t j = 0; j < jobs.size(); ++j) {
     const auto& r = results[j];
     out << fmt::format(
-        "{},{},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{:.3f}\n",
-        scenes[jobs[j].scene].name, configs[jobs[j].config].guidance,
+        "{},{},\"{}\",{},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{:.3f},{"
+        "}",
+        scenes[jobs[j].scene].name, r.hand, r.physics, configs[jobs[j].config].guidance,
         configs[jobs[j].config].planner, jobs[j].run, r.seed, core::kBudgetClockNames.Name(r.clock),
         r.time_limit_s, r.success ? 1 : 0,
         r.success ? "" : std::string(worker::grtc::RunFailureName(r.failure)), r.planning_time_s,
         r.guidance_time_s, r.phases.approach_s, r.phases.push_s, r.phases.reach_s,
-        r.actions_proposed, r.actions_succeeded, r.reach_status, r.wall_time_s);
+        r.actions_proposed, r.actions_succeeded, r.reach_status, r.wall_time_s,
+        r.counts.propagations);
+    for (const auto& [violation, name] : sim::kViolationNames.entries()) {
+      if (violation != sim::Violation::kNone) out << ',' << r.counts.Rejected(violation);
+    }
+    out << '\n';
   }
 }
 
@@ -189,7 +225,7 @@ int RunBench(const BenchArgs& args) {
     fmt::print(stderr, "guidefleet bench planners: {}\n", configs.message());
     return 2;
   }
-  auto scenes = LoadScenes(args.scenes);
+  auto scenes = LoadScenes(args.scenes, args.run);
   if (!scenes.ok()) {
     fmt::print(stderr, "guidefleet bench planners: {}\n", scenes.message());
     return 2;
@@ -208,9 +244,10 @@ int RunBench(const BenchArgs& args) {
   }
   fmt::print(stderr,
              "{} runs: {} scenes x {} runs x {} configurations, T_overall {:.0f} s on the {} "
-             "clock, {} jobs at once\n",
+             "clock, {} jobs at once; {} hand, physics {}\n",
              jobs.size(), scenes->size(), args.runs, configs->size(), args.run.time_limit_s,
-             args.run.budget_clock, args.jobs);
+             args.run.budget_clock, args.jobs,
+             args.run.hand.empty() ? "the scenes'" : args.run.hand, args.run.Physics().Describe());
   std::vector<worker::grtc::RunResult> results(jobs.size());
   std::atomic<size_t> next{0};
   std::atomic<size_t> done{0};
@@ -223,7 +260,7 @@ int RunBench(const BenchArgs& args) {
       const Config& config = (*configs)[job.config];
       const uint64_t seed = args.run.seed + static_cast<uint64_t>(job.run);
       auto source = worker::guidance::MakeGuidance(config.guidance, scene, seed);
-      auto model = sim::WorldModel::Create(scene, sim::PhysicsSettings::Fast());
+      auto model = sim::WorldModel::Create(scene, args.run.Physics());
       results[j] = worker::grtc::RunGrtc(**model, **source, args.run.ToGrtc(config.planner, seed));
       const size_t finished = ++done;
       const double elapsed = core::WallSeconds() - started;

@@ -83,20 +83,22 @@ void PrintSummary(const worker::grtc::RunResult& r, const core::Scene& scene) {
       "{:.1f} s; seed {}\n",
       r.phases.guidance_s, r.phases.approach_s, r.phases.push_s, r.phases.reach_s, r.wall_time_s,
       r.seed);
+  fmt::print("  {} hand, physics {}\n  {}\n", r.hand, r.physics, sim::DescribeCounts(r.counts));
 }
 
 int RunPlan(const PlanArgs& args) {
-  const core::Result<core::Scene> scene = sim::LoadSceneSpec(args.scene);
-  if (!scene.ok()) {
-    fmt::print(stderr, "{}\n", scene.message());
+  const core::Result<core::Scene> loaded = sim::LoadSceneSpec(args.scene);
+  if (!loaded.ok()) {
+    fmt::print(stderr, "{}\n", loaded.message());
     return 2;
   }
+  const core::Result<core::Scene> scene = args.run.WithHand(*loaded);
   auto source = worker::guidance::MakeGuidance(args.guidance, *scene, args.run.seed);
   if (!source.ok()) {
     fmt::print(stderr, "guidefleet plan: --guidance: {}\n", source.message());
     return 2;
   }
-  auto model = sim::WorldModel::Create(*scene, sim::PhysicsSettings::Fast());
+  auto model = sim::WorldModel::Create(*scene, args.run.Physics());
   if (!model.ok()) {
     fmt::print(stderr, "guidefleet plan: {}\n", model.message());
     return 1;
@@ -105,9 +107,10 @@ int RunPlan(const PlanArgs& args) {
   ConsoleProgress progress;
   fmt::print(stderr,
              "{}: Guided-RTC with {} guidance and {}, T_overall {:.0f} s, T_pushing {:.0f} s ({} "
-             "clock), seed {}\n",
+             "clock), seed {}; {} hand, physics {}\n",
              scene->name, (*source)->Name(), args.run.planner, options.time_limit_s,
-             options.push_time_limit_s, core::kBudgetClockNames.Name(options.clock), options.seed);
+             options.push_time_limit_s, core::kBudgetClockNames.Name(options.clock), options.seed,
+             core::kHandNames.Name(scene->hand), (*model)->settings().Describe());
   const worker::grtc::RunResult result =
       worker::grtc::RunGrtc(**model, **source, options, &progress);
   if (args.json) {

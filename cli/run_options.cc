@@ -44,6 +44,26 @@ void RunOptions::Register(CLI::App& app, bool with_planner) {
                  "Reality gap: observation noise on object positions (m, sd)")
       ->check(CLI::Range(0.0, 0.05))
       ->capture_default_str();
+  app.add_option("--physics", physics,
+                 "Physics the planners simulate with: fast (ours, dt 6.25 ms) or authors (the "
+                 "prototype's dt 1 ms, exact contacts); recorded with each run")
+      ->check(CLI::IsMember(core::kPhysicsNames.Names()))
+      ->capture_default_str();
+  app.add_option("--hand", hand,
+                 "The robot's hand, instead of the scene's (prototype unless the scene names "
+                 "one): " +
+                     core::kHandNames.List() + "; recorded with each run")
+      ->check(CLI::IsMember(core::kHandNames.Names()));
+}
+
+sim::PhysicsSettings RunOptions::Physics() const {
+  return sim::PhysicsSettings::Of(
+      core::kPhysicsNames.Parse(physics).value_or(core::PhysicsKind::kFast));
+}
+
+core::Scene RunOptions::WithHand(core::Scene scene) const {
+  if (auto kind = core::kHandNames.Parse(hand)) scene.hand = *kind;
+  return scene;
 }
 
 worker::grtc::GrtcOptions RunOptions::ToGrtc(const std::string& planner_name,

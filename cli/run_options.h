@@ -1,10 +1,13 @@
 // The options that `guidefleet plan` and `guidefleet bench planners` share: planner limits, budget
-// clock, seeds, threads, the reality gap. Registered once, read into a GrtcOptions.
+// clock, seeds, threads, the reality gap, the physics and the robot's hand. Registered once, read
+// into a GrtcOptions, a PhysicsSettings and the scene.
 #pragma once
 
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <core/scene.h>
+#include <sim/physics_settings.h>
 #include <worker/grtc/grtc.h>
 
 namespace gf::cli {
@@ -21,6 +24,13 @@ struct RunOptions {
   double friction_scale = 1.0;
   double mass_scale = 1.0;
   double pose_noise_m = 0.0;
+  std::string physics = "fast";
+  std::string hand;  // empty: the scene's own
+
+  // The physics settings the planners simulate with (--physics).
+  sim::PhysicsSettings Physics() const;
+  // `scene` with --hand's hand when one was given.
+  core::Scene WithHand(core::Scene scene) const;
 
   // `with_planner`: whether --planner is registered (bench takes a list instead).
   void Register(CLI::App& app, bool with_planner);

@@ -141,6 +141,7 @@ struct FidelityArgs {
   uint64_t seed = 100;
   double timestep_s = 0.0;  // 0: the fast settings' own
   bool exact_contacts = false;
+  std::string hand;  // empty: the scenes' own
 };
 
 int RunFidelity(const FidelityArgs& args) {
@@ -157,6 +158,7 @@ int RunFidelity(const FidelityArgs& args) {
       return 1;
     }
     scenes.push_back(std::move(scene).value());
+    if (auto hand = core::kHandNames.Parse(args.hand)) scenes.back().hand = *hand;
   }
   sim::PhysicsSettings candidate = sim::PhysicsSettings::Fast();
   if (args.timestep_s > 0.0) candidate.timestep_s = args.timestep_s;
@@ -177,6 +179,9 @@ int RunFidelity(const FidelityArgs& args) {
   }
   fmt::print("{} pushes, {} well-conditioned (reference reproduces itself within {:.1f} mm)\n",
              report.cases.size(), report.well_conditioned, 1000.0 * sim::kConditionedTolerance);
+  size_t within = 0;
+  for (const auto& c : report.cases) within += c.well_conditioned() && c.candidate_error_m <= 0.01;
+  fmt::print("well-conditioned pushes within 1 cm: {} of {}\n", within, report.well_conditioned);
   fmt::print("largest error, well-conditioned pushes: {:.1f} mm; all pushes: {:.1f} mm\n",
              1000.0 * report.worst_conditioned_error_m, 1000.0 * report.worst_error_m);
   fmt::print("wall time: reference {:.2f} s, candidate {:.2f} s ({:.1f}x)\n",
@@ -227,6 +232,10 @@ void RegisterSimCommands(CLI::App& root, int& exit_code) {
       ->check(CLI::Range(1e-4, 0.02));
   fidelity->add_flag("--exact-contacts", fid_args->exact_contacts,
                      "Candidate without sphere proxies");
+  fidelity
+      ->add_option("--hand", fid_args->hand,
+                   "The robot's hand, instead of the scenes' own: " + core::kHandNames.List())
+      ->check(CLI::IsMember(core::kHandNames.Names()));
   fidelity->callback([fid_args, &exit_code] { exit_code = RunFidelity(*fid_args); });
 }
 

@@ -32,6 +32,8 @@ class EnumNames {
     }
     return std::nullopt;
   }
+  // Every (value, name), in the table's order.
+  constexpr const std::array<Entry, N>& entries() const { return entries_; }
   // Every name, in the table's order (for CLI11's IsMember).
   std::vector<std::string> Names() const {
     std::vector<std::string> out;

@@ -1,5 +1,6 @@
 // The choices a fleet job runs with, as enums with one table of names each (core/enum_names.h):
-// its low-level planner, where its high-level actions come from, and who the operator is.
+// its low-level planner, its physics, where its high-level actions come from, and who the operator
+// is.
 #pragma once
 
 #include <core/enum_names.h>
@@ -10,6 +11,12 @@ namespace gf::core {
 enum class PlannerKind { kRrt, kKpiece };
 inline constexpr EnumNames<PlannerKind, 2> kPlannerNames{
     {{{PlannerKind::kRrt, "rrt"}, {PlannerKind::kKpiece, "kpiece"}}}};
+
+// The physics settings its planners simulate with (sim::PhysicsSettings::Of): ours, or the
+// authors' prototype's (docs/physics.md).
+enum class PhysicsKind { kFast, kAuthors };
+inline constexpr EnumNames<PhysicsKind, 2> kPhysicsNames{
+    {{{PhysicsKind::kFast, "fast"}, {PhysicsKind::kAuthors, "authors"}}}};
 
 // Where a fleet job's high-level actions come from: the operators through the queue, the paper's
 // heuristic, NAMO, or none (plain kinodynamic planning).

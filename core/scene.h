@@ -1,5 +1,6 @@
 // Scene: the value type of one reaching-through-clutter problem, as read from a scene file
-// (docs/scene-format.md): the shelf, the robot's start (its end-effector pose) and the objects.
+// (docs/scene-format.md): the shelf, the robot's start (its end-effector pose) and hand, and the
+// objects.
 // Plus the derived geometry every module agrees on: the shelf interior, its walls, each object's
 // footprint and the direction that faces into the shelf. Units: metres, radians, kilograms.
 #pragma once
@@ -11,6 +12,7 @@
 
 #include <core/geometry2d.h>
 #include <core/pose2.h>
+#include <core/robot_geometry.h>
 
 namespace gf::core {
 
@@ -57,7 +59,8 @@ struct Scene {
   std::string name;
   std::string source;  // optional provenance; empty when absent
   Shelf shelf;
-  Pose2 robot;  // the end-effector pose at the start
+  Pose2 robot;                           // the end-effector pose at the start
+  HandKind hand = HandKind::kPrototype;  // the robot's gripper (core/robot_geometry.h)
   std::vector<SceneObject> objects;
 };
 

@@ -30,7 +30,7 @@ ExecutionMonitor::ExecutionMonitor(const core::Scene& scene, MonitorLimits limit
       walls_(core::Walls(scene.shelf)) {
   for (const core::Pose2& pose : predicted_.robot) {
     double clearance = std::numeric_limits<double>::infinity();
-    for (const core::OrientedBox& part : core::RobotFootprint(pose)) {
+    for (const core::OrientedBox& part : core::RobotFootprint(scene_.hand, pose)) {
       for (const core::Wall& wall : walls_)
         clearance = std::min(clearance, core::Gap(part, wall.box));
     }
@@ -39,18 +39,19 @@ ExecutionMonitor::ExecutionMonitor(const core::Scene& scene, MonitorLimits limit
 }
 
 Verdict ExecutionMonitor::CheckWalls(const core::Pose2& robot, double threshold_m) const {
-  const std::vector<core::OrientedBox> parts = core::RobotFootprint(robot);
+  const std::vector<core::OrientedBox> parts = core::RobotFootprint(scene_.hand, robot);
   for (size_t p = 0; p < parts.size(); ++p) {
     for (const core::Wall& wall : walls_) {
       const double gap = core::Gap(parts[p], wall.box);
       if (gap < threshold_m) {
         return {worker::grtc::ExecutionFailure::kHitShelf,
-                gap <= 0.0 ? fmt::format("the {} hit the {} wall", core::kRobotParts[p].name,
-                                         core::SideName(wall.side))
-                           : fmt::format("the {} came within {:.1f} mm of the {} wall (limit "
-                                         "{:.1f} mm)",
-                                         core::kRobotParts[p].name, gap * 1e3,
-                                         core::SideName(wall.side), threshold_m * 1e3)};
+                gap <= 0.0
+                    ? fmt::format("the {} hit the {} wall", core::Hand(scene_.hand).parts[p].name,
+                                  core::SideName(wall.side))
+                    : fmt::format("the {} came within {:.1f} mm of the {} wall (limit "
+                                  "{:.1f} mm)",
+                                  core::Hand(scene_.hand).parts[p].name, gap * 1e3,
+                                  core::SideName(wall.side), threshold_m * 1e3)};
       }
     }
   }

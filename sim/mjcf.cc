@@ -90,7 +90,7 @@ void AddRobot(Xml& xml, const core::Scene& scene) {
       << kRobotArmature << "\"/>\n"
       << "      <inertial pos=\"0 0 " << z << "\" mass=\"" << kRobotMass
       << "\" diaginertia=\"1 1 1\"/>\n";
-  for (const core::RobotPart& part : core::kRobotParts) {
+  for (const core::RobotPart& part : core::Hand(scene.hand).parts) {
     xml << "      <geom name=\"robot_" << part.name << "\" type=\"box\" pos=\""
         << 0.5 * (part.x_min + part.x_max) << ' ' << 0.5 * (part.y_min + part.y_max) << ' ' << z
         << "\" size=\"" << 0.5 * (part.x_max - part.x_min) << ' ' << 0.5 * (part.y_max - part.y_min)

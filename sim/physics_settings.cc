@@ -16,6 +16,10 @@ PhysicsSettings PhysicsSettings::Fast() {
 
 PhysicsSettings PhysicsSettings::Authors() { return PhysicsSettings{}; }
 
+PhysicsSettings PhysicsSettings::Of(core::PhysicsKind kind) {
+  return kind == core::PhysicsKind::kAuthors ? Authors() : Fast();
+}
+
 std::string PhysicsSettings::Describe() const {
   const char* solver_name = solver == Solver::kNewton ? "Newton"
                             : solver == Solver::kCG   ? "CG"

@@ -1,4 +1,4 @@
-// PhysicsSettings: how the MuJoCo world is stepped. Two presets:
+// PhysicsSettings: how the MuJoCo world is stepped. Two presets (core::PhysicsKind names them):
 //   Fast()    - the project's default for planning: a 6.25 ms timestep and sphere proxies for
 //               object-object and object-wall contacts (docs/physics.md measures it);
 //   Authors() - the authors' prototype: timestep 0.001 s, MuJoCo's general convex collider for
@@ -7,6 +7,8 @@
 #pragma once
 
 #include <string>
+
+#include <core/job_kinds.h>
 
 namespace gf::sim {
 
@@ -24,6 +26,7 @@ struct PhysicsSettings {
 
   static PhysicsSettings Fast();
   static PhysicsSettings Authors();
+  static PhysicsSettings Of(core::PhysicsKind kind);
 
   // One line, e.g. "dt 0.00625 s, sphere proxies, Newton x20 tol 1e-08".
   std::string Describe() const;

@@ -17,7 +17,7 @@ constexpr double kClearance = 0.002;   // m, required between the robot start an
 bool RobotStartIsFree(const core::Scene& scene, const core::Pose2& ee) {
   if (std::abs(core::WrapAngle(ee.yaw - core::InwardYaw(scene.shelf))) > core::kRobotYawLimit)
     return false;
-  for (const core::OrientedBox& part : core::RobotFootprint(ee)) {
+  for (const core::OrientedBox& part : core::RobotFootprint(scene.hand, ee)) {
     for (const core::Wall& wall : core::Walls(scene.shelf)) {
       if (core::Gap(part, wall.box) < kClearance) return false;
     }
@@ -43,12 +43,20 @@ std::vector<PushCase> MakePushCases(const core::Scene& scene, size_t count, uint
   });
   std::vector<PushCase> cases;
   constexpr int kAttemptsPerCase = 200;
-  for (size_t k = 0; cases.size() < count && k < order.size(); ++k) {
+  // Round after round over the objects, front first, one push each per round, until `count` or
+  // a round finds no free start (a wide hand has free starts behind few objects).
+  for (size_t round_start = cases.size(), k = 0; cases.size() < count; ++k) {
+    if (k == order.size()) {
+      if (cases.size() == round_start) break;
+      round_start = cases.size();
+      k = 0;
+    }
     const core::SceneObject& target = scene.objects[order[k]];
     for (int attempt = 0; attempt < kAttemptsPerCase; ++attempt) {
       const double aim = inward + rng.Uniform(-kMaxAimError, kMaxAimError);
       const core::Vec2 dir(std::cos(aim), std::sin(aim));
-      const double back = core::EnclosingRadius(target) + kStandOff - core::kPalmFaceX;
+      const double back =
+          core::EnclosingRadius(target) + kStandOff - core::Hand(scene.hand).palm_face_x;
       const core::Vec2 ee = target.pose.position() - back * dir;
       const core::Pose2 start{ee.x(), ee.y(), aim};
       if (!RobotStartIsFree(scene, start)) continue;
@@ -88,7 +96,8 @@ PushCase MakeStraightPush(const core::Scene& scene, size_t object, double distan
   const double lateral = offset.dot(side);
   add(std::copysign(kPushSpeed, lateral) * side, 0.0, std::abs(lateral) / kPushSpeed);
   // The palm's face meets the object at its near edge.
-  const double to_contact = offset.dot(in_dir) - core::EnclosingRadius(target) - core::kPalmFaceX;
+  const double to_contact =
+      offset.dot(in_dir) - core::EnclosingRadius(target) - core::Hand(scene.hand).palm_face_x;
   add(kPushSpeed * in_dir, 0.0, std::max(0.0, to_contact + distance_m) / kPushSpeed);
   return push;
 }

@@ -18,7 +18,8 @@ struct PushCase {
   std::vector<ControlSegment> segments;
 };
 
-// Up to `count` pushes on `scene`, aimed at its objects nearest the open side, drawn from `seed`.
+// Up to `count` pushes on `scene`, drawn from `seed`: one per object per round, front objects
+// first, round after round while a round finds a free start.
 // Every robot start is collision-free (checked with the scene's own geometry).
 std::vector<PushCase> MakePushCases(const core::Scene& scene, size_t count, uint64_t seed);
 

@@ -146,9 +146,9 @@ void CheckRobot(const core::Scene& scene, SceneProblems& problems) {
                                        Number(robot.y) + ") must be inside the shelf interior, " +
                                        InteriorText(shelf)});
   }
-  const std::vector<core::OrientedBox> parts = core::RobotFootprint(robot);
+  const std::vector<core::OrientedBox> parts = core::RobotFootprint(scene.hand, robot);
   for (size_t p = 0; p < parts.size(); ++p) {
-    const std::string part(core::kRobotParts[p].name);
+    const std::string part(core::Hand(scene.hand).parts[p].name);
     for (const core::Wall& wall : core::Walls(shelf)) {
       const double gap = core::Gap(parts[p], wall.box);
       if (gap < -kOverlapTolerance) {

@@ -241,14 +241,24 @@ core::Shelf ReadShelf(const json& value, SceneProblems& problems) {
   return shelf;
 }
 
-core::Pose2 ReadRobot(const json& value, SceneProblems& problems) {
+// The robot's start pose and, when given, its hand (core::kHandNames; the prototype's otherwise).
+void ReadRobot(const json& value, core::Scene& scene, SceneProblems& problems) {
   FieldReader r(value, "$.robot", problems);
-  core::Pose2 pose;
-  pose.x = r.Number("x", Sign::kAny, "metres");
-  pose.y = r.Number("y", Sign::kAny, "metres");
-  pose.yaw = r.Number("yaw", Sign::kAny, "radians");
-  r.RejectUnknown({"x", "y", "yaw"}, "");
-  return pose;
+  scene.robot.x = r.Number("x", Sign::kAny, "metres");
+  scene.robot.y = r.Number("y", Sign::kAny, "metres");
+  scene.robot.yaw = r.Number("yaw", Sign::kAny, "radians");
+  if (r.Has("hand")) {
+    const std::string expected = "one of " + core::kHandNames.List();
+    const std::string hand = r.String("hand", expected.c_str());
+    if (value["hand"].is_string()) {
+      if (auto parsed = core::kHandNames.Parse(hand)) {
+        scene.hand = *parsed;
+      } else {
+        r.Problem("hand", "expected " + expected + ", got " + Quoted(hand));
+      }
+    }
+  }
+  r.RejectUnknown({"x", "y", "yaw", "hand"}, "");
 }
 
 core::SceneObject ReadObject(const json& value, const std::string& path, SceneProblems& problems) {
@@ -314,11 +324,11 @@ void ReadDocument(const json& doc, core::Scene& scene, SceneProblems& problems) 
       r.Problem("shelf", "expected an object with the shelf's dimensions, got " + TypeName(*shelf));
     }
   }
-  if (const json* robot = r.Field("robot", "an object {x, y, yaw}")) {
+  if (const json* robot = r.Field("robot", "an object {x, y, yaw, hand}")) {
     if (robot->is_object()) {
-      scene.robot = ReadRobot(*robot, problems);
+      ReadRobot(*robot, scene, problems);
     } else {
-      r.Problem("robot", "expected an object {x, y, yaw}, got " + TypeName(*robot));
+      r.Problem("robot", "expected an object {x, y, yaw, hand}, got " + TypeName(*robot));
     }
   }
   if (const json* objects = r.Field("objects", "a list of objects")) {
@@ -447,7 +457,10 @@ std::string WriteSceneJson(const core::Scene& scene) {
                          {"wall_thickness", s.wall_thickness},
                          {"open_side", std::string(core::SideName(s.open_side))},
                          {"surface_z", s.surface_z}};
-  doc["robot"] = ordered{{"x", scene.robot.x}, {"y", scene.robot.y}, {"yaw", scene.robot.yaw}};
+  doc["robot"] = ordered{{"x", scene.robot.x},
+                         {"y", scene.robot.y},
+                         {"yaw", scene.robot.yaw},
+                         {"hand", std::string(core::kHandNames.Name(scene.hand))}};
   ordered objects = ordered::array();
   for (const core::SceneObject& o : scene.objects) {
     ordered item;

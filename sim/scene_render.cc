@@ -177,7 +177,7 @@ std::string RenderSceneSvg(const core::Scene& scene, const RenderOptions& option
   }
   const core::Pose2 robot = options.robot.value_or(scene.robot);
   svg << "<g opacity=\"0.92\">\n";
-  for (const core::OrientedBox& part : core::RobotFootprint(robot)) {
+  for (const core::OrientedBox& part : core::RobotFootprint(scene.hand, robot)) {
     svg << "<polygon " << Polygon(view, core::Corners(part)) << " fill=\"" << kRobotFill
         << "\" stroke=\"" << kRobotStroke << "\" stroke-width=\"1\"/>\n";
   }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
 #include <core/check.h>
@@ -36,6 +37,15 @@ double ContactForce(const mjModel* m, const mjData* d, int c) {
 std::string Number(double v) { return core::FormatNumber(v, 3); }
 
 }  // namespace
+
+std::string DescribeCounts(const PropagationCounts& counts) {
+  std::string text = fmt::format("propagations {}, rejected:", counts.propagations);
+  for (const auto& [violation, name] : kViolationNames.entries()) {
+    if (violation == Violation::kNone) continue;
+    text += fmt::format(" {} {}", name, counts.Rejected(violation));
+  }
+  return text;
+}
 
 std::string Validity::Describe(const core::Scene& scene) const {
   const std::string name = object >= 0 && static_cast<size_t>(object) < scene.objects.size()
@@ -259,7 +269,7 @@ bool World::GoalInGripper() const {
   if (!goal) return false;
   const core::Pose2 ee = RobotPose();
   const core::Pose2 g = ObjectPose(*goal);
-  return core::GraspDistance(ee, g.position()) == 0.0;
+  return core::GraspDistance(model_.scene().hand, ee, g.position()) == 0.0;
 }
 
 double World::time_s() const { return data_->time; }

@@ -7,9 +7,12 @@
 // model, on any thread. Not thread-safe: one World per thread.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include <core/enum_names.h>
 #include <core/pose2.h>
 #include <sim/world_model.h>
 
@@ -48,6 +51,34 @@ enum class Violation {
   kObjectTilted,       // an object tilted more than kMaxTilt
   kUnstable,           // the physics diverged (MuJoCo rejected the accelerations)
 };
+inline constexpr core::EnumNames<Violation, 6> kViolationNames{
+    {{{Violation::kNone, "none"},
+      {Violation::kObjectOffShelf, "object_off_shelf"},
+      {Violation::kRobotTouchesShelf, "robot_touches_shelf"},
+      {Violation::kShelfForce, "shelf_force"},
+      {Violation::kObjectTilted, "object_tilted"},
+      {Violation::kUnstable, "unstable"}}}};
+
+// How many propagations a search made and how many of them ended on each rule (the first rule a
+// propagation broke; `rejected[kNone]` stays 0).
+struct PropagationCounts {
+  uint64_t propagations = 0;
+  std::array<uint64_t, 6> rejected{};
+
+  uint64_t Rejected(Violation v) const { return rejected[static_cast<size_t>(v)]; }
+  void Count(Violation v) {
+    ++propagations;
+    if (v != Violation::kNone) ++rejected[static_cast<size_t>(v)];
+  }
+  PropagationCounts& operator+=(const PropagationCounts& other) {
+    propagations += other.propagations;
+    for (size_t i = 0; i < rejected.size(); ++i) rejected[i] += other.rejected[i];
+    return *this;
+  }
+};
+
+// "propagations 1234, rejected: object_off_shelf 12, robot_touches_shelf 3, ..." (every rule).
+std::string DescribeCounts(const PropagationCounts& counts);
 
 inline constexpr double kMaxShelfForce = 9.0;  // newtons
 inline constexpr double kMaxTilt = 0.1;        // radians

@@ -4,13 +4,14 @@
 "use strict";
 
 const SVG_NS = "http://www.w3.org/2000/svg";
-// The gripper in the end-effector frame (core/robot_geometry.h): x_min, x_max, y_min, y_max.
-const GRIPPER_PARTS = [
-  [-0.070, -0.040, -0.055, 0.055],  // palm
-  [-0.040, 0.045, 0.040, 0.055],    // finger left
-  [-0.040, 0.045, -0.055, -0.040],  // finger right
-  [-0.620, -0.070, -0.030, 0.030],  // forearm
-];
+// Each hand's parts in the end-effector frame, from core/robot_geometry.cc (a test checks that
+// they agree): x_min, x_max, y_min, y_max of the palm, the left and right fingers, the forearm.
+const HANDS = {
+  "prototype": [[-0.110, 0.000, -0.040, 0.040], [-0.050, 0.055, 0.040, 0.070], [-0.050, 0.055, -0.070, -0.040], [-0.620, -0.110, -0.030, 0.030]],
+  "compact": [[-0.070, -0.040, -0.055, 0.055], [-0.040, 0.045, 0.040, 0.055], [-0.040, 0.045, -0.055, -0.040], [-0.620, -0.070, -0.030, 0.030]],
+  "prototype-deep-grasp": [[-0.150, -0.040, -0.040, 0.040], [-0.090, 0.055, 0.040, 0.070], [-0.090, 0.055, -0.070, -0.040], [-0.620, -0.150, -0.030, 0.030]],
+  "compact-shallow-grasp": [[-0.070, 0.000, -0.055, 0.055], [-0.040, 0.045, 0.040, 0.055], [-0.040, 0.045, -0.055, -0.040], [-0.620, -0.070, -0.030, 0.030]],
+};
 const NUDGE_M = 0.01;
 
 const params = new URLSearchParams(location.search);
@@ -265,7 +266,7 @@ function drawScene(svg, scene, poses, robot, options) {
     }
   }
   if (robot) {
-    for (const [x0, x1, y0, y1] of GRIPPER_PARTS) {
+    for (const [x0, x1, y0, y1] of HANDS[scene.robot.hand] || HANDS.prototype) {
       el("polygon", { points: rectangle(view, robot.x, robot.y, robot.yaw, x0, x1, y0, y1),
         fill: "#f59e0b", stroke: "#92400e", "stroke-width": 1, "pointer-events": "none" }, svg);
     }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <core/robot_geometry.h>
 #include <hardware/execution_monitor.h>
 #include <sim/builtin_scenes.h>
 
@@ -44,8 +45,8 @@ TEST(ExecutionMonitorTest, TheRobotNearAWallIsAHitOnTheShelf) {
   const core::Scene scene = Scene();
   const ExecutionMonitor monitor(scene, {0.01, 0.05}, {});
   Observed o = AtStart(scene);
-  // The fingers' outer edge is 0.055 m beside the end-effector: 8 mm from the y_min wall.
-  o.robot = {1.4, scene.shelf.y_min + 0.063, 0.0};
+  // The fingers' outer edge 8 mm from the y_min wall.
+  o.robot = {1.4, scene.shelf.y_min + core::Hand(scene.hand).parts[1].y_max + 0.008, 0.0};
   const Verdict v = monitor.Check(0.0, o);
   EXPECT_EQ(v.failure, ExecutionFailure::kHitShelf);
   EXPECT_NE(v.detail.find("y_min wall"), std::string::npos) << v.detail;

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <core/robot_geometry.h>
 #include <sim/world.h>
 #include <sim/world_model.h>
 
@@ -111,8 +112,10 @@ TEST(WorldTest, RobotTouchingAWallIsInvalid) {
   const core::Scene scene = testing::ShelfWith({{1.70, 0.0, 0.0}});
   const auto model = Model(scene);
   World world(*model);
-  // Slide sideways into the y_min wall: the right finger is 5.5 cm from the end-effector point.
-  world.SetRobotPose({1.35, scene.shelf.y_min + 0.065, 0.0});
+  // Slide sideways into the y_min wall from 1 cm away (the right finger's outer edge is `outer`
+  // beside the end-effector point).
+  const double outer = core::Hand(scene.hand).parts[1].y_max;
+  world.SetRobotPose({1.35, scene.shelf.y_min + outer + 0.01, 0.0});
   EXPECT_FALSE(world.RobotTouchesShelf());
   const PropagateResult r = world.Propagate({0.0, -0.1, 0.0}, 1.0);
   EXPECT_EQ(r.validity.violation, Violation::kRobotTouchesShelf);

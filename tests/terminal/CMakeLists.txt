@@ -1,5 +1,5 @@
 gf_add_test(NAME terminal_tests LABELS unit
-  SOURCES snapshot_and_commands_test.cc server_test.cc
+  SOURCES snapshot_and_commands_test.cc server_test.cc page_hands_test.cc
   LIBS gf_terminal)
 # As in terminal/: GCC 12 -O3 warns inside Boost.Asio 1.74's scheduler.
 set_source_files_properties(server_test.cc PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -65,7 +65,7 @@ TEST(ApproachStatesTest, CandidatesHittingTheShelfAreRotatedAboutTheObject) {
   const core::Pose2 naive{centre.x() - 0.055 * std::cos(0.3), centre.y() - 0.055 * std::sin(0.3),
                           0.3};
   bool naive_hits = false;
-  for (const auto& part : core::RobotFootprint(naive)) {
+  for (const auto& part : core::RobotFootprint(scene.hand, naive)) {
     for (const auto& wall : core::Walls(scene.shelf))
       naive_hits = naive_hits || core::Gap(part, wall.box) < 0.0;
   }
@@ -75,7 +75,7 @@ TEST(ApproachStatesTest, CandidatesHittingTheShelfAreRotatedAboutTheObject) {
   ASSERT_NE(forward, nullptr);
   EXPECT_NEAR((forward->pose.position() - centre).norm(), 0.055, 1e-9);
   EXPECT_NEAR(forward->pose.yaw, 0.3 - 10.0 * std::numbers::pi / 180.0, 1e-9);
-  for (const auto& part : core::RobotFootprint(forward->pose)) {
+  for (const auto& part : core::RobotFootprint(scene.hand, forward->pose)) {
     for (const auto& wall : core::Walls(scene.shelf)) EXPECT_GE(core::Gap(part, wall.box), 0.0);
   }
 }

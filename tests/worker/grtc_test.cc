@@ -46,15 +46,23 @@ TEST(GrtcTest, SyntheticGuidedRunSolvesTheEasySceneAndRecordsEverything) {
   EXPECT_EQ(r.seed, 1u);
   // The executed state is valid with the goal in the gripper.
   const core::Pose2 goal = r.final_objects[0];
-  EXPECT_EQ(core::GraspDistance(r.final_robot, goal.position()), 0.0);
+  EXPECT_EQ(core::GraspDistance(scene.hand, r.final_robot, goal.position()), 0.0);
 
   const nlohmann::json j = nlohmann::json::parse(RunResultJson(r, scene));
-  for (const char* key :
-       {"success", "failure", "planning_time_s", "guidance_time_s", "actions_proposed",
-        "actions_succeeded", "seed", "budget_clock", "phases", "actions", "final_state"}) {
+  for (const char* key : {"success", "failure", "planning_time_s", "guidance_time_s",
+                          "actions_proposed", "actions_succeeded", "seed", "budget_clock", "phases",
+                          "actions", "final_state", "hand", "physics", "propagation"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["budget_clock"], "cpu");
+  EXPECT_EQ(j["hand"], "prototype");
+  // Every planning call's propagations add up to the run's, and each was counted by its rule.
+  uint64_t propagations = 0;
+  for (const auto& call : j["planning_calls"])
+    propagations += call["propagation"]["propagations"].get<uint64_t>();
+  EXPECT_EQ(j["propagation"]["propagations"].get<uint64_t>(), propagations);
+  EXPECT_GT(propagations, 0u);
+  EXPECT_TRUE(j["propagation"]["rejected"].contains("shelf_force"));
   EXPECT_TRUE(j["failure"].is_null());
 }
 

@@ -69,7 +69,7 @@ TEST(KinodynamicPlannerTest, IterationLimitedRunsAreBitReproducible) {
   const PlanResult rb = b.Solve(start.GetState(), ReachGoal{}, Iterations(150), 7);
   const PlanResult rc = c.Solve(start.GetState(), ReachGoal{}, Iterations(150), 7);
   EXPECT_EQ(ra.iterations, rb.iterations);
-  EXPECT_EQ(ra.propagations, rb.propagations);
+  EXPECT_EQ(ra.counts.propagations, rb.counts.propagations);
   EXPECT_EQ(ra.status, rb.status);
   EXPECT_EQ(ra.goal_distance, rb.goal_distance);
   ASSERT_EQ(ra.plan.controls.size(), rb.plan.controls.size());
@@ -164,7 +164,7 @@ TEST(KinodynamicPlannerTest, CpuBudgetStopsOnTheThreadsCpuClock) {
   const PlanResult r = planner.Solve(w.GetState(), ApproachGoal{{{3.0, 3.0, 0.0}}}, stop);
   EXPECT_EQ(r.status, PlanStatus::kNoSolution);
   EXPECT_GE(r.cpu_s, 0.5);
-  EXPECT_GT(r.propagations, 10u);
+  EXPECT_GT(r.counts.propagations, 10u);
   EXPECT_EQ(ticks, 0);  // progress is reported once a second
 }
 

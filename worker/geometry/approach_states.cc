@@ -25,7 +25,7 @@ std::optional<core::Pose2> Admissible(const core::Scene& scene, core::Pose2 pose
   pose.yaw = inward + turn;
   const core::AxisBox reach = core::InteriorWithRoomInFront(scene.shelf, kRoomInFront);
   if (!core::Contains(reach, pose.position())) return std::nullopt;
-  for (const core::OrientedBox& part : core::RobotFootprint(pose)) {
+  for (const core::OrientedBox& part : core::RobotFootprint(scene.hand, pose)) {
     for (const core::Wall& wall : core::Walls(scene.shelf)) {
       if (core::Gap(part, wall.box) < 0.0) return std::nullopt;
     }

@@ -29,7 +29,7 @@ Corridor StraightReach(const core::Scene& scene, const core::Pose2& robot, const
     const double t = static_cast<double>(k) / steps;
     const core::Vec2 p = robot.position() + t * delta;
     std::vector<core::OrientedBox> footprint =
-        core::RobotFootprint({p.x(), p.y(), robot.yaw + t * turn});
+        core::RobotFootprint(scene.hand, {p.x(), p.y(), robot.yaw + t * turn});
     if (parts == SweptParts::kHand) footprint.pop_back();  // the forearm is the last part
     c.sweep.push_back(std::move(footprint));
   }

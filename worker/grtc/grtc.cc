@@ -136,7 +136,7 @@ class Run {
   void Record(const std::string& phase, const PlanResult& r) {
     const std::lock_guard<std::mutex> lock(calls_mutex_);
     calls_made_.push_back({phase, std::string(planning::PlanStatusName(r.status)),
-                           o_.clock == core::BudgetClock::kWall ? r.wall_s : r.cpu_s});
+                           o_.clock == core::BudgetClock::kWall ? r.wall_s : r.cpu_s, r.counts});
   }
   bool Cancelled() const { return o_.cancel != nullptr && o_.cancel->load(); }
   // The state to plan from; none when the robot cannot be read (the run stops, cancelled).
@@ -261,6 +261,8 @@ RunResult Run::Describe() const {
   result.clock = o_.clock;
   result.time_limit_s = o_.time_limit_s;
   result.push_time_limit_s = o_.push_time_limit_s;
+  result.hand = std::string(core::kHandNames.Name(model_.scene().hand));
+  result.physics = model_.settings().Describe();
   result.backend = std::string(robot_.Name());
   return result;
 }
@@ -466,6 +468,7 @@ void Run::Finish(RunResult& result) {
   result.guidance_time_s = result.phases.guidance_s;
   result.idle_time_s = source_.WaitingTime();
   result.planning_calls = calls_made_;
+  for (const PlanningCall& call : calls_made_) result.counts += call.counts;
 }
 
 RunResult Run::Go() {

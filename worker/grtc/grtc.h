@@ -74,6 +74,7 @@ struct PlanningCall {
   std::string phase;        // "approach", "push", "reach"
   std::string status;       // the planner's status ("exact", "no_solution", ...)
   double duration_s = 0.0;  // budget clock
+  sim::PropagationCounts counts;
 };
 
 struct PhaseTimes {
@@ -92,6 +93,10 @@ struct RunResult {
   core::BudgetClock clock = core::BudgetClock::kWall;
   double time_limit_s = 0.0;
   double push_time_limit_s = 0.0;
+  // The world it ran in: the scene's hand (core::kHandNames) and the physics settings
+  // (sim::PhysicsSettings::Describe) its planners simulated with.
+  std::string hand;
+  std::string physics;
 
   bool success = false;
   RunFailure failure = RunFailure::kNone;
@@ -107,7 +112,8 @@ struct RunResult {
       0.0;  // waiting for an operator's answer (wall clock), from the guidance source
   std::vector<ActionRecord> actions;  // every proposed action, the final reach last
   std::vector<PlanningCall> planning_calls;
-  int actions_proposed = 0;  // pushes proposed
+  sim::PropagationCounts counts;  // over every planning call
+  int actions_proposed = 0;       // pushes proposed
   int actions_succeeded = 0;
   std::string reach_status;  // the reach planner's status ("exact", "approximate", ...)
 

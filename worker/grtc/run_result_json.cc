@@ -3,6 +3,19 @@
 #include <worker/grtc/run_result_json.h>
 
 namespace gf::worker::grtc {
+namespace {
+
+// {"propagations": N, "rejected": {"object_off_shelf": n, ...}}: every rule, zeros included.
+nlohmann::ordered_json CountsJson(const sim::PropagationCounts& counts) {
+  nlohmann::ordered_json rejected = nlohmann::ordered_json::object();
+  for (const auto& [violation, name] : sim::kViolationNames.entries()) {
+    if (violation != sim::Violation::kNone)
+      rejected[std::string(name)] = counts.Rejected(violation);
+  }
+  return {{"propagations", counts.propagations}, {"rejected", rejected}};
+}
+
+}  // namespace
 
 std::string ActionRecordJson(const ActionRecord& a, const core::Scene& scene) {
   nlohmann::ordered_json item;
@@ -53,6 +66,9 @@ std::string RunResultJson(const RunResult& r, const core::Scene& scene, int inde
   doc["budget_clock"] = std::string(core::kBudgetClockNames.Name(r.clock));
   doc["time_limit_s"] = r.time_limit_s;
   doc["push_time_limit_s"] = r.push_time_limit_s;
+  doc["hand"] = r.hand;
+  doc["physics"] = r.physics;
+  doc["propagation"] = CountsJson(r.counts);
   ordered_json params = ordered_json::object();
   for (const auto& [key, value] : r.guidance_parameters) params[key] = value;
   doc["guidance_parameters"] = params;
@@ -62,7 +78,10 @@ std::string RunResultJson(const RunResult& r, const core::Scene& scene, int inde
   doc["actions"] = actions;
   ordered_json calls = ordered_json::array();
   for (const PlanningCall& c : r.planning_calls) {
-    calls.push_back({{"phase", c.phase}, {"status", c.status}, {"duration_s", c.duration_s}});
+    calls.push_back({{"phase", c.phase},
+                     {"status", c.status},
+                     {"duration_s", c.duration_s},
+                     {"propagation", CountsJson(c.counts)}});
   }
   doc["planning_calls"] = calls;
   ordered_json objects = ordered_json::array();

@@ -31,7 +31,7 @@ bool Approachable(const core::Scene& scene, const std::vector<core::Pose2>& pose
        geometry::ApproachStates(scene, object, poses[object], target)) {
     if (!free) return true;
     bool clear = true;
-    for (const core::OrientedBox& part : core::RobotFootprint(state.pose)) {
+    for (const core::OrientedBox& part : core::RobotFootprint(scene.hand, state.pose)) {
       for (size_t j = 0; j < scene.objects.size() && clear; ++j) {
         if (j != object && core::Gap(part, core::FootprintAt(scene.objects[j], poses[j])) < 0.0)
           clear = false;

@@ -130,7 +130,7 @@ PlanResult KinodynamicPlanner::Solve(const sim::WorldState& start, const Goal& g
     return used >= stop.budget_s;
   });
   planner->solve(ptc);
-  result.propagations = propagator->propagations();
+  result.counts = propagator->counts();
 
   const bool exact = pdef->hasExactSolution();
   const bool approximate = !exact && pdef->hasApproximateSolution();

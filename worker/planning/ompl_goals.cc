@@ -15,7 +15,8 @@ WorldGoal::WorldGoal(const ob::SpaceInformationPtr& si, const WorldStateSpace* s
 }
 
 double WorldGoal::distanceGoal(const ob::State* state) const {
-  return GoalDistance(goal_, space_->Robot(state), space_->model().goal_index(),
+  return GoalDistance(goal_, space_->model().scene().hand, space_->Robot(state),
+                      space_->model().goal_index(),
                       [this, state](size_t i) { return space_->ObjectPosition(state, i); });
 }
 

@@ -13,11 +13,12 @@ std::string_view GoalName(const Goal& goal) {
   return "push";
 }
 
-double GoalDistance(const Goal& goal, const core::Pose2& robot, std::optional<size_t> goal_object,
+double GoalDistance(const Goal& goal, core::HandKind hand, const core::Pose2& robot,
+                    std::optional<size_t> goal_object,
                     const std::function<core::Vec2(size_t)>& object_at) {
   if (std::holds_alternative<ReachGoal>(goal)) {
     if (!goal_object) return std::numeric_limits<double>::infinity();
-    return core::GraspDistance(robot, object_at(*goal_object));
+    return core::GraspDistance(hand, robot, object_at(*goal_object));
   }
   if (const auto* a = std::get_if<ApproachGoal>(&goal)) {
     double best = std::numeric_limits<double>::infinity();
@@ -33,7 +34,8 @@ double GoalDistance(const Goal& goal, const core::Pose2& robot, std::optional<si
 }
 
 double GoalDistance(const sim::World& world, const Goal& goal) {
-  return GoalDistance(goal, world.RobotPose(), world.model().goal_index(),
+  return GoalDistance(goal, world.model().scene().hand, world.RobotPose(),
+                      world.model().goal_index(),
                       [&world](size_t i) { return world.ObjectPose(i).position(); });
 }
 

@@ -44,9 +44,10 @@ using Goal = std::variant<ReachGoal, ApproachGoal, PushGoal>;
 
 std::string_view GoalName(const Goal& goal);  // "reach", "approach", "push"
 
-// How far a state is from satisfying `goal` (0 when satisfied), given the robot's pose, the goal
-// object's index and each object's centre (`object_at(i)`), whatever holds the state.
-double GoalDistance(const Goal& goal, const core::Pose2& robot, std::optional<size_t> goal_object,
+// How far a state is from satisfying `goal` (0 when satisfied), given the robot's hand and pose,
+// the goal object's index and each object's centre (`object_at(i)`), whatever holds the state.
+double GoalDistance(const Goal& goal, core::HandKind hand, const core::Pose2& robot,
+                    std::optional<size_t> goal_object,
                     const std::function<core::Vec2(size_t)>& object_at);
 
 // The same for `world`'s current state.
@@ -94,8 +95,8 @@ struct PlanResult {
   double wall_s = 0.0;
   double cpu_s = 0.0;
   uint64_t iterations = 0;
-  uint64_t propagations = 0;
-  std::string problem;  // why, for kInvalidStart and kRejectedOnReplay
+  sim::PropagationCounts counts;  // the search's propagations and the rules that rejected them
+  std::string problem;            // why, for kInvalidStart and kRejectedOnReplay
 
   bool has_plan() const {
     return status == PlanStatus::kExact || status == PlanStatus::kApproximate;

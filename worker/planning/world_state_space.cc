@@ -180,7 +180,7 @@ void WorldPropagator::propagate(const ob::State* from, const oc::Control* contro
   const double* u = control->as<oc::RealVectorControlSpace::ControlType>()->values;
   world_.SetState(W(from));
   const sim::PropagateResult r = world_.Propagate({u[0], u[1], u[2]}, duration);
-  ++propagations_;
+  counts_.Count(r.validity.violation);
   auto* out = result->as<StateType>();
   out->world = world_.GetState();
   out->valid = r.validity.ok() && from->as<StateType>()->valid;

@@ -112,11 +112,11 @@ class WorldPropagator : public ompl::control::StatePropagator {
   void propagate(const ompl::base::State* from, const ompl::control::Control* control,
                  double duration, ompl::base::State* result) const override;
   bool canPropagateBackward() const override { return false; }
-  uint64_t propagations() const { return propagations_; }
+  const sim::PropagationCounts& counts() const { return counts_; }
 
  private:
   sim::World& world_;
-  mutable uint64_t propagations_ = 0;
+  mutable sim::PropagationCounts counts_;
 };
 
 // KPIECE's projection: the robot's x, y and yaw.
