@@ -1,3 +1,6 @@
+#include <string>
+#include <vector>
+
 #include <sqlite3.h>
 
 #include <analytics/database.h>
@@ -48,16 +51,32 @@ core::Result<std::unique_ptr<Database>> Database::Open(const std::filesystem::pa
   auto version = db->Query("SELECT value FROM meta WHERE key = 'schema_version'");
   if (version.ok() && !version->empty()) {
     std::string found = AsText((*version)[0][0]);
-    if (found == "1") {  // version 2 added guidance_requests.drawn_ns
-      if (auto s = db->Execute("ALTER TABLE guidance_requests ADD COLUMN drawn_ns INTEGER");
-          !s.ok()) {
-        return core::Status::Error(path.string() + ": cannot upgrade the schema: " + s.message());
+    // Each step upgrades one version to the next; older databases run every step after theirs.
+    struct Upgrade {
+      const char* from;
+      const char* to;
+      std::vector<const char*> statements;
+    };
+    const std::vector<Upgrade> upgrades = {
+        {"1", "2", {"ALTER TABLE guidance_requests ADD COLUMN drawn_ns INTEGER"}},
+        {"2",
+         "3",
+         {"ALTER TABLE conditions ADD COLUMN physics TEXT NOT NULL DEFAULT 'fast'",
+          "ALTER TABLE submissions ADD COLUMN physics TEXT NOT NULL DEFAULT 'fast'"}},
+    };
+    for (const Upgrade& upgrade : upgrades) {
+      if (found != upgrade.from) continue;
+      for (const char* statement : upgrade.statements) {
+        if (auto s = db->Execute(statement); !s.ok()) {
+          return core::Status::Error(path.string() + ": cannot upgrade the schema: " + s.message());
+        }
       }
-      if (auto s = db->Execute("UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+      if (auto s = db->Execute("UPDATE meta SET value = ? WHERE key = 'schema_version'",
+                               {std::string(upgrade.to)});
           !s.ok()) {
         return s;
       }
-      found = "2";
+      found = upgrade.to;
     }
     if (found != std::to_string(kSchemaVersion)) {
       return core::Status::Error(path.string() + ": schema version " + found +

@@ -50,10 +50,10 @@ core::Status JobStore::FinishExperiment(int64_t experiment_id, const std::string
 core::Result<int64_t> JobStore::AddCondition(const ConditionRecord& r) {
   core::Status s = db_->Execute(
       "INSERT INTO conditions (experiment_id, name, robots, guidance, planner, time_limit_s, "
-      "push_time_limit_s, budget_clock, operator_kind, policy) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+      "push_time_limit_s, budget_clock, operator_kind, policy, physics) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
       {r.experiment_id, r.name, int64_t{r.robots}, r.guidance, r.planner, r.time_limit_s,
-       r.push_time_limit_s, r.budget_clock, r.operator_kind, r.policy});
+       r.push_time_limit_s, r.budget_clock, r.operator_kind, r.policy, r.physics});
   if (!s.ok()) return s;
   return db_->LastInsertId();
 }
@@ -144,16 +144,17 @@ core::Status JobStore::RecordInterruptionOfLatestAttempt(const std::string& job_
 core::Status JobStore::Submit(const SubmissionRecord& r) {
   return db_->Execute(
       "INSERT INTO submissions (submitted_ns, scene_name, scene_json, guidance, planner, "
-      "time_limit_s, push_time_limit_s, budget_clock, seed, status) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 'queued')",
+      "time_limit_s, push_time_limit_s, budget_clock, seed, physics, status) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'queued')",
       {r.submitted_ns, r.scene_name, r.scene_json, r.guidance, r.planner, r.time_limit_s,
-       r.push_time_limit_s, r.budget_clock, Signed(r.seed)});
+       r.push_time_limit_s, r.budget_clock, Signed(r.seed), r.physics});
 }
 
 core::Result<std::vector<SubmissionRecord>> JobStore::QueuedSubmissions() {
   auto rows = db_->Query(
       "SELECT id, submitted_ns, scene_name, scene_json, guidance, planner, time_limit_s, "
-      "push_time_limit_s, budget_clock, seed FROM submissions WHERE status = 'queued' ORDER BY id");
+      "push_time_limit_s, budget_clock, seed, physics FROM submissions WHERE status = 'queued' "
+      "ORDER BY id");
   if (!rows.ok()) return rows.status();
   std::vector<SubmissionRecord> out;
   for (const Row& row : *rows) {
@@ -168,6 +169,7 @@ core::Result<std::vector<SubmissionRecord>> JobStore::QueuedSubmissions() {
     r.push_time_limit_s = AsDouble(row[7]);
     r.budget_clock = AsText(row[8]);
     r.seed = static_cast<uint64_t>(AsInt(row[9]));
+    r.physics = AsText(row[10]);
     out.push_back(std::move(r));
   }
   return out;

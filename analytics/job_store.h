@@ -38,6 +38,7 @@ struct ConditionRecord {
   std::string budget_clock;
   std::string operator_kind;
   std::string policy;
+  std::string physics = "fast";
 };
 
 struct ConditionName {
@@ -95,6 +96,7 @@ struct SubmissionRecord {
   double push_time_limit_s = 0.0;
   std::string budget_clock;
   uint64_t seed = 0;
+  std::string physics = "fast";
 };
 
 // One finished job's figures for the paper's Table II, with its condition's name.

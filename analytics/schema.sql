@@ -21,6 +21,7 @@ CREATE TABLE IF NOT EXISTS conditions (
   budget_clock TEXT NOT NULL,
   operator_kind TEXT NOT NULL,
   policy TEXT NOT NULL,
+  physics TEXT NOT NULL DEFAULT 'fast',  -- core::kPhysicsNames (schema 3)
   UNIQUE (experiment_id, name));
 CREATE TABLE IF NOT EXISTS workers (
   id INTEGER PRIMARY KEY,
@@ -132,4 +133,5 @@ CREATE TABLE IF NOT EXISTS submissions (
   budget_clock TEXT NOT NULL,
   seed INTEGER NOT NULL,
   status TEXT NOT NULL,           -- queued, taken, refused
+  physics TEXT NOT NULL DEFAULT 'fast',  -- core::kPhysicsNames (schema 3)
   job_id TEXT);

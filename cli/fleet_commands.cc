@@ -323,6 +323,7 @@ struct SubmitArgs {
   double time_limit_s = 300.0;
   double push_time_limit_s = 10.0;
   std::string budget_clock = "wall";
+  std::string physics = "fast";
   uint64_t seed = 1;
   std::string db = "guidefleet.db";
 };
@@ -335,7 +336,8 @@ struct Submission {
 };
 
 // A jobs file: [{"scene": "FILE or builtin:NAME", "guidance": "operator", "planner": "rrt",
-// "time_limit_s": 300, "push_time_limit_s": 10, "budget_clock": "wall", "seed": 1}, ...]; fields
+// "time_limit_s": 300, "push_time_limit_s": 10, "budget_clock": "wall", "physics": "fast",
+// "seed": 1}, ...]; fields
 // other than "scene" default to the command line's. Relative scenes resolve against the file.
 core::Result<std::vector<Submission>> ReadJobsFile(const std::string& path,
                                                    const Submission& defaults) {
@@ -370,7 +372,8 @@ core::Result<std::vector<Submission>> ReadJobsFile(const std::string& path,
     for (const core::Status& st :
          {name("guidance", s.settings.guidance, core::kJobGuidanceNames),
           name("planner", s.settings.planner, core::kPlannerNames),
-          name("budget_clock", s.settings.budget_clock, core::kBudgetClockNames)}) {
+          name("budget_clock", s.settings.budget_clock, core::kBudgetClockNames),
+          name("physics", s.settings.physics, core::kPhysicsNames)}) {
       if (!st.ok()) return st;
     }
     try {
@@ -389,8 +392,8 @@ int RunSubmit(const SubmitArgs& args) {
   const Submission defaults{
       "",
       {*core::kJobGuidanceNames.Parse(args.guidance), *core::kPlannerNames.Parse(args.planner),
-       *core::kBudgetClockNames.Parse(args.budget_clock), args.time_limit_s,
-       args.push_time_limit_s},
+       *core::kBudgetClockNames.Parse(args.budget_clock), *core::kPhysicsNames.Parse(args.physics),
+       args.time_limit_s, args.push_time_limit_s},
       args.seed};
   std::vector<Submission> submissions;
   for (const std::string& scene : args.scenes) {
@@ -503,6 +506,11 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   submit->add_option("--budget-clock", submit_args->budget_clock, core::kBudgetClockNames.List())
       ->check(CLI::IsMember(core::kBudgetClockNames.Names()))
+      ->capture_default_str();
+  submit
+      ->add_option("--physics", submit_args->physics,
+                   "Physics the planners simulate with: " + core::kPhysicsNames.List())
+      ->check(CLI::IsMember(core::kPhysicsNames.Names()))
       ->capture_default_str();
   submit->add_option("--seed", submit_args->seed, "Seed of the jobs")->capture_default_str();
   submit->add_option("--db", submit_args->db, "The database `guidefleet serve` uses")

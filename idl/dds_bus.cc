@@ -107,6 +107,7 @@ struct Traits<JobAssignment> : TraitsBase {
     c.planner = Str(core::kPlannerNames.Name(m.planner));
     c.guidance = Str(core::kJobGuidanceNames.Name(m.guidance));
     c.budget_clock = Str(core::kBudgetClockNames.Name(m.budget_clock));
+    c.physics = Str(core::kPhysicsNames.Name(m.physics));
     c.time_limit_s = m.time_limit_s;
     c.push_time_limit_s = m.push_time_limit_s;
     c.seed = m.seed;
@@ -120,6 +121,7 @@ struct Traits<JobAssignment> : TraitsBase {
             core::kPlannerNames.Parse(Str(c.planner)).value_or(core::PlannerKind::kRrt),
             core::kJobGuidanceNames.Parse(Str(c.guidance)).value_or(core::JobGuidance::kNone),
             core::kBudgetClockNames.Parse(Str(c.budget_clock)).value_or(core::BudgetClock::kWall),
+            core::kPhysicsNames.Parse(Str(c.physics)).value_or(core::PhysicsKind::kFast),
             c.time_limit_s,
             c.push_time_limit_s,
             c.seed,
@@ -128,7 +130,8 @@ struct Traits<JobAssignment> : TraitsBase {
   static bool NamesKnown(const C& c) {
     return core::kPlannerNames.Parse(Str(c.planner)) &&
            core::kJobGuidanceNames.Parse(Str(c.guidance)) &&
-           core::kBudgetClockNames.Parse(Str(c.budget_clock));
+           core::kBudgetClockNames.Parse(Str(c.budget_clock)) &&
+           core::kPhysicsNames.Parse(Str(c.physics));
   }
 };
 

@@ -36,6 +36,7 @@ struct JobAssignment {
   core::PlannerKind planner = core::PlannerKind::kRrt;
   core::JobGuidance guidance = core::JobGuidance::kOperator;
   core::BudgetClock budget_clock = core::BudgetClock::kWall;
+  core::PhysicsKind physics = core::PhysicsKind::kFast;
   double time_limit_s = 0.0;
   double push_time_limit_s = 0.0;
   uint64_t seed = 0;

@@ -23,6 +23,7 @@ time_limit_s = 300
 push_time_limit_s = 10
 planner = "rrt"
 budget_clock = "wall"
+physics = "fast"
 repetitions = 1
 
 [operator]
@@ -275,7 +276,7 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   x.text = text;
   RejectUnknown(
       root,
-      {"name", "seed", "time_limit_s", "push_time_limit_s", "planner", "budget_clock",
+      {"name", "seed", "time_limit_s", "push_time_limit_s", "planner", "budget_clock", "physics",
        "repetitions", "max_iterations", "rerun_on_worker_loss", "operator", "condition", "robot"},
       "", problems);
   if (auto name = root["name"].value<std::string>()) {
@@ -289,6 +290,7 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   Read(root, "push_time_limit_s", "", x.push_time_limit_s, problems, "a number of seconds");
   ReadName(root, "planner", "", x.planner, core::kPlannerNames, problems);
   ReadName(root, "budget_clock", "", x.budget_clock, core::kBudgetClockNames, problems);
+  ReadName(root, "physics", "", x.physics, core::kPhysicsNames, problems);
   Read(root, "repetitions", "", x.repetitions, problems, "a positive integer");
   Read(root, "max_iterations", "", x.max_iterations, problems, "a non-negative integer");
   Read(root, "rerun_on_worker_loss", "", x.rerun_on_worker_loss, problems, "true or false");
@@ -329,13 +331,14 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       }
       RejectUnknown(*t,
                     {"name", "scenes", "robots", "guidance", "planner", "time_limit_s",
-                     "push_time_limit_s", "budget_clock"},
+                     "push_time_limit_s", "budget_clock", "physics"},
                     prefix, problems);
       Condition c;
       c.planner = x.planner;
       c.time_limit_s = x.time_limit_s;
       c.push_time_limit_s = x.push_time_limit_s;
       c.budget_clock = x.budget_clock;
+      c.physics = x.physics;
       if (auto name = (*t)["name"].value<std::string>()) {
         c.name = *name;
         if (!names.insert(c.name).second)
@@ -350,6 +353,7 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       Read(*t, "time_limit_s", prefix, c.time_limit_s, problems, "a number of seconds");
       Read(*t, "push_time_limit_s", prefix, c.push_time_limit_s, problems, "a number of seconds");
       ReadName(*t, "budget_clock", prefix, c.budget_clock, core::kBudgetClockNames, problems);
+      ReadName(*t, "physics", prefix, c.physics, core::kPhysicsNames, problems);
       ResolveScenes(t->get("scenes"), base_dir, prefix + "scenes", c, problems);
       x.conditions.push_back(std::move(c));
     }

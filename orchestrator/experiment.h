@@ -26,6 +26,7 @@ struct Condition {
   double time_limit_s = 0.0;
   double push_time_limit_s = 0.0;
   core::BudgetClock budget_clock = core::BudgetClock::kWall;  // inherits the experiment's
+  core::PhysicsKind physics = core::PhysicsKind::kFast;       // inherits the experiment's
 };
 
 struct Experiment {
@@ -37,6 +38,7 @@ struct Experiment {
   double push_time_limit_s = 10.0;
   core::PlannerKind planner = core::PlannerKind::kRrt;
   core::BudgetClock budget_clock = core::BudgetClock::kWall;
+  core::PhysicsKind physics = core::PhysicsKind::kFast;
   int repetitions = 1;
   uint64_t max_iterations = 0;
   bool rerun_on_worker_loss = true;

@@ -219,6 +219,7 @@ core::Status Fleet::Assign(const JobOrder& job, const std::string& robot_id) {
   m.planner = job.settings.planner;
   m.guidance = job.settings.guidance;
   m.budget_clock = job.settings.budget_clock;
+  m.physics = job.settings.physics;
   m.time_limit_s = job.settings.time_limit_s;
   m.push_time_limit_s = job.settings.push_time_limit_s;
   m.seed = job.seed;

@@ -15,6 +15,7 @@ struct JobSettings {
   core::JobGuidance guidance = core::JobGuidance::kOperator;
   core::PlannerKind planner = core::PlannerKind::kRrt;
   core::BudgetClock budget_clock = core::BudgetClock::kWall;
+  core::PhysicsKind physics = core::PhysicsKind::kFast;
   double time_limit_s = 0.0;
   double push_time_limit_s = 0.0;
 };

@@ -86,7 +86,8 @@ core::Result<int64_t> Ledger::Begin(const Experiment& x, std::vector<JobSpec>& j
         {experiment_id_, k.name, k.robots, std::string(core::kJobGuidanceNames.Name(k.guidance)),
          std::string(core::kPlannerNames.Name(k.planner)), k.time_limit_s, k.push_time_limit_s,
          std::string(core::kBudgetClockNames.Name(k.budget_clock)),
-         std::string(core::kOperatorKindNames.Name(x.operator_kind)), x.policy});
+         std::string(core::kOperatorKindNames.Name(x.operator_kind)), x.policy,
+         std::string(core::kPhysicsNames.Name(k.physics))});
     if (!condition.ok()) {
       store.Rollback();
       return condition.status();
@@ -185,6 +186,7 @@ core::Status Submit(analytics::JobStore& store, const core::Scene& scene, const 
   r.time_limit_s = f.time_limit_s;
   r.push_time_limit_s = f.push_time_limit_s;
   r.budget_clock = core::kBudgetClockNames.Name(f.budget_clock);
+  r.physics = core::kPhysicsNames.Name(f.physics);
   r.seed = seed;
   return store.Submit(r);
 }
@@ -199,7 +201,7 @@ core::Result<int64_t> Ledger::BeginService(const std::string& name) {
   }
   experiment_id_ = *experiment;
   auto condition = store.AddCondition({experiment_id_, "submitted", 1, "various", "various", 0.0,
-                                       0.0, "various", "synthetic", "fifo"});
+                                       0.0, "various", "synthetic", "fifo", "various"});
   if (!condition.ok()) {
     store.Rollback();
     return condition.status();
@@ -219,11 +221,13 @@ core::Status Ledger::TakeSubmissions(std::vector<JobSpec>& jobs,
     const auto guidance = core::kJobGuidanceNames.Parse(submission.guidance);
     const auto planner = core::kPlannerNames.Parse(submission.planner);
     const auto clock = core::kBudgetClockNames.Parse(submission.budget_clock);
-    if (!guidance || !planner || !clock) {
+    const auto physics = core::kPhysicsNames.Parse(submission.physics);
+    if (!guidance || !planner || !clock || !physics) {
       spdlog::warn(
-          "submission {} refused: unknown guidance, planner or budget clock "
-          "('{}', '{}', '{}')",
-          submission.id, submission.guidance, submission.planner, submission.budget_clock);
+          "submission {} refused: unknown guidance, planner, budget clock or physics "
+          "('{}', '{}', '{}', '{}')",
+          submission.id, submission.guidance, submission.planner, submission.budget_clock,
+          submission.physics);
       if (core::Status s = store_->RefuseSubmission(submission.id); !s.ok()) return s;
       continue;
     }
@@ -240,8 +244,8 @@ core::Status Ledger::TakeSubmissions(std::vector<JobSpec>& jobs,
       return s;
     }
     jobs.push_back(job);
-    settings.push_back(
-        {*guidance, *planner, *clock, submission.time_limit_s, submission.push_time_limit_s});
+    settings.push_back({*guidance, *planner, *clock, *physics, submission.time_limit_s,
+                        submission.push_time_limit_s});
   }
   return core::Status::Ok();
 }

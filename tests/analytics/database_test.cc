@@ -33,7 +33,7 @@ TEST_F(DatabaseTest, OpeningCreatesTheSchemaInWalModeAndReopens) {
     ASSERT_TRUE(mode.ok());
     EXPECT_EQ(AsText((*mode)[0][0]), "wal");
     auto version = (*db)->Query("SELECT value FROM meta WHERE key = 'schema_version'");
-    EXPECT_EQ(AsText((*version)[0][0]), "2");
+    EXPECT_EQ(AsText((*version)[0][0]), "3");
     ASSERT_TRUE((*db)
                     ->Execute("INSERT INTO events (at_ns, kind, detail) VALUES (?, ?, ?)",
                               {int64_t{5}, std::string("test"), nullptr})
@@ -56,31 +56,46 @@ TEST_F(DatabaseTest, AnotherSchemaVersionIsRefused) {
   auto db = Database::Open(dir_ / "old.db");
   ASSERT_FALSE(db.ok());
   EXPECT_THAT(db.message(),
-              ::testing::HasSubstr("schema version 99; this guidefleet reads version 2"));
+              ::testing::HasSubstr("schema version 99; this guidefleet reads version 3"));
   EXPECT_FALSE(Database::Open("/nonexistent/dir/x.db").ok());
 }
 
-TEST_F(DatabaseTest, AVersionOneFileIsUpgradedInPlaceAndKeepsItsRows) {
+TEST_F(DatabaseTest, AVersionOneFileIsUpgradedInPlaceStepByStepAndKeepsItsRows) {
   {
     auto db = Database::Open(dir_ / "v1.db");
     ASSERT_TRUE(db.ok()) << db.message();
-    // What version 1 was: no drawn_ns.
-    ASSERT_TRUE((*db)->Execute("ALTER TABLE guidance_requests DROP COLUMN drawn_ns").ok());
-    ASSERT_TRUE((*db)->Execute("UPDATE meta SET value = '1' WHERE key = 'schema_version'").ok());
+    // What version 1 was: no drawn_ns, no physics.
+    for (const char* sql : {"ALTER TABLE guidance_requests DROP COLUMN drawn_ns",
+                            "ALTER TABLE conditions DROP COLUMN physics",
+                            "ALTER TABLE submissions DROP COLUMN physics",
+                            "UPDATE meta SET value = '1' WHERE key = 'schema_version'"}) {
+      ASSERT_TRUE((*db)->Execute(sql).ok()) << sql;
+    }
     ASSERT_TRUE((*db)
                     ->Execute("INSERT INTO guidance_requests (request_id, robot_id, created_ns) "
                               "VALUES ('q1', 'r1', 7)")
+                    .ok());
+    ASSERT_TRUE((*db)
+                    ->Execute("INSERT INTO submissions (submitted_ns, scene_name, scene_json, "
+                              "guidance, planner, time_limit_s, push_time_limit_s, budget_clock, "
+                              "seed, status) VALUES (1, 's', '{}', 'none', 'rrt', 1, 1, 'wall', 1, "
+                              "'queued')")
                     .ok());
   }
   auto db = Database::Open(dir_ / "v1.db");
   ASSERT_TRUE(db.ok()) << db.message();
   auto version = (*db)->Query("SELECT value FROM meta WHERE key = 'schema_version'");
-  EXPECT_EQ(AsText((*version)[0][0]), "2");
+  EXPECT_EQ(AsText((*version)[0][0]), "3");
   auto rows = (*db)->Query("SELECT request_id, created_ns, drawn_ns FROM guidance_requests");
   ASSERT_TRUE(rows.ok()) << rows.message();
   ASSERT_EQ(rows->size(), 1u);
   EXPECT_EQ(AsText((*rows)[0][0]), "q1");
   EXPECT_TRUE(std::holds_alternative<std::nullptr_t>((*rows)[0][2]));
+  // A submission from before physics was recorded ran with the fast physics, the only one then.
+  auto submitted = (*db)->Query("SELECT physics FROM submissions");
+  ASSERT_TRUE(submitted.ok()) << submitted.message();
+  ASSERT_EQ(submitted->size(), 1u);
+  EXPECT_EQ(AsText((*submitted)[0][0]), "fast");
 }
 
 TEST_F(DatabaseTest, RecorderBatchesFromManyThreadsAndFlushes) {

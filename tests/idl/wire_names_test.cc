@@ -49,7 +49,7 @@ TEST(WireNamesTest, AJobWithAnUnknownPlannerIsMalformedAndTheNextGoodOneArrives)
   ASSERT_TRUE(WaitForMatchedReaders(writer, 1, 10.0));
 
   // Two robots (two instances of the keyed topic), so that neither sample replaces the other.
-  auto write = [&](const char* robot, const char* job, const char* planner) {
+  auto write = [&](const char* robot, const char* job, const char* planner, const char* physics) {
     gf_wire_JobAssignment c{};
     c.robot_id = const_cast<char*>(robot);
     c.seq = 1;
@@ -59,27 +59,30 @@ TEST(WireNamesTest, AJobWithAnUnknownPlannerIsMalformedAndTheNextGoodOneArrives)
     c.planner = const_cast<char*>(planner);
     c.guidance = const_cast<char*>("none");
     c.budget_clock = const_cast<char*>("wall");
+    c.physics = const_cast<char*>(physics);
     c.time_limit_s = 10.0;
     c.push_time_limit_s = 5.0;
     return dds_write(writer, &c);
   };
-  ASSERT_EQ(write("r9", "bad", "bogus"), DDS_RETCODE_OK);
-  ASSERT_EQ(write("r1", "good", "kpiece"), DDS_RETCODE_OK);
+  ASSERT_EQ(write("r9", "bad", "bogus", "fast"), DDS_RETCODE_OK);
+  ASSERT_EQ(write("r8", "bad physics", "rrt", "frictionless"), DDS_RETCODE_OK);
+  ASSERT_EQ(write("r1", "good", "kpiece", "authors"), DDS_RETCODE_OK);
   {
     std::unique_lock<std::mutex> lock(mutex);
     ASSERT_TRUE(arrived.wait_for(lock, std::chrono::seconds(10), [&] { return !jobs.empty(); }));
   }
   // The counters move on the receive thread: wait (bounded) for the bad sample's.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (bus->stats().malformed < 1 && std::chrono::steady_clock::now() < deadline) {
+  while (bus->stats().malformed < 2 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  EXPECT_EQ(bus->stats().malformed, 1u);
+  EXPECT_EQ(bus->stats().malformed, 2u);
   std::lock_guard<std::mutex> lock(mutex);
   ASSERT_EQ(jobs.size(), 1u);
   EXPECT_EQ(jobs[0].job_id, "good");
   EXPECT_EQ(jobs[0].planner, core::PlannerKind::kKpiece);
   EXPECT_EQ(jobs[0].guidance, core::JobGuidance::kNone);
+  EXPECT_EQ(jobs[0].physics, core::PhysicsKind::kAuthors);
   DeleteParticipant(*participant, dds.domain_id);
 }
 

@@ -89,6 +89,30 @@ guidance = "operator"
   EXPECT_THAT(bad.message(), HasSubstr("operator.count: must be 1 to 16 synthetic operators"));
 }
 
+TEST(ExperimentTest, PhysicsIsInheritedOverriddenAndChecked) {
+  const std::string text = R"(name = "physics"
+physics = "authors"
+[[condition]]
+name = "inherits"
+scenes = "builtin:paper-s1"
+[[condition]]
+name = "fast"
+scenes = "builtin:paper-s1"
+physics = "fast"
+)";
+  const auto x = ParseExperiment(text, "p.toml", "/tmp");
+  ASSERT_TRUE(x.ok()) << x.message();
+  EXPECT_EQ(x->conditions[0].physics, core::PhysicsKind::kAuthors);
+  EXPECT_EQ(x->conditions[1].physics, core::PhysicsKind::kFast);
+  const auto bad = ParseExperiment(
+      "name = \"b\"\nphysics = \"cartoon\"\n[[condition]]\nname = "
+      "\"c\"\nscenes = \"builtin:paper-s1\"\n",
+      "b.toml", "/tmp");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_THAT(bad.message(),
+              HasSubstr("b.toml:2: physics: \"cartoon\" is not one of fast, authors"));
+}
+
 TEST(ExperimentTest, TheBuiltInDefaultIsFourRobotsOnFourPaperScenes) {
   const Experiment x = DefaultExperiment();
   ASSERT_EQ(x.conditions.size(), 1u);

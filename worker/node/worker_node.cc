@@ -273,7 +273,7 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     if (!parse.scene)
       return refuse("the job's scene is invalid: " + sim::FormatProblems(parse.problems, "scene"));
     const core::Scene& scene = *parse.scene;
-    auto model = sim::WorldModel::Create(scene, sim::PhysicsSettings::Fast());
+    auto model = sim::WorldModel::Create(scene, sim::PhysicsSettings::Of(job.physics));
     if (!model.ok()) return refuse(model.message());
     std::unique_ptr<guidance::GuidanceSource> source;
     const bool remote = job.guidance == core::JobGuidance::kOperator;
