@@ -220,20 +220,32 @@ constexpr const char* kEasyScene = R"({"name": "easy",
   "robot": {"x": 1.268, "y": -0.179, "yaw": -0.07},
   "objects": [
     {"name": "goal", "shape": "cylinder", "radius": 0.03, "height": 0.1, "mass": 10, "x": 1.70, "y": 0.0, "yaw": 0, "goal": true},
-    {"name": "o1", "shape": "cylinder", "radius": 0.03, "height": 0.1, "mass": 10, "x": 1.55, "y": 0.02, "yaw": 0, "goal": false},
-    {"name": "o2", "shape": "cylinder", "radius": 0.03, "height": 0.1, "mass": 10, "x": 1.60, "y": -0.12, "yaw": 0, "goal": false},
+    {"name": "o1", "shape": "cylinder", "radius": 0.03, "height": 0.1, "mass": 10, "x": 1.55, "y": 0.06, "yaw": 0, "goal": false},
+    {"name": "o2", "shape": "cylinder", "radius": 0.03, "height": 0.1, "mass": 10, "x": 1.60, "y": -0.16, "yaw": 0, "goal": false},
     {"name": "o3", "shape": "cylinder", "radius": 0.03, "height": 0.1, "mass": 10, "x": 1.50, "y": 0.15, "yaw": 0, "goal": false}]})";
 
 TEST_F(CliTest, PlanPrintsAResultRecordAsJson) {
   Write("easy.json", kEasyScene);
   const Outcome run = Guidefleet(
-      "plan easy.json --guidance none --planner rrt --iterations 3000 --seed 1 --json "
+      "plan easy.json --guidance none --planner kpiece --iterations 3000 --seed 1 --json "
       "--budget-clock cpu --svg easy.svg");
   ASSERT_EQ(run.code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["success"], true);
   EXPECT_EQ(j["seed"], 1);
   EXPECT_EQ(j["budget_clock"], "cpu");
+  // The world it ran in and what its search did are in the record.
+  EXPECT_EQ(j["hand"], "prototype");
+  EXPECT_THAT(j["physics"].get<std::string>(), HasSubstr("dt 0.00625 s"));
+  EXPECT_GT(j["propagation"]["propagations"].get<int>(), 0);
+  const Outcome other = Guidefleet(
+      "plan easy.json --guidance none --planner kpiece --iterations 20 --json --hand compact "
+      "--physics authors");
+  ASSERT_EQ(other.code, 0) << other.err;
+  const nlohmann::json k = nlohmann::json::parse(other.out);
+  EXPECT_EQ(k["hand"], "compact");
+  EXPECT_THAT(k["physics"].get<std::string>(), HasSubstr("dt 0.001 s, exact cylinder contacts"));
+  EXPECT_NE(Guidefleet("plan easy.json --hand robotiq").code, 0);
   for (const char* key :
        {"failure", "planning_time_s", "guidance_time_s", "actions_proposed", "actions_succeeded"}) {
     EXPECT_TRUE(j.contains(key)) << key;

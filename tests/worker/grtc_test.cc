@@ -86,7 +86,11 @@ TEST(GrtcTest, IterationLimitedRunsRepeat) {
 TEST(GrtcTest, NoGuidanceIsPlainKinodynamicPlanning) {
   const auto model = Model(testing::EasyScene());
   guidance::NoGuidance none;
-  const RunResult r = RunGrtc(*model, none, Quick(2));
+  // KPIECE: RRT's 2500 iterations end the reach about a centimetre short of the prototype hand's
+  // 4 cm-deep grasp region on this scene.
+  GrtcOptions options = Quick(2);
+  options.planner = planning::PlannerKind::kKpiece;
+  const RunResult r = RunGrtc(*model, none, options);
   EXPECT_TRUE(r.success) << r.failure_detail;
   EXPECT_EQ(r.actions_proposed, 0);
   EXPECT_EQ(r.phases.approach_s + r.phases.push_s, 0.0);

@@ -26,7 +26,9 @@ core::Scene Cylinders(const std::vector<core::Vec2>& positions) {
 }
 
 core::Scene EasyScene() {
-  return Cylinders({{1.70, 0.0}, {1.55, 0.02}, {1.60, -0.12}, {1.50, 0.15}});
+  // Both near objects stand 11 cm off the straight line from the start to the goal: clear of the
+  // prototype's 14 cm hand, so a direct reach works.
+  return Cylinders({{1.70, 0.0}, {1.55, 0.06}, {1.60, -0.16}, {1.50, 0.15}});
 }
 
 core::Scene PaperScene(int n) {
