@@ -92,13 +92,13 @@ int RunPlan(const PlanArgs& args) {
     fmt::print(stderr, "{}\n", loaded.message());
     return 2;
   }
-  const core::Result<core::Scene> scene = args.run.WithHand(*loaded);
-  auto source = worker::guidance::MakeGuidance(args.guidance, *scene, args.run.seed);
+  const core::Scene scene = args.run.WithHand(*loaded);
+  auto source = worker::guidance::MakeGuidance(args.guidance, scene, args.run.seed);
   if (!source.ok()) {
     fmt::print(stderr, "guidefleet plan: --guidance: {}\n", source.message());
     return 2;
   }
-  auto model = sim::WorldModel::Create(*scene, args.run.Physics());
+  auto model = sim::WorldModel::Create(scene, args.run.Physics());
   if (!model.ok()) {
     fmt::print(stderr, "guidefleet plan: {}\n", model.message());
     return 1;
@@ -108,25 +108,25 @@ int RunPlan(const PlanArgs& args) {
   fmt::print(stderr,
              "{}: Guided-RTC with {} guidance and {}, T_overall {:.0f} s, T_pushing {:.0f} s ({} "
              "clock), seed {}; {} hand, physics {}\n",
-             scene->name, (*source)->Name(), args.run.planner, options.time_limit_s,
+             scene.name, (*source)->Name(), args.run.planner, options.time_limit_s,
              options.push_time_limit_s, core::kBudgetClockNames.Name(options.clock), options.seed,
-             core::kHandNames.Name(scene->hand), (*model)->settings().Describe());
+             core::kHandNames.Name(scene.hand), (*model)->settings().Describe());
   const worker::grtc::RunResult result =
       worker::grtc::RunGrtc(**model, **source, options, &progress);
   if (args.json) {
-    fmt::print("{}\n", worker::grtc::RunResultJson(result, *scene));
+    fmt::print("{}\n", worker::grtc::RunResultJson(result, scene));
   } else {
-    PrintSummary(result, *scene);
+    PrintSummary(result, scene);
   }
   if (!args.svg.empty()) {
     sim::RenderOptions picture;
-    picture.title = fmt::format("{}: {} + {}, {}", scene->name, result.guidance, result.planner,
+    picture.title = fmt::format("{}: {} + {}, {}", scene.name, result.guidance, result.planner,
                                 result.success ? "success" : "failure");
-    for (const auto& o : scene->objects) picture.before_poses.push_back(o.pose);
+    for (const auto& o : scene.objects) picture.before_poses.push_back(o.pose);
     picture.object_poses = result.final_objects;
     picture.robot = result.final_robot;
     picture.robot_path = result.robot_path;
-    if (const core::Status written = sim::WriteSceneImage(*scene, picture, args.svg);
+    if (const core::Status written = sim::WriteSceneImage(scene, picture, args.svg);
         !written.ok()) {
       fmt::print(stderr, "guidefleet plan: {}\n", written.message());
       return 1;

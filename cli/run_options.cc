@@ -1,3 +1,5 @@
+#include <utility>
+
 #include <cli/positive.h>
 #include <cli/run_options.h>
 #include <worker/planning/planning_problem.h>
@@ -61,9 +63,13 @@ sim::PhysicsSettings RunOptions::Physics() const {
       core::kPhysicsNames.Parse(physics).value_or(core::PhysicsKind::kFast));
 }
 
-core::Scene RunOptions::WithHand(core::Scene scene) const {
+core::Scene WithHandNamed(core::Scene scene, const std::string& hand) {
   if (auto kind = core::kHandNames.Parse(hand)) scene.hand = *kind;
   return scene;
+}
+
+core::Scene RunOptions::WithHand(core::Scene scene) const {
+  return WithHandNamed(std::move(scene), hand);
 }
 
 worker::grtc::GrtcOptions RunOptions::ToGrtc(const std::string& planner_name,

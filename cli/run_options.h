@@ -12,6 +12,10 @@
 
 namespace gf::cli {
 
+// `scene` with the hand named `hand` (core::kHandNames); unchanged when `hand` is empty. A --hand
+// option, checked against the names, is the only caller.
+core::Scene WithHandNamed(core::Scene scene, const std::string& hand);
+
 struct RunOptions {
   std::string planner = "rrt";
   double time_limit_s = 300.0;

@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cli/commands.h>
+#include <cli/run_options.h>
 #include <sim/builtin_scenes.h>
 #include <sim/fidelity.h>
 #include <sim/push_cases.h>
@@ -157,8 +158,7 @@ int RunFidelity(const FidelityArgs& args) {
       fmt::print(stderr, "{}\n", scene.message());
       return 1;
     }
-    scenes.push_back(std::move(scene).value());
-    if (auto hand = core::kHandNames.Parse(args.hand)) scenes.back().hand = *hand;
+    scenes.push_back(WithHandNamed(std::move(scene).value(), args.hand));
   }
   sim::PhysicsSettings candidate = sim::PhysicsSettings::Fast();
   if (args.timestep_s > 0.0) candidate.timestep_s = args.timestep_s;
@@ -179,9 +179,9 @@ int RunFidelity(const FidelityArgs& args) {
   }
   fmt::print("{} pushes, {} well-conditioned (reference reproduces itself within {:.1f} mm)\n",
              report.cases.size(), report.well_conditioned, 1000.0 * sim::kConditionedTolerance);
-  size_t within = 0;
-  for (const auto& c : report.cases) within += c.well_conditioned() && c.candidate_error_m <= 0.01;
-  fmt::print("well-conditioned pushes within 1 cm: {} of {}\n", within, report.well_conditioned);
+  fmt::print("well-conditioned pushes within {:.0f} cm: {} of {}\n",
+             100.0 * sim::kFidelityTolerance, report.well_conditioned_within_tolerance,
+             report.well_conditioned);
   fmt::print("largest error, well-conditioned pushes: {:.1f} mm; all pushes: {:.1f} mm\n",
              1000.0 * report.worst_conditioned_error_m, 1000.0 * report.worst_error_m);
   fmt::print("wall time: reference {:.2f} s, candidate {:.2f} s ({:.1f}x)\n",

@@ -57,6 +57,7 @@ FidelityReport CompareToAuthors(const std::vector<core::Scene>& scenes,
       report.worst_error_m = std::max(report.worst_error_m, c.candidate_error_m);
       if (c.well_conditioned()) {
         ++report.well_conditioned;
+        report.well_conditioned_within_tolerance += c.candidate_error_m <= kFidelityTolerance;
         report.worst_conditioned_error_m =
             std::max(report.worst_conditioned_error_m, c.candidate_error_m);
       }

@@ -18,6 +18,8 @@
 namespace gf::sim {
 
 inline constexpr double kConditionedTolerance = 0.0025;  // metres
+// The fidelity target: a candidate's objects within this of the reference's (metres).
+inline constexpr double kFidelityTolerance = 0.01;
 
 struct FidelityCase {
   std::string scene;
@@ -31,6 +33,7 @@ struct FidelityCase {
 struct FidelityReport {
   std::vector<FidelityCase> cases;
   size_t well_conditioned = 0;
+  size_t well_conditioned_within_tolerance = 0;  // of those, within kFidelityTolerance
   double worst_conditioned_error_m = 0.0;
   double worst_error_m = 0.0;
   double reference_seconds = 0.0;  // wall time of the reference runs (dt 0.001)

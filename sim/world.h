@@ -63,7 +63,7 @@ inline constexpr core::EnumNames<Violation, 6> kViolationNames{
 // propagation broke; `rejected[kNone]` stays 0).
 struct PropagationCounts {
   uint64_t propagations = 0;
-  std::array<uint64_t, 6> rejected{};
+  std::array<uint64_t, kViolationNames.entries().size()> rejected{};
 
   uint64_t Rejected(Violation v) const { return rejected[static_cast<size_t>(v)]; }
   void Count(Violation v) {
