@@ -38,7 +38,19 @@ core::Result<std::vector<RunRecord>> RunReader::Runs(const RunSelection& s) {
       "r.success, r.failure, r.guidance_time_s, r.planning_time_s, r.idle_time_s, "
       "r.actions_proposed, r.actions_succeeded, "
       "COALESCE(json_extract(r.result_json, '$.backend'), 'sim'), "
-      "COALESCE(json_extract(r.result_json, '$.execution_failure'), '') "
+      "COALESCE(json_extract(r.result_json, '$.execution_failure'), ''), "
+      "j.id, COALESCE(j.assigned_ns, 0), COALESCE(j.finished_ns, 0), "
+      "json_type(r.result_json, '$.time_split') IS NOT NULL, "
+      "COALESCE(json_extract(r.result_json, '$.time_split.planning_s'), 0), "
+      "COALESCE(json_extract(r.result_json, '$.time_split.executing_s'), 0), "
+      "COALESCE(json_extract(r.result_json, '$.time_split.speculating_s'), 0), "
+      "COALESCE(json_extract(r.result_json, '$.time_split.idle_s'), 0), "
+      "COALESCE(json_extract(r.result_json, '$.time_split.paper_idle_s'), 0), "
+      "COALESCE(json_extract(r.result_json, '$.time_split.operator_s'), 0), "
+      "COALESCE(json_extract(r.result_json, '$.requests.lookaheads_used'), 0), "
+      "COALESCE(json_extract(r.result_json, '$.requests.lookaheads_replaced'), 0), "
+      "COALESCE(json_extract(r.result_json, '$.requests.solved_while_waiting'), 0), "
+      "COALESCE(json_extract(r.result_json, '$.requests.lookaheads_discarded'), 0) "
       "FROM jobs j JOIN experiments e ON e.id = j.experiment_id "
       "JOIN conditions c ON c.id = j.condition_id "
       "JOIN job_results r ON r.job_id = j.id AND r.attempt = j.attempts "
@@ -67,6 +79,20 @@ core::Result<std::vector<RunRecord>> RunReader::Runs(const RunSelection& s) {
     run.backend = AsText(r[14]);
     if (run.backend.empty()) run.backend = "sim";
     run.execution_failure = AsText(r[15]);
+    run.job_id = AsText(r[16]);
+    run.assigned_ns = AsInt(r[17]);
+    run.finished_ns = AsInt(r[18]);
+    run.has_time_split = AsInt(r[19]) != 0;
+    run.planning_s = AsDouble(r[20]);
+    run.executing_s = AsDouble(r[21]);
+    run.speculating_s = AsDouble(r[22]);
+    run.idle_s = AsDouble(r[23]);
+    run.paper_idle_s = AsDouble(r[24]);
+    run.operator_s = AsDouble(r[25]);
+    run.lookaheads_used = AsInt(r[26]);
+    run.lookaheads_replaced = AsInt(r[27]);
+    run.solved_while_waiting = AsInt(r[28]) != 0;
+    run.lookaheads_discarded = AsInt(r[29]);
     out.push_back(std::move(run));
   }
   return out;

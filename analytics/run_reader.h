@@ -43,6 +43,16 @@ struct RunRecord {
   int64_t actions_succeeded = 0;
   std::string backend;            // from the result record; "sim" when it has none
   std::string execution_failure;  // from the result record; empty when it has none
+  std::string job_id;
+  int64_t assigned_ns = 0;  // when the job was last assigned, and when it finished
+  int64_t finished_ns = 0;
+  // The result record's `time_split` and `requests` (docs/metrics.md); NaN (`has_time_split`
+  // false) for records written before they existed.
+  bool has_time_split = false;
+  double planning_s = 0.0, executing_s = 0.0, speculating_s = 0.0, idle_s = 0.0;
+  double paper_idle_s = 0.0, operator_s = 0.0;
+  int64_t lookaheads_used = 0, lookaheads_replaced = 0, lookaheads_discarded = 0;
+  bool solved_while_waiting = false;
 };
 
 struct ConditionInfoRecord {

@@ -111,6 +111,8 @@ struct RunArgs {
   int robots = 0;
   std::string workers = "local";
   bool resume = false;
+  bool lookahead = false;  // on for every condition
+  bool speculate = false;
   DdsArgs dds;
   std::string log_level = "warn";
 };
@@ -248,6 +250,10 @@ int RunExperiment(const RunArgs& args) {
   op.policy = experiment->policy;
   op.experiment = experiment->name;
   if (op.count == 0) op.count = experiment->operator_count;
+  for (orchestrator::Condition& c : experiment->conditions) {
+    c.lookahead = c.lookahead || args.lookahead;
+    c.speculate = c.speculate || args.speculate;
+  }
   CatchStopSignals();
   int robots = args.robots;
   for (const auto& c : experiment->conditions) robots = std::max(robots, c.robots);
@@ -452,6 +458,12 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
                   "local: start worker processes here; external: wait for workers")
       ->check(CLI::IsMember({"local", "external"}))
       ->capture_default_str();
+  run->add_flag("--lookahead", run_args->lookahead,
+                "Every condition's robots ask for their next action while planning this one "
+                "(the experiment's `lookahead`)");
+  run->add_flag("--speculate", run_args->speculate,
+                "Every condition's robots plan the reach while they wait for an answer (the "
+                "experiment's `speculate`)");
   run->add_flag("--resume", run_args->resume,
                 "Finish the newest unfinished run of this experiment in --db");
   run->add_option("--worker-log-level", run_args->log_level, "Log level of the local workers")

@@ -112,6 +112,8 @@ struct Traits<JobAssignment> : TraitsBase {
     c.push_time_limit_s = m.push_time_limit_s;
     c.seed = m.seed;
     c.max_iterations = m.max_iterations;
+    c.lookahead = m.lookahead;
+    c.speculate = m.speculate;
     return c;
   }
   static JobAssignment FromC(const C& c) {
@@ -125,7 +127,9 @@ struct Traits<JobAssignment> : TraitsBase {
             c.time_limit_s,
             c.push_time_limit_s,
             c.seed,
-            c.max_iterations};
+            c.max_iterations,
+            c.lookahead,
+            c.speculate};
   }
   static bool NamesKnown(const C& c) {
     return core::kPlannerNames.Parse(Str(c.planner)) &&
@@ -230,11 +234,12 @@ struct Traits<GuidanceAnswer> : TraitsBase {
     c.x = m.x;
     c.y = m.y;
     c.operator_id = Str(m.operator_id);
+    c.decision_s = m.decision_s;
     return c;
   }
   static GuidanceAnswer FromC(const C& c) {
-    return {HeaderFromC(c),    Str(c.request_id), c.reach, Str(c.object), c.x, c.y,
-            Str(c.operator_id)};
+    return {HeaderFromC(c),     Str(c.request_id), c.reach, Str(c.object), c.x, c.y,
+            Str(c.operator_id), c.decision_s};
   }
 };
 

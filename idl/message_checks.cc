@@ -92,7 +92,7 @@ bool WellFormed(const GuidanceRequest& m) {
 
 bool WellFormed(const GuidanceAnswer& m) {
   return HeaderOk(m.header) && IdOk(m.request_id) && Text({&m.object, &m.operator_id}) &&
-         Finite({m.x, m.y}) && (m.reach || !m.object.empty());
+         Finite({m.x, m.y, m.decision_s}) && m.decision_s >= 0.0 && (m.reach || !m.object.empty());
 }
 
 bool WellFormed(const RequestWithdrawal& m) {

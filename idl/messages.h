@@ -41,6 +41,8 @@ struct JobAssignment {
   double push_time_limit_s = 0.0;
   uint64_t seed = 0;
   uint64_t max_iterations = 0;
+  bool lookahead = false;
+  bool speculate = false;
 };
 
 struct JobCancel {
@@ -78,9 +80,10 @@ struct GuidanceAnswer {
   double x = 0.0;
   double y = 0.0;
   std::string operator_id;
+  double decision_s = 0.0;  // claim to answer
 };
 
-struct RequestWithdrawal {
+struct RequestWithdrawal {  // robot to orchestrator
   MessageHeader header;
   std::string request_id;
   std::string reason;

@@ -274,11 +274,11 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   Experiment x;
   x.source = origin;
   x.text = text;
-  RejectUnknown(
-      root,
-      {"name", "seed", "time_limit_s", "push_time_limit_s", "planner", "budget_clock", "physics",
-       "repetitions", "max_iterations", "rerun_on_worker_loss", "operator", "condition", "robot"},
-      "", problems);
+  RejectUnknown(root,
+                {"name", "seed", "time_limit_s", "push_time_limit_s", "planner", "budget_clock",
+                 "physics", "lookahead", "speculate", "repetitions", "max_iterations",
+                 "rerun_on_worker_loss", "operator", "condition", "robot"},
+                "", problems);
   if (auto name = root["name"].value<std::string>()) {
     x.name = *name;
   } else {
@@ -291,6 +291,8 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   ReadName(root, "planner", "", x.planner, core::kPlannerNames, problems);
   ReadName(root, "budget_clock", "", x.budget_clock, core::kBudgetClockNames, problems);
   ReadName(root, "physics", "", x.physics, core::kPhysicsNames, problems);
+  Read(root, "lookahead", "", x.lookahead, problems, "true or false");
+  Read(root, "speculate", "", x.speculate, problems, "true or false");
   Read(root, "repetitions", "", x.repetitions, problems, "a positive integer");
   Read(root, "max_iterations", "", x.max_iterations, problems, "a non-negative integer");
   Read(root, "rerun_on_worker_loss", "", x.rerun_on_worker_loss, problems, "true or false");
@@ -331,7 +333,7 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       }
       RejectUnknown(*t,
                     {"name", "scenes", "robots", "guidance", "planner", "time_limit_s",
-                     "push_time_limit_s", "budget_clock", "physics"},
+                     "push_time_limit_s", "budget_clock", "physics", "lookahead", "speculate"},
                     prefix, problems);
       Condition c;
       c.planner = x.planner;
@@ -339,6 +341,8 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       c.push_time_limit_s = x.push_time_limit_s;
       c.budget_clock = x.budget_clock;
       c.physics = x.physics;
+      c.lookahead = x.lookahead;
+      c.speculate = x.speculate;
       if (auto name = (*t)["name"].value<std::string>()) {
         c.name = *name;
         if (!names.insert(c.name).second)
@@ -354,6 +358,8 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       Read(*t, "push_time_limit_s", prefix, c.push_time_limit_s, problems, "a number of seconds");
       ReadName(*t, "budget_clock", prefix, c.budget_clock, core::kBudgetClockNames, problems);
       ReadName(*t, "physics", prefix, c.physics, core::kPhysicsNames, problems);
+      Read(*t, "lookahead", prefix, c.lookahead, problems, "true or false");
+      Read(*t, "speculate", prefix, c.speculate, problems, "true or false");
       ResolveScenes(t->get("scenes"), base_dir, prefix + "scenes", c, problems);
       x.conditions.push_back(std::move(c));
     }

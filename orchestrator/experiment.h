@@ -27,6 +27,8 @@ struct Condition {
   double push_time_limit_s = 0.0;
   core::BudgetClock budget_clock = core::BudgetClock::kWall;  // inherits the experiment's
   core::PhysicsKind physics = core::PhysicsKind::kFast;       // inherits the experiment's
+  bool lookahead = false;  // inherits the experiment's (JobSettings)
+  bool speculate = false;  // inherits the experiment's
 };
 
 struct Experiment {
@@ -39,6 +41,8 @@ struct Experiment {
   core::PlannerKind planner = core::PlannerKind::kRrt;
   core::BudgetClock budget_clock = core::BudgetClock::kWall;
   core::PhysicsKind physics = core::PhysicsKind::kFast;
+  bool lookahead = false;
+  bool speculate = false;
   int repetitions = 1;
   uint64_t max_iterations = 0;
   bool rerun_on_worker_loss = true;

@@ -76,7 +76,8 @@ core::Result<RunReport> ExperimentRunner::Run(const Experiment& x, bool resume,
       if (job.status == "done") continue;
       const JobSettings settings{condition.guidance,     condition.planner,
                                  condition.budget_clock, condition.physics,
-                                 condition.time_limit_s, condition.push_time_limit_s};
+                                 condition.time_limit_s, condition.push_time_limit_s,
+                                 condition.lookahead,    condition.speculate};
       JobOrder order{job.id,         condition.scenes[job.scene_index],
                      job.scene_json, settings,
                      job.seed,       x.max_iterations};

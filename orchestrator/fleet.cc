@@ -20,6 +20,7 @@ core::Result<std::unique_ptr<Fleet>> Fleet::Create(std::unique_ptr<idl::Bus> bus
   b.OnWorkerLost([f](const std::string& id) { f->OnLost(id); });
   b.Subscribe([f](const idl::RobotStatus& m) { f->OnStatus(m); });
   b.Subscribe([f](const idl::GuidanceRequest& m) { f->OnRequest(m); });
+  b.Subscribe([f](const idl::RequestWithdrawal& m) { f->OnWithdrawal(m); });
   b.Subscribe([f](const idl::ActionReport& m) { f->OnAction(m); });
   b.Subscribe([f](const idl::JobResult& m) { f->OnResult(m); });
   b.Subscribe([f](const idl::PoseSample& m) { f->OnPose(m); });
@@ -142,6 +143,17 @@ void Fleet::OnRequest(const idl::GuidanceRequest& m) {
   QueueChanged();
 }
 
+void Fleet::OnWithdrawal(const idl::RequestWithdrawal& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::optional<operator_queue::Request> request = router_.Find(m.request_id);
+  if (!request || request->robot_id != m.header.robot_id) {
+    spdlog::warn("withdrawal of request '{}' by '{}', which did not ask it, ignored", m.request_id,
+                 m.header.robot_id);
+    return;
+  }
+  if (router_.Withdraw(m.request_id, m.reason, clock_.NowNs())) QueueChanged();
+}
+
 void Fleet::OnAction(const idl::ActionReport& m) {
   const nlohmann::json action = nlohmann::json::parse(m.action_json, nullptr, false);
   const std::string outcome =
@@ -224,6 +236,8 @@ core::Status Fleet::Assign(const JobOrder& job, const std::string& robot_id) {
   m.push_time_limit_s = job.settings.push_time_limit_s;
   m.seed = job.seed;
   m.max_iterations = job.max_iterations;
+  m.lookahead = job.settings.lookahead;
+  m.speculate = job.settings.speculate;
   return bus_->Publish(m);
 }
 
@@ -269,6 +283,7 @@ core::Status Fleet::Claim(const std::string& request_id, const std::string& oper
 core::Status Fleet::Answer(const std::string& request_id, const std::string& operator_id,
                            const OperatorAnswer& a) {
   std::string robot;
+  double decision_s = 0.0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto request = router_.Find(request_id);
@@ -283,7 +298,8 @@ core::Status Fleet::Answer(const std::string& request_id, const std::string& ope
     auto answered = router_.Answer(request_id, operator_id, AnswerJson(a), now);
     if (!answered.ok()) return answered.status();
     robot = answered->robot_id;
-    jobs_.AddOperatorTime(answered->job_id, static_cast<double>(now - answered->claimed_ns) * 1e-9);
+    decision_s = static_cast<double>(now - answered->claimed_ns) * 1e-9;
+    jobs_.AddOperatorTime(answered->job_id, decision_s);
     QueueChanged();
   }
   // Delivered when it is sent: the robot may act on it before Publish returns.
@@ -296,6 +312,7 @@ core::Status Fleet::Answer(const std::string& request_id, const std::string& ope
   m.x = a.x;
   m.y = a.y;
   m.operator_id = operator_id;
+  m.decision_s = decision_s;
   return bus_->Publish(m);
 }
 

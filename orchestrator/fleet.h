@@ -103,6 +103,9 @@ class Fleet : public OperatorClient, public FleetView {
   void OnLost(const std::string& robot_id);
   void OnStatus(const idl::RobotStatus& m);
   void OnRequest(const idl::GuidanceRequest& m);
+  // A robot withdraws its own request (solved on its own, a stale look-ahead); refused for a
+  // request it did not ask.
+  void OnWithdrawal(const idl::RequestWithdrawal& m);
   void OnAction(const idl::ActionReport& m);
   void OnResult(const idl::JobResult& m);
   void OnPose(const idl::PoseSample& m);

@@ -18,6 +18,10 @@ struct JobSettings {
   core::PhysicsKind physics = core::PhysicsKind::kFast;
   double time_limit_s = 0.0;
   double push_time_limit_s = 0.0;
+  // What the robot does while its operator decides (worker/grtc/grtc.h): ask ahead, and plan
+  // the reach while it waits.
+  bool lookahead = false;
+  bool speculate = false;
 };
 
 // One job for one worker (Fleet::Assign puts it on the wire).

@@ -79,6 +79,14 @@ core::Result<Request> RequestRouter::Answer(const std::string& request_id,
   return answered;
 }
 
+bool RequestRouter::Withdraw(const std::string& request_id, const std::string& reason,
+                             int64_t now_ns) {
+  const bool withdrawn = queue_.Withdraw(request_id, reason, now_ns);
+  RecordExpired(now_ns);
+  if (withdrawn) log_.RequestWithdrawn(request_id, reason, now_ns);
+  return withdrawn;
+}
+
 size_t RequestRouter::WithdrawRobot(const std::string& robot_id, const std::string& reason,
                                     int64_t now_ns) {
   const std::vector<std::string> withdrawn = queue_.WithdrawRobot(robot_id, reason, now_ns);

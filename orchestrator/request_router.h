@@ -39,6 +39,8 @@ class RequestRouter {
   core::Result<operator_queue::Request> Answer(const std::string& request_id,
                                                const std::string& operator_id,
                                                const std::string& answer_json, int64_t now_ns);
+  // Withdraws an open request, in the queue and in the record; false if it is not open.
+  bool Withdraw(const std::string& request_id, const std::string& reason, int64_t now_ns);
   // Withdraws every open request of `robot_id`, in the queue and in the record; returns how many.
   size_t WithdrawRobot(const std::string& robot_id, const std::string& reason, int64_t now_ns);
 

@@ -58,6 +58,20 @@ core::Result<std::vector<Run>> LoadRuns(analytics::RunReader& reader,
     run.planning_s = r.planning_time_s;
     run.idle_s = r.idle_time_s;
     run.proposed = static_cast<int>(r.actions_proposed);
+    run.job_id = r.job_id;
+    run.assigned_ns = r.assigned_ns;
+    run.finished_ns = r.finished_ns;
+    run.has_time_split = r.has_time_split;
+    run.planning_only_s = r.planning_s;
+    run.executing_s = r.executing_s;
+    run.speculating_s = r.speculating_s;
+    run.no_work_s = r.idle_s;
+    run.paper_idle_s = r.paper_idle_s;
+    run.operator_s = r.operator_s;
+    run.lookaheads_used = static_cast<int>(r.lookaheads_used);
+    run.lookaheads_replaced = static_cast<int>(r.lookaheads_replaced);
+    run.lookaheads_discarded = static_cast<int>(r.lookaheads_discarded);
+    run.solved_while_waiting = r.solved_while_waiting;
     run.successful = static_cast<int>(r.actions_succeeded);
     run.backend = r.backend;
     run.execution_failure = r.execution_failure;
@@ -128,6 +142,63 @@ core::Status AddConditions(analytics::RunReader& reader, const analytics::RunSel
   return core::Status::Ok();
 }
 
+void AddTimeSplit(const std::vector<Run>& runs, const std::vector<Request>& requests,
+                  Report& report) {
+  std::map<std::pair<std::string, std::string>, std::vector<const Run*>> by_condition;
+  std::map<std::string, std::pair<std::string, std::string>> condition_of;  // job -> condition
+  for (const Run& run : runs) {
+    if (!run.has_time_split) continue;
+    by_condition[{run.experiment, run.condition}].push_back(&run);
+    condition_of[run.job_id] = {run.experiment, run.condition};
+  }
+  std::map<std::pair<std::string, std::string>, std::pair<double, std::set<std::string>>> busy;
+  for (const Request& q : requests) {
+    auto c = condition_of.find(q.job_id);
+    if (c == condition_of.end() || q.answered_ns == 0 || q.operator_id.empty()) continue;
+    const int64_t claimed = q.claimed_ns != 0 ? q.claimed_ns : q.answered_ns;
+    busy[c->second].first += static_cast<double>(q.answered_ns - claimed) * kNs;
+    busy[c->second].second.insert(q.operator_id);
+  }
+  for (const ConditionRow& c : report.conditions) {
+    auto it = by_condition.find({c.experiment, c.condition});
+    if (it == by_condition.end()) continue;
+    const std::vector<const Run*>& list = it->second;
+    TimeRow t;
+    t.experiment = c.experiment;
+    t.condition = c.condition;
+    t.runs = static_cast<int>(list.size());
+    t.planning_s = Describe(Column(list, &Run::planning_only_s));
+    t.executing_s = Describe(Column(list, &Run::executing_s));
+    t.waiting_s = Describe(Column(list, &Run::idle_s));
+    t.speculating_s = Describe(Column(list, &Run::speculating_s));
+    t.idle_s = Describe(Column(list, &Run::no_work_s));
+    t.paper_idle_s = Describe(Column(list, &Run::paper_idle_s));
+    t.operator_s = Describe(Column(list, &Run::operator_s));
+    double neglect = 0.0, interaction = 0.0;
+    int64_t first = 0, last = 0;
+    for (const Run* r : list) {
+      t.lookaheads_used += r->lookaheads_used;
+      t.lookaheads_replaced += r->lookaheads_replaced;
+      t.lookaheads_discarded += r->lookaheads_discarded;
+      t.solved_while_waiting += r->solved_while_waiting;
+      neglect += r->planning_only_s + r->executing_s;
+      interaction += r->operator_s;
+      if (r->assigned_ns != 0 && (first == 0 || r->assigned_ns < first)) first = r->assigned_ns;
+      last = std::max(last, r->finished_ns);
+    }
+    t.fan_out = interaction > 0.0 ? (neglect + interaction) / interaction : 0.0;
+    t.wall_s = last > first && first != 0 ? static_cast<double>(last - first) * kNs : 0.0;
+    const auto& [busy_s, operators] = busy[{c.experiment, c.condition}];
+    t.operators = static_cast<int>(operators.size());
+    if (t.operators > 0 && t.wall_s > 0.0) {
+      const double operator_hours = t.wall_s * t.operators / 3600.0;
+      t.utilisation = busy_s / (t.wall_s * t.operators);
+      t.successes_per_operator_hour = Successes(list) / operator_hours;
+    }
+    report.time.push_back(std::move(t));
+  }
+}
+
 void AddGuidanceAndScenes(const std::vector<Run>& runs, Report& report) {
   std::map<std::string, std::vector<const Run*>> by_source;
   std::map<std::tuple<std::string, std::string, std::string>, std::vector<const Run*>> by_scene;
@@ -192,7 +263,9 @@ void AddRobots(const std::vector<Run>& runs, const std::vector<Request>& request
     r.planning_share = t["planning"] / r.observed_s;
     r.executing_share = t["executing"] / r.observed_s;
     r.waiting_share = t["waiting"] / r.observed_s;
-    r.no_work_share = std::max(0.0, 1.0 - r.planning_share - r.executing_share - r.waiting_share);
+    r.speculating_share = t["speculating"] / r.observed_s;
+    r.no_work_share = std::max(
+        0.0, 1.0 - r.planning_share - r.executing_share - r.waiting_share - r.speculating_share);
   }
   for (auto& [id, r] : robots) report.robots.push_back(r);
 }
@@ -285,7 +358,8 @@ core::Status AddTimelines(analytics::RunReader& reader, const analytics::RunSele
     t.length_s = at(end);
     t.lanes.assign(lanes.begin(), lanes.end());
     for (const State* st : group_states[g]) {
-      if (st->state == "planning" || st->state == "executing" || st->state == "waiting")
+      if (st->state == "planning" || st->state == "executing" || st->state == "waiting" ||
+          st->state == "speculating")
         t.segments.push_back({st->robot_id, st->state, at(st->start_ns), at(st->end_ns)});
     }
     for (const Request* q : group_requests[g]) {
@@ -397,6 +471,7 @@ core::Result<Report> BuildReport(analytics::Database& db, const ReportQuery& que
   auto states = reader.States(selection, now);
   if (!states.ok()) return states.status();
   AddRobots(*runs, *requests, *states, report);
+  AddTimeSplit(*runs, *requests, report);
   if (core::Status s = AddOperators(reader, selection, *requests, now, report); !s.ok()) return s;
   if (core::Status s =
           AddTimelines(reader, selection, *requests, *states, query.max_timelines, report);

@@ -48,6 +48,14 @@ struct Run {
   int successful = 0;
   std::string backend;            // "sim", "ros2" (runs recorded before backends: "sim")
   std::string execution_failure;  // missed_goal, hit_shelf, ...; empty unless failure = execution
+  std::string job_id;
+  int64_t assigned_ns = 0, finished_ns = 0;
+  // The record's time split (analytics::RunRecord); only when has_time_split.
+  bool has_time_split = false;
+  double planning_only_s = 0.0, executing_s = 0.0, speculating_s = 0.0, no_work_s = 0.0;
+  double paper_idle_s = 0.0, operator_s = 0.0;
+  int lookaheads_used = 0, lookaheads_replaced = 0, lookaheads_discarded = 0;
+  bool solved_while_waiting = false;
 };
 
 // How the failed runs of a group failed: planning, execution, time-out, anything else.
@@ -69,6 +77,28 @@ struct ConditionRow {
   int interrupted = 0;  // jobs that never finished (their worker died, the run was stopped)
   std::vector<double> guidance_values, planning_values, idle_values;  // for comparisons
   std::vector<double> proposed_values, successful_values;
+};
+
+// Where a condition's robots spent their runs and what that asked of the operators
+// (docs/metrics.md), over the runs whose records split their time.
+struct TimeRow {
+  std::string experiment;
+  std::string condition;
+  int runs = 0;
+  // Per run: planning (every planning call, budget clock), executing, waiting for an answer, of
+  // it speculating (planning the reach meanwhile) and idle (nothing to compute), the paper's
+  // planner idle time (waiting while no operator was on the request) and the operators' time on
+  // its answers.
+  Stat planning_s, executing_s, waiting_s, speculating_s, idle_s, paper_idle_s, operator_s;
+  int lookaheads_used = 0, lookaheads_replaced = 0, lookaheads_discarded = 0;
+  int solved_while_waiting = 0;
+  // (neglect time + interaction time) / interaction time (Olsen & Wood 2004): neglect = planning
+  // + executing, interaction = the operators' time; 0 when no operator time was spent.
+  double fan_out = 0.0;
+  double wall_s = 0.0;       // from its first job's assignment to its last job's end
+  int operators = 0;         // operators who answered its requests
+  double utilisation = 0.0;  // their claim-to-answer time over wall_s x operators
+  double successes_per_operator_hour = 0.0;
 };
 
 struct GuidanceRow {  // Table I, per guidance source
@@ -104,7 +134,8 @@ struct RobotRow {
   // Shares of its observed time (from its first state to its last): planning, executing, waiting
   // for the operator, and without work (idle, or between jobs).
   double observed_s = 0.0;
-  double planning_share = 0.0, executing_share = 0.0, waiting_share = 0.0, no_work_share = 0.0;
+  double planning_share = 0.0, executing_share = 0.0, waiting_share = 0.0, speculating_share = 0.0,
+         no_work_share = 0.0;
 };
 
 struct OperatorRow {
@@ -151,6 +182,7 @@ struct Report {
   std::string database;
   std::vector<std::string> experiments;  // "name #id"
   std::vector<ConditionRow> conditions;
+  std::vector<TimeRow> time;
   std::vector<GuidanceRow> guidance;
   std::vector<SceneRow> scenes;
   std::vector<BackendRow> backends;

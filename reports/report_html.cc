@@ -15,8 +15,10 @@ namespace {
 
 constexpr const char* kPalette[] = {"#2563eb", "#f59e0b", "#16a34a", "#dc2626",
                                     "#7c3aed", "#0891b2", "#db2777", "#65a30d"};
-constexpr const char* kStateColour[][2] = {
-    {"planning", "#60a5fa"}, {"executing", "#34d399"}, {"waiting", "#f59e0b"}};
+constexpr const char* kStateColour[][2] = {{"planning", "#60a5fa"},
+                                           {"executing", "#34d399"},
+                                           {"waiting", "#f59e0b"},
+                                           {"speculating", "#a78bfa"}};
 
 const char* Colour(size_t i) { return kPalette[i % (sizeof kPalette / sizeof *kPalette)]; }
 

@@ -56,6 +56,28 @@ ordered_json ReportJson(const Report& r) {
                           {"failures", Json(c.failures)},
                           {"interrupted", c.interrupted}});
   }
+  ordered_json& time = doc["time"] = ordered_json::array();
+  for (const TimeRow& t : r.time) {
+    time.push_back({{"experiment", t.experiment},
+                    {"condition", t.condition},
+                    {"runs", t.runs},
+                    {"planning_s", Json(t.planning_s)},
+                    {"executing_s", Json(t.executing_s)},
+                    {"waiting_s", Json(t.waiting_s)},
+                    {"speculating_s", Json(t.speculating_s)},
+                    {"idle_s", Json(t.idle_s)},
+                    {"paper_idle_s", Json(t.paper_idle_s)},
+                    {"operator_s", Json(t.operator_s)},
+                    {"lookaheads_used", t.lookaheads_used},
+                    {"lookaheads_replaced", t.lookaheads_replaced},
+                    {"lookaheads_discarded", t.lookaheads_discarded},
+                    {"solved_while_waiting", t.solved_while_waiting},
+                    {"fan_out", t.fan_out},
+                    {"wall_s", t.wall_s},
+                    {"operators", t.operators},
+                    {"utilisation", t.utilisation},
+                    {"successes_per_operator_hour", t.successes_per_operator_hour}});
+  }
   ordered_json& guidance = doc["guidance"] = ordered_json::array();
   for (const GuidanceRow& g : r.guidance) {
     guidance.push_back({{"source", g.source},
@@ -95,6 +117,7 @@ ordered_json ReportJson(const Report& r) {
                        {{"planning", b.planning_share},
                         {"executing", b.executing_share},
                         {"waiting", b.waiting_share},
+                        {"speculating", b.speculating_share},
                         {"no_work", b.no_work_share}}}});
   }
   ordered_json& operators = doc["operators"] = ordered_json::array();

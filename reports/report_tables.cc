@@ -36,6 +36,10 @@ class Builder {
     Cell(header, std::to_string(value), {header}, {std::to_string(value)});
     return *this;
   }
+  Builder& Decimal(const std::string& header, double value, int digits) {
+    Cell(header, fmt::format("{:.{}f}", value, digits), {header}, {Number(value)});
+    return *this;
+  }
   Builder& Seconds(const std::string& header, double value) {
     Cell(header + " s", fmt::format("{:.1f}", value), {header + "_s"}, {Number(value)});
     return *this;
@@ -122,6 +126,30 @@ std::vector<Table> ReportTables(const Report& r) {
   }
   out.push_back(conditions.Take());
 
+  Builder time("time", "Where the robots' time went, per run (docs/metrics.md)");
+  for (const TimeRow& t : r.time) {
+    time.Row()
+        .Text("experiment", t.experiment)
+        .Text("condition", t.condition)
+        .Count("runs", t.runs)
+        .StatCell("planning s", t.planning_s)
+        .StatCell("executing s", t.executing_s)
+        .StatCell("waiting s", t.waiting_s)
+        .StatCell("speculating s", t.speculating_s)
+        .StatCell("idle s", t.idle_s)
+        .StatCell("paper idle s", t.paper_idle_s)
+        .StatCell("operator s", t.operator_s)
+        .Count("look-aheads used", t.lookaheads_used)
+        .Count("withdrawn", t.lookaheads_replaced)
+        .Count("discarded", t.lookaheads_discarded)
+        .Count("solved waiting", t.solved_while_waiting)
+        .Decimal("fan-out", t.fan_out, 1)
+        .Count("operators", t.operators)
+        .Share("utilisation", t.utilisation)
+        .Decimal("successes/op-hour", t.successes_per_operator_hour, 1);
+  }
+  out.push_back(time.Take());
+
   Builder guidance("guidance", "Guidance per source (the paper's Table I)");
   for (const GuidanceRow& g : r.guidance) {
     guidance.Row()
@@ -174,6 +202,7 @@ std::vector<Table> ReportTables(const Report& r) {
         .Share("planning", b.planning_share)
         .Share("executing", b.executing_share)
         .Share("waiting", b.waiting_share)
+        .Share("speculating", b.speculating_share)
         .Share("no work", b.no_work_share);
   }
   out.push_back(robots.Take());

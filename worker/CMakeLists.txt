@@ -15,8 +15,10 @@ add_library(gf_worker
   grtc/sim_robot.cc
   grtc/grtc.cc
   grtc/run_result_json.cc
+  grtc/speculative_reach.cc
   guidance/guidance_factory.cc
   guidance/heuristic_guidance.cc
+  guidance/lookahead.cc
   guidance/namo_guidance.cc
   guidance/observation_json.cc
   guidance/remote_guidance.cc

@@ -325,6 +325,9 @@ function renderQueue() {
     const left = r.time_left_s - (r.budget_runs_while_waiting ? dt : 0);
     html("div", "meta", `${fmt(Math.max(0, left), 0)} s of budget left · ${r.actions_so_far} actions` +
       (r.last_outcome ? ` · last: ${r.last_outcome}` : ""), li);
+    if (r.observation && r.observation.expected_after)
+      html("div", "meta ahead", `asks ahead: after ${r.observation.expected_after}`, li);
+    if (r.observation && r.observation.replaces) html("div", "meta", r.observation.replaces, li);
     if (theirs) html("div", "meta", `being answered by ${r.operator}`, li);
     else if (r.deferred) html("div", "meta", "deferred (later)", li);
   }
@@ -355,7 +358,11 @@ function renderScene() {
   const key = JSON.stringify([r.request_id, state.selected, state.target, state.reach, box.width, box.height]);
   if (key === state.sceneKey) return;
   state.sceneKey = key;
-  $("scene-title").textContent = `${r.robot_id} asks for an action`;
+  // A look-ahead shows the scene the robot expects after its current action, not the one now.
+  const ahead = r.observation.expected_after;
+  $("scene-title").textContent = ahead
+    ? `${r.robot_id} asks ahead: the scene expected after ${ahead}`
+    : `${r.robot_id} asks for an action` + (r.observation.replaces ? ` (${r.observation.replaces})` : "");
   $("scene-info").textContent = `${r.observation.scene.name} · request ${r.request_id} · ` +
     `${r.actions_so_far} actions so far` + (r.last_outcome ? ` · last: ${r.last_outcome}` : "");
   const view = drawScene(svg, r.observation.scene, currentPoses(r), r.observation.robot, {

@@ -3,6 +3,7 @@ gf_add_test(NAME worker_tests LABELS unit
     approach_states_test.cc
     corridor_test.cc
     guidance_test.cc
+    lookahead_test.cc
     worker_scenes.cc
   LIBS gf_worker)
 

@@ -1,3 +1,6 @@
+#include <chrono>
+#include <thread>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -5,7 +8,9 @@
 #include <core/robot_geometry.h>
 #include <worker/grtc/grtc.h>
 #include <worker/grtc/run_result_json.h>
+#include <worker/grtc/speculative_reach.h>
 #include <worker/guidance/no_guidance.h>
+#include <worker/guidance/remote_guidance.h>
 #include <worker/guidance/scripted_guidance.h>
 #include <worker/guidance/synthetic_operator.h>
 
@@ -132,6 +137,93 @@ TEST(GrtcTest, ARealityGapTurnsPlansIntoExecutionFailures) {
     execution_failures += r.failure == RunFailure::kExecution;
   }
   EXPECT_GT(execution_failures, 0);
+}
+
+// An operator somewhere else, as Guided-RTC sees one (our own seam): it waits for someone, hands
+// out scripted answers, never answers past the script (it then returns only when the robot has
+// solved the reach itself, or after a minute), and records the look-aheads it was given.
+class FarOperator : public guidance::GuidanceSource {
+ public:
+  explicit FarOperator(std::vector<core::HighLevelAction> script) : script_(std::move(script)) {}
+  std::string Name() const override { return "operator"; }
+  std::vector<std::pair<std::string, std::string>> Parameters() const override { return {}; }
+  bool WaitsForSomeone() const override { return true; }
+  guidance::Decision Next(const guidance::Observation& obs) override {
+    if (next_ < script_.size()) return {script_[next_++], 0.0, "scripted"};
+    const core::Stopwatch waited;
+    while (waited.wall_s() < 60.0 && !(obs.solved != nullptr && obs.solved->load()))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    return {core::HighLevelAction::Reach(), 0.0, "silent"};
+  }
+  void LookAhead(const guidance::Observation& expected) override { lookaheads.push_back(expected); }
+  void RunEnded() override { ended = true; }
+
+  std::vector<guidance::Observation> lookaheads;
+  bool ended = false;
+
+ private:
+  std::vector<core::HighLevelAction> script_;
+  size_t next_ = 0;
+};
+
+TEST(GrtcTest, SpeculationFindsTheReachWhileTheOperatorIsSilentAndTheRunGoesOn) {
+  const core::Scene scene = testing::Cylinders({{1.62, 0.0}});  // nothing in the way
+  const auto model = Model(scene);
+  FarOperator silent({});
+  GrtcOptions o = Quick(1);
+  o.speculate = true;
+  const RunResult r = RunGrtc(*model, silent, o);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  EXPECT_TRUE(r.solved_while_waiting);
+  EXPECT_EQ(r.speculations, 1);
+  EXPECT_GT(r.speculating_s, 0.0);
+  EXPECT_LT(r.speculating_s, 60.0);  // it did not wait for the silent operator's minute
+  ASSERT_EQ(r.actions.size(), 1u);
+  EXPECT_EQ(r.actions[0].source, "speculation");
+  EXPECT_TRUE(r.actions[0].action.is_reach());
+  EXPECT_EQ(r.reach_status, "exact");
+  ASSERT_FALSE(r.planning_calls.empty());
+  EXPECT_EQ(r.planning_calls[0].phase, "speculative_reach");
+  EXPECT_EQ(r.planning_calls[0].status, "exact");
+  EXPECT_TRUE(silent.ended);
+  const nlohmann::json j = nlohmann::json::parse(RunResultJson(r, scene));
+  EXPECT_EQ(j["requests"]["solved_while_waiting"], true);
+  EXPECT_EQ(j["overlap"]["speculate"], true);
+  EXPECT_NEAR(j["time_split"]["idle_s"].get<double>(), 0.0, 0.05);
+}
+
+TEST(GrtcTest, LookAheadAsksOnTheExpectedSceneThenOnThePlannedOne) {
+  const core::Scene scene = testing::Cylinders({{1.70, 0.0}, {1.50, 0.0}});
+  const auto model = Model(scene);
+  FarOperator op({core::HighLevelAction::Push(1, {1.50, 0.20}), core::HighLevelAction::Reach()});
+  GrtcOptions o = Quick(2);
+  o.lookahead = true;
+  const RunResult r = RunGrtc(*model, op, o);
+  ASSERT_GE(r.actions.size(), 1u);
+  ASSERT_EQ(r.actions[0].outcome, core::ActionOutcome::kSucceeded) << r.actions[0].note;
+  ASSERT_EQ(op.lookaheads.size(), 2u);
+  EXPECT_EQ(op.lookaheads[0].expected_after, "push o1 -> (1.500, 0.200) succeeds");
+  EXPECT_DOUBLE_EQ(op.lookaheads[0].objects[1].y, 0.20);
+  EXPECT_EQ(op.lookaheads[1].expected_after, "push o1 -> (1.500, 0.200) as planned");
+  // The planned end puts the object in its target region, where the push really left it.
+  EXPECT_LT((op.lookaheads[1].objects[1].position() - core::Vec2(1.50, 0.20)).norm(), 0.1);
+  EXPECT_EQ(op.lookaheads[1].actions_so_far, 1u);
+  EXPECT_TRUE(r.lookahead);
+}
+
+TEST(SpeculativeReachTest, StopCancelsASearchThatHasNotFoundTheReach) {
+  const auto model = Model(testing::PaperScene(7));  // no reach in a fraction of a second
+  planning::PlannerSettings settings;
+  settings.max_speed = 0.05;
+  settings.max_turn_rate = 0.05;
+  settings.goal_bias = 0.1;
+  const sim::WorldState q = sim::World(*model).GetState();
+  SpeculativeReach speculation(*model, settings, q, 300.0, 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const planning::PlanResult r = speculation.Stop();
+  EXPECT_FALSE(speculation.found().load());
+  EXPECT_NE(r.status, planning::PlanStatus::kExact);
+  EXPECT_LT(speculation.wall_s(), 30.0);  // cancelled, not run to its 300 s budget
 }
 
 }  // namespace

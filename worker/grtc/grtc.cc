@@ -8,6 +8,9 @@
 #include <core/geometry2d.h>
 #include <worker/geometry/approach_states.h>
 #include <worker/grtc/grtc.h>
+#include <worker/grtc/speculative_reach.h>
+#include <worker/guidance/lookahead.h>
+#include <worker/guidance/remote_guidance.h>
 #include <worker/planning/kinodynamic_planner.h>
 
 namespace gf::worker::grtc {
@@ -100,9 +103,11 @@ class Run {
   bool Activate(RunResult& result);
   // Appends a decided action to the run and tells the observer.
   void Log(RunResult& result, const ActionRecord& record);
-  // Asks the guidance source for the next high-level action; its decision time counts against
-  // T_overall.
-  ActionRecord NextAction(const guidance::Observation& obs, RunResult& result);
+  // Asks the guidance source for the next high-level action from state q; its decision time counts
+  // against T_overall. With `speculate`, plans the reach meanwhile: an exact one found before the
+  // answer is returned in `solved` (the record is then that reach's).
+  ActionRecord NextAction(guidance::Observation& obs, const sim::WorldState& q, RunResult& result,
+                          std::optional<PlanResult>& solved);
   // "push o4 -> (1.550, 0.120)" ("push ?" for an object that cannot be moved), for progress.
   std::string Label(const core::HighLevelAction& a) const;
   // Why a proposed push cannot be tried (appended to its note), or none.
@@ -120,6 +125,14 @@ class Run {
   void FinalReach(RunResult& result);
   // Executes the reach plan; success when the goal ends in the gripper.
   void ExecuteReach(const PlanResult& reach, RunResult& result);
+  // Carries out controls on the robot, counting the time as execution.
+  Execution Execute(const std::vector<sim::ControlSegment>& controls, RunResult& result) {
+    const core::Stopwatch watch;
+    Execution exec = robot_.Execute(controls, PoseSink());
+    result.executing_s += watch.wall_s();
+    Executed(exec);
+    return exec;
+  }
   // Deactivates the robot and fills the run's final state, path and times.
   void Finish(RunResult& result);
 
@@ -264,6 +277,8 @@ RunResult Run::Describe() const {
   result.hand = std::string(core::kHandNames.Name(model_.scene().hand));
   result.physics = model_.settings().Describe();
   result.backend = std::string(robot_.Name());
+  result.lookahead = o_.lookahead && source_.WaitsForSomeone();
+  result.speculate = o_.speculate && source_.WaitsForSomeone();
   return result;
 }
 
@@ -281,8 +296,19 @@ void Run::Log(RunResult& result, const ActionRecord& record) {
   if (observer_ != nullptr) observer_->OnAction(record);
 }
 
-ActionRecord Run::NextAction(const guidance::Observation& obs, RunResult& result) {
-  Report("guidance", "asking " + source_.Name() + " for the next action");
+ActionRecord Run::NextAction(guidance::Observation& obs, const sim::WorldState& q,
+                             RunResult& result, std::optional<PlanResult>& solved) {
+  // Speculation seeds lie apart from the other calls' (calls_ counts those).
+  constexpr uint64_t kSpeculationSeeds = uint64_t{1} << 32;
+  std::optional<SpeculativeReach> speculation;
+  if (o_.speculate && source_.WaitsForSomeone() && Left() > 0.0) {
+    speculation.emplace(model_, Settings(o_, o_.reach_speed, o_.reach_goal_bias, false), q, Left(),
+                        kSpeculationSeeds + static_cast<uint64_t>(result.speculations));
+    obs.solved = &speculation->found();
+    Report("speculate", "asking " + source_.Name() + " for the next action; planning the reach");
+  } else {
+    Report("guidance", "asking " + source_.Name() + " for the next action");
+  }
   const core::Stopwatch decide;
   const guidance::Decision decision = source_.Next(obs);
   const double decision_time = decide.Elapsed(o_.clock) + decision.extra_time_s;
@@ -294,6 +320,20 @@ ActionRecord Run::NextAction(const guidance::Observation& obs, RunResult& result
   record.source = source_.Name();
   record.note = decision.note;
   record.decision_time_s = decision_time;
+  record.request_id = decision.request_id;
+  if (speculation) {
+    const PlanResult reach = speculation->Stop();
+    result.speculating_s += speculation->wall_s();
+    ++result.speculations;
+    Record("speculative_reach", reach);
+    if (reach.status == PlanStatus::kExact) {
+      solved = reach;
+      if (!decision.note.starts_with(guidance::kSolvedOnItsOwn))
+        record.note += "; not used: " + std::string(guidance::kSolvedOnItsOwn);
+      record.action = core::HighLevelAction::Reach();
+      record.source = "speculation";
+    }
+  }
   return record;
 }
 
@@ -332,9 +372,16 @@ bool Run::Push(const sim::WorldState& q, const guidance::Observation& obs, Actio
     Report("approach", label + ": no approaching state clear of the shelf");
     return false;
   }
+  if (o_.lookahead && source_.WaitsForSomeone())
+    source_.LookAhead(guidance::ExpectedAfter(obs, a, Left()));
   Report("approach", label + ": planning");
   const ActionPlan plan = PlanAction(q, a, candidates);
   used_ += plan.approach_s + plan.push_s;
+  if (plan.outcome == core::ActionOutcome::kSucceeded && o_.lookahead &&
+      source_.WaitsForSomeone()) {
+    const guidance::Observation end = Observe(plan.push.end);
+    source_.LookAhead(guidance::PredictedAfter(obs, a, end.robot, end.objects, Left()));
+  }
   result.phases.approach_s += plan.approach_s;
   result.phases.push_s += plan.push_s;
   record.planning_time_s = plan.approach_s + plan.push_s;
@@ -350,12 +397,8 @@ bool Run::Push(const sim::WorldState& q, const guidance::Observation& obs, Actio
 bool Run::ExecutePush(const ActionPlan& plan, const std::string& label, ActionRecord& record,
                       RunResult& result) {
   Report("execute", label + ": executing");
-  Execution exec = robot_.Execute(plan.approach.controls, PoseSink());
-  Executed(exec);
-  if (exec.ok()) {
-    exec = robot_.Execute(plan.push.controls, PoseSink());
-    Executed(exec);
-  }
+  Execution exec = Execute(plan.approach.controls, result);
+  if (exec.ok()) exec = Execute(plan.push.controls, result);
   if (IsSafetyViolation(exec.failure)) {
     record.outcome = core::ActionOutcome::kExecutionInvalid;
     result.failure = RunFailure::kExecution;
@@ -383,7 +426,9 @@ bool Run::ExecutePush(const ActionPlan& plan, const std::string& label, ActionRe
   } else {
     ++result.actions_succeeded;
   }
+  const core::Stopwatch backing_off;
   robot_.BackOff(o_.backoff_m);
+  result.executing_s += backing_off.wall_s();
   return false;
 }
 
@@ -431,8 +476,7 @@ void Run::FinalReach(RunResult& result) {
 
 void Run::ExecuteReach(const PlanResult& reach, RunResult& result) {
   Report("execute", "executing the reach");
-  const Execution exec = robot_.Execute(reach.plan.controls, PoseSink());
-  Executed(exec);
+  const Execution exec = Execute(reach.plan.controls, result);
   const bool reached = exec.ok() && robot_.world().GoalInGripper();
   if (reached) {
     result.success = true;
@@ -459,6 +503,7 @@ void Run::ExecuteReach(const PlanResult& reach, RunResult& result) {
 }
 
 void Run::Finish(RunResult& result) {
+  source_.RunEnded();
   robot_.Deactivate();
   const sim::World& w = robot_.world();
   result.final_robot = w.RobotPose();
@@ -466,7 +511,8 @@ void Run::Finish(RunResult& result) {
   result.robot_path = path_;
   result.planning_time_s = used_;
   result.guidance_time_s = result.phases.guidance_s;
-  result.idle_time_s = source_.WaitingTime();
+  result.waiting = source_.Waiting();
+  result.idle_time_s = result.waiting.waiting_s;
   result.planning_calls = calls_made_;
   for (const PlanningCall& call : calls_made_) result.counts += call.counts;
 }
@@ -476,6 +522,8 @@ RunResult Run::Go() {
   RunResult result = Describe();
   bool aborted = !Activate(result);  // the run ends early, its failure already set
   std::optional<core::ActionOutcome> last;
+  std::optional<core::HighLevelAction> last_action;
+  std::optional<PlanResult> solved;  // an exact reach found while waiting
   while (!aborted) {
     if (Left() <= 0.0 || Cancelled()) break;
     const std::optional<sim::WorldState> q = Read(result);
@@ -486,7 +534,8 @@ RunResult Run::Go() {
     guidance::Observation obs = Observe(*q);
     obs.actions_so_far = static_cast<size_t>(result.actions_proposed);
     obs.last_outcome = last;
-    ActionRecord record = NextAction(obs, result);
+    obs.last_action = last_action;
+    ActionRecord record = NextAction(obs, *q, result, solved);
     if (record.action.is_reach()) {
       Log(result, record);
       break;
@@ -494,8 +543,15 @@ RunResult Run::Go() {
     ++result.actions_proposed;
     aborted = Push(*q, obs, record, result);
     last = record.outcome;
+    last_action = record.action;
   }
-  if (!aborted) FinalReach(result);
+  if (solved && !aborted && !Cancelled()) {
+    result.reach_status = std::string(planning::PlanStatusName(solved->status));
+    result.solved_while_waiting = true;
+    ExecuteReach(*solved, result);
+  } else if (!aborted) {
+    FinalReach(result);
+  }
   Finish(result);
   result.wall_time_s = watch.wall_s();
   Report("done",

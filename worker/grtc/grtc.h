@@ -4,6 +4,12 @@
 // on the robot (RobotBackend: its own simulation, or a real robot) and backs off. Choosing the goal
 // ends guidance: the reach is planned with what is left of T_overall and executed.
 //
+// While the robot waits for someone (GuidanceSource::WaitsForSomeone, an operator), two options
+// overlap its work with the operator's (docs/planning.md): `lookahead` asks for the next action as
+// soon as a push is decided, on the scene expected after it (guidance/lookahead.h), and
+// `speculate` plans the final reach while each request is open (speculative_reach.h); an exact
+// reach found that way withdraws the request ("solved on its own") and is executed at once.
+//
 // Time: the guidance source's decision time (measured, plus a simulated operator's thinking time)
 // and every planning call count against T_overall on the run's budget clock. With threads > 1 the
 // approaching states are split over that many threads, each with its own simulation; the first
@@ -48,6 +54,8 @@ struct GrtcOptions {
   // Not owned: the robot to drive (a real one, say); null: a SimRobot of the planning model.
   RobotBackend* robot = nullptr;
   const std::atomic<bool>* cancel = nullptr;  // not owned: set to end the run early (kCancelled)
+  bool lookahead = false;  // ask for the next action while planning and executing this one
+  bool speculate = false;  // plan the reach while waiting for an answer
 };
 
 enum class RunFailure {
@@ -68,6 +76,7 @@ struct ActionRecord {
   double decision_time_s = 0.0;                // guidance time of this action
   double planning_time_s = 0.0;                // approach + push (or reach) planning, budget clock
   std::string approach_kind;                   // which approaching state was reached, when one was
+  std::string request_id;                      // the operator request it answered, if any
 };
 
 struct PlanningCall {
@@ -108,8 +117,14 @@ struct RunResult {
   double guidance_time_s = 0.0;
   PhaseTimes phases;
   double wall_time_s = 0.0;
-  double idle_time_s =
-      0.0;  // waiting for an operator's answer (wall clock), from the guidance source
+  double idle_time_s = 0.0;  // waiting for an operator's answer (wall clock): waiting.waiting_s
+  bool lookahead = false;    // the options it ran with
+  bool speculate = false;
+  guidance::WaitAccount waiting;      // how its requests went (guidance_source.h)
+  double executing_s = 0.0;           // carrying out plans and backing off (wall clock)
+  double speculating_s = 0.0;         // planning the reach while waiting (wall clock)
+  int speculations = 0;               // waits with a speculative reach
+  bool solved_while_waiting = false;  // the speculative reach was found and executed
   std::vector<ActionRecord> actions;  // every proposed action, the final reach last
   std::vector<PlanningCall> planning_calls;
   sim::PropagationCounts counts;  // over every planning call

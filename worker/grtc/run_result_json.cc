@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include <worker/grtc/run_result_json.h>
@@ -35,6 +37,7 @@ std::string ActionRecordJson(const ActionRecord& a, const core::Scene& scene) {
   item["decision_time_s"] = a.decision_time_s;
   item["planning_time_s"] = a.planning_time_s;
   if (!a.approach_kind.empty()) item["approach"] = a.approach_kind;
+  if (!a.request_id.empty()) item["request_id"] = a.request_id;
   item["note"] = a.note;
   return item.dump();
 }
@@ -59,6 +62,23 @@ std::string RunResultJson(const RunResult& r, const core::Scene& scene, int inde
                    {"reach_s", r.phases.reach_s}};
   doc["wall_time_s"] = r.wall_time_s;
   doc["idle_time_s"] = r.idle_time_s;
+  // Where the robot's time went, and how its requests went (docs/metrics.md).
+  const guidance::WaitAccount& w = r.waiting;
+  doc["overlap"] = {{"lookahead", r.lookahead}, {"speculate", r.speculate}};
+  doc["time_split"] = {{"planning_s", r.planning_time_s - r.guidance_time_s},
+                       {"executing_s", r.executing_s},
+                       {"waiting_s", w.waiting_s},
+                       {"speculating_s", r.speculating_s},
+                       {"idle_s", std::max(0.0, w.waiting_s - r.speculating_s)},
+                       {"paper_idle_s", w.paper_idle_s},
+                       {"operator_s", w.operator_s}};
+  doc["requests"] = {{"asked", w.requests},
+                     {"lookaheads_used", w.lookaheads_used},
+                     {"lookaheads_replaced", w.lookaheads_replaced},
+                     {"lookaheads_discarded", w.lookaheads_discarded},
+                     {"withdrawn_solved", w.withdrawn_solved},
+                     {"speculations", r.speculations},
+                     {"solved_while_waiting", r.solved_while_waiting}};
   doc["actions_proposed"] = r.actions_proposed;
   doc["actions_succeeded"] = r.actions_succeeded;
   doc["reach_status"] = r.reach_status;

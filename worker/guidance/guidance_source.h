@@ -4,6 +4,7 @@
 // planner's internals.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,16 +21,49 @@ struct Observation {
   core::Pose2 robot;                   // the end-effector now
   std::vector<core::Pose2> objects;    // every object now, in scene order
   size_t actions_so_far = 0;
-  std::optional<core::ActionOutcome> last_outcome;  // of the previous action, if any
-  double time_left_s = 0.0;                         // of the run's overall budget
+  std::optional<core::ActionOutcome> last_outcome;   // of the previous action, if any
+  std::optional<core::HighLevelAction> last_action;  // the push that outcome belongs to
+  double time_left_s = 0.0;                          // of the run's overall budget
+  // Empty for the scene as it is. For a look-ahead (lookahead.h): the action after which the scene
+  // is expected to look like this, shown to the operator ("push o4 -> (1.550, 0.120) succeeds").
+  std::string expected_after;
+  // Empty, or why this request replaces an earlier look-ahead, shown to the operator ("the
+  // answer to r1/j1/3 was not used: o4, the object to push, ended 0.071 m from where it was
+  // shown").
+  std::string replaces;
+
+  // Not part of what an operator sees: set by the robot, from another thread, when it no longer
+  // needs this decision (it found an exact way to the goal on its own while waiting). A source
+  // that waits for someone withdraws its request and returns at once; the others may ignore it.
+  const std::atomic<bool>* solved = nullptr;
 };
 
 struct Decision {
+  Decision() = default;
+  Decision(core::HighLevelAction a, double extra_s, std::string why)
+      : action(a), extra_time_s(extra_s), note(std::move(why)) {}
+
   core::HighLevelAction action;
   // Time the decision took beyond the call itself (a simulated operator's thinking time, s); the
   // caller adds the call's own measured duration.
   double extra_time_s = 0.0;
-  std::string note;  // why, for logs and records (e.g. "o4 blocks the corridor at 0.21 m")
+  std::string note;        // why, for logs and records (e.g. "o4 blocks the corridor at 0.21 m")
+  std::string request_id;  // the operator request it answers; empty for local sources
+};
+
+// How a run's requests to an operator went, as the robot saw them (docs/metrics.md). All wall
+// clock, seconds.
+struct WaitAccount {
+  int requests = 0;              // asked, look-aheads included
+  int lookaheads_used = 0;       // look-ahead answers executed
+  int lookaheads_replaced = 0;   // withdrawn unanswered: the push they assumed did not succeed
+  int lookaheads_discarded = 0;  // answered, but the scene turned out otherwise (lookahead.h)
+  int withdrawn_solved = 0;      // requests withdrawn because the robot solved the reach itself
+  double waiting_s = 0.0;        // the robot blocked on an answer
+  double operator_s = 0.0;       // the operators' time on its answers (claim to answer)
+  // The paper's planner idle time: waiting while no operator was working on the request (waiting
+  // minus the operator's own time on it), so 0 for a robot whose operator serves only it.
+  double paper_idle_s = 0.0;
 };
 
 class GuidanceSource {
@@ -39,8 +73,17 @@ class GuidanceSource {
   // The source's parameters, as "key=value" pairs, recorded with every result.
   virtual std::vector<std::pair<std::string, std::string>> Parameters() const = 0;
   virtual Decision Next(const Observation& observation) = 0;
-  // Time spent waiting for an answer from outside (an operator), wall clock; 0 for local sources.
-  virtual double WaitingTime() const { return 0.0; }
+  // Whether Next() waits for someone else (an operator): only then do look-ahead and speculation
+  // (grtc.h) have anything to overlap.
+  virtual bool WaitsForSomeone() const { return false; }
+  // The robot has its action and will now plan and execute it: a source that waits for someone
+  // may ask for the next one already, on the scene `expected` after this action (lookahead.h).
+  // The next Next() then uses that answer if the scene turned out as expected, else asks again.
+  virtual void LookAhead(const Observation& /*expected*/) {}
+  // The run is over: anything still asked of an operator is withdrawn.
+  virtual void RunEnded() {}
+  // How waiting for answers from outside went; all zero for local sources.
+  virtual WaitAccount Waiting() const { return {}; }
 };
 
 }  // namespace gf::worker::guidance

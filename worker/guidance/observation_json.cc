@@ -41,7 +41,15 @@ std::string ObservationToJson(const Observation& obs) {
   doc["actions_so_far"] = obs.actions_so_far;
   doc["last_outcome"] =
       obs.last_outcome ? json(std::string(core::ActionOutcomeName(*obs.last_outcome))) : json();
+  if (obs.last_action && !obs.last_action->is_reach() &&
+      obs.last_action->object < obs.scene->objects.size()) {
+    doc["last_action"] = {{"object", obs.scene->objects[obs.last_action->object].name},
+                          {"x", obs.last_action->target.x()},
+                          {"y", obs.last_action->target.y()}};
+  }
   doc["time_left_s"] = obs.time_left_s;
+  if (!obs.expected_after.empty()) doc["expected_after"] = obs.expected_after;
+  if (!obs.replaces.empty()) doc["replaces"] = obs.replaces;
   return doc.dump();
 }
 
@@ -68,7 +76,16 @@ core::Result<ParsedObservation> ObservationFromJson(const std::string& text) {
     if (doc.contains("last_outcome") && doc["last_outcome"].is_string()) {
       obs.last_outcome = ParseOutcome(doc["last_outcome"].get<std::string>());
     }
+    if (doc.contains("last_action") && doc["last_action"].is_object()) {
+      const json& a = doc["last_action"];
+      const auto index = core::FindObject(*out.scene, a.at("object").get<std::string>());
+      if (!index) return core::Status::Error("observation: last_action names an unknown object");
+      obs.last_action =
+          core::HighLevelAction::Push(*index, {a.at("x").get<double>(), a.at("y").get<double>()});
+    }
     obs.time_left_s = doc.value("time_left_s", 0.0);
+    obs.expected_after = doc.value("expected_after", "");
+    obs.replaces = doc.value("replaces", "");
     return out;
   } catch (const json::exception& e) {
     return core::Status::Error(std::string("observation: ") + e.what());

@@ -2,7 +2,10 @@
 // operator terminal draws it):
 //   {"robot_id": "r1", "scene": {...scene file...}, "robot": {"x", "y", "yaw"},
 //    "objects": [{"name", "x", "y", "yaw"}, ...], "actions_so_far": 2, "last_outcome":
-//    "push_failed", "time_left_s": 251.3}
+//    "push_failed", "last_action": {"object", "x", "y"}, "time_left_s": 251.3,
+//    "expected_after": "push o4 -> (1.550, 0.120) succeeds", "replaces": "..."}
+// (`last_action`: the push `last_outcome` belongs to; `expected_after`: only for look-ahead
+// requests, `replaces`: only for a request that replaces one, lookahead.h).
 #pragma once
 
 #include <memory>

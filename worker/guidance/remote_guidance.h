@@ -1,11 +1,14 @@
 // RemoteGuidance: high-level actions from an operator somewhere else - a person at the queue
 // terminal or the synthetic operator in the orchestrator - reached through a GuidanceChannel. Each
-// Next() sends the observation and waits (wall clock) for the answer, a withdrawal, a cancel or the
-// end of the robot's time; the wait is the robot's idle time. With a CPU budget clock the wait is
-// reported as extra decision time, so it counts inside T_overall as the paper has it; with the wall
-// clock it is already in the call's measured time.
+// Next() sends the observation (or takes up the look-ahead request sent for it, lookahead.h) and
+// waits, wall clock, for the answer, a withdrawal, a cancel, the robot solving the reach itself
+// (Observation::solved) or the end of the robot's time; the wait is the robot's waiting time. With
+// a CPU budget clock the wait is reported as extra decision time, so it counts inside T_overall as
+// the paper has it; with the wall clock it is already in the call's measured time.
 #pragma once
 
+#include <atomic>
+#include <optional>
 #include <string>
 
 #include <core/clock.h>
@@ -13,21 +16,31 @@
 
 namespace gf::worker::guidance {
 
+// The reason a robot gives when it withdraws a request because it found the reach itself.
+inline constexpr const char* kSolvedOnItsOwn = "solved on its own: an exact reach was found";
+
 class GuidanceChannel {
  public:
-  enum class Outcome { kAnswered, kWithdrawn, kCancelled, kTimedOut };
+  enum class Outcome { kAnswered, kWithdrawn, kCancelled, kTimedOut, kNotNeeded };
   struct Reply {
     Outcome outcome = Outcome::kTimedOut;
     bool reach = true;
     std::string object;  // by name
     core::Vec2 target{0.0, 0.0};
     std::string operator_id;
-    std::string reason;  // for withdrawals
+    double decision_s = 0.0;  // the operator's time on it, claim to answer
+    std::string reason;       // for withdrawals
   };
   virtual ~GuidanceChannel() = default;
-  // Publishes the request and blocks until a reply; `timeout_s` bounds the wait.
-  virtual Reply Ask(const Observation& observation, const std::string& observation_json,
-                    double timeout_s) = 0;
+  // Publishes a request for `observation` and returns its id at once.
+  virtual std::string Send(const Observation& observation, const std::string& observation_json) = 0;
+  // Blocks until the request's reply arrives (it may have arrived already), the job is cancelled,
+  // `not_needed` is set (kNotNeeded) or `timeout_s` passes.
+  virtual Reply Wait(const std::string& request_id, double timeout_s,
+                     const std::atomic<bool>* not_needed) = 0;
+  // The robot no longer needs an answer: the operators are told why, and a reply that still
+  // arrives is dropped.
+  virtual void Withdraw(const std::string& request_id, const std::string& reason) = 0;
 };
 
 class RemoteGuidance : public GuidanceSource {
@@ -38,12 +51,34 @@ class RemoteGuidance : public GuidanceSource {
   std::string Name() const override { return "operator"; }
   std::vector<std::pair<std::string, std::string>> Parameters() const override { return {}; }
   Decision Next(const Observation& observation) override;
-  double WaitingTime() const override { return waiting_s_; }
+  bool WaitsForSomeone() const override { return true; }
+  void LookAhead(const Observation& expected) override;
+  void RunEnded() override;
+  WaitAccount Waiting() const override { return account_; }
 
  private:
+  // Waits for the reply to `request_id`, accounting the wait and the operator's time.
+  GuidanceChannel::Reply Await(const std::string& request_id, const Observation& observation);
+  // The decision a reply makes (the request withdrawn if the robot solved the reach itself).
+  Decision Decide(const std::string& request_id, const GuidanceChannel::Reply& reply,
+                  const Observation& observation);
+  // The pending look-ahead's decision if it stands on `observation`; none (with `replaces` set to
+  // why, for the request that replaces it) if it does not.
+  std::optional<Decision> FromLookAhead(const Observation& observation, std::string& replaces);
+
+  struct Pending {
+    std::string request_id;
+    Observation shown;
+    std::optional<GuidanceChannel::Reply> reply;  // taken early, when a prediction refined it
+  };
+  // A newer expectation for the pending look-ahead (the push's plan predicts the scene): keeps it
+  // if it still stands, else replaces it.
+  void Refine(const Observation& expected);
+
   GuidanceChannel& channel_;
   core::BudgetClock clock_;
-  double waiting_s_ = 0.0;
+  WaitAccount account_;
+  std::optional<Pending> lookahead_;
 };
 
 }  // namespace gf::worker::guidance

@@ -72,10 +72,16 @@ Decision SyntheticOperator::Next(const Observation& obs) {
   double time = DrawDecisionTime();
   if (!last_robot_.empty() && obs.robot_id != last_robot_) time += options_.switching_cost_s;
   last_robot_ = obs.robot_id;
-  // Learn from the previous action's outcome.
-  if (last_object_ && obs.last_outcome && *obs.last_outcome != core::ActionOutcome::kSucceeded) {
-    ++failures_[*last_object_];
-    if (last_target_) failed_targets_[*last_object_].push_back(*last_target_);
+  // Learn from the previous action's outcome: the observation says which push it was (with
+  // look-ahead requests, the last one this operator decided may be a later one); older
+  // observations do not, and then it is the last one decided.
+  std::optional<core::HighLevelAction> previous = obs.last_action;
+  if (!previous && last_object_ && last_target_)
+    previous = core::HighLevelAction::Push(*last_object_, *last_target_);
+  if (previous && !previous->is_reach() && obs.last_outcome &&
+      *obs.last_outcome != core::ActionOutcome::kSucceeded) {
+    ++failures_[previous->object];
+    failed_targets_[previous->object].push_back(previous->target);
   }
   last_object_.reset();
   last_target_.reset();

@@ -29,6 +29,7 @@ class JobObserver : public grtc::ProgressObserver {
     using core::RobotState;
     RobotState state = RobotState::kPlanning;
     if (p.phase == "guidance") state = remote_ ? RobotState::kWaiting : RobotState::kPlanning;
+    if (p.phase == "speculate") state = RobotState::kSpeculating;
     if (p.phase == "execute") state = RobotState::kExecuting;
     if (p.phase == "done") state = RobotState::kDone;
     const double now = core::WallSeconds();
@@ -48,7 +49,7 @@ class JobObserver : public grtc::ProgressObserver {
     if (!a.action.is_reach()) ++actions_;
     idl::ActionReport report;
     report.job_id = node_.job_id();
-    report.request_id = remote_ ? node_.last_request_id() : "";
+    report.request_id = a.request_id;
     report.action_json = grtc::ActionRecordJson(a, scene_);
     node_.bus().Publish(report);
   }
@@ -144,14 +145,8 @@ core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions
     reply.object = answer.object;
     reply.target = {answer.x, answer.y};
     reply.operator_id = answer.operator_id;
+    reply.decision_s = answer.decision_s;
     self->Deliver(answer.request_id, std::move(reply));
-  });
-  node->bus_->Subscribe([self, me](const idl::RequestWithdrawal& w) {
-    if (w.header.robot_id != me) return;
-    Reply reply;
-    reply.outcome = Outcome::kWithdrawn;
-    reply.reason = w.reason;
-    self->Deliver(w.request_id, std::move(reply));
   });
   if (core::Status s = node->bus_->Start(); !s.ok()) return s;
   return node;
@@ -159,7 +154,8 @@ core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions
 
 void WorkerNode::Deliver(const std::string& request_id, Reply reply) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (request_id != waiting_for_) return;
+  if (outstanding_.count(request_id) == 0) return;
+  outstanding_.erase(request_id);
   replies_[request_id] = std::move(reply);
   changed_.notify_all();
 }
@@ -204,9 +200,8 @@ void WorkerNode::WatchHealth() {
   }
 }
 
-guidance::GuidanceChannel::Reply WorkerNode::Ask(const guidance::Observation& observation,
-                                                 const std::string& observation_json,
-                                                 double timeout_s) {
+std::string WorkerNode::Send(const guidance::Observation& observation,
+                             const std::string& observation_json) {
   idl::GuidanceRequest request;
   request.request_id = options_.robot_id + "/" + job_id_ + "/" + std::to_string(++requests_);
   request.job_id = job_id_;
@@ -218,15 +213,19 @@ guidance::GuidanceChannel::Reply WorkerNode::Ask(const guidance::Observation& ob
                              : "";
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    waiting_for_ = request.request_id;
-    last_request_ = request.request_id;
+    outstanding_.insert(request.request_id);
   }
   bus_->Publish(request);
+  return request.request_id;
+}
+
+guidance::GuidanceChannel::Reply WorkerNode::Wait(const std::string& request_id, double timeout_s,
+                                                  const std::atomic<bool>* not_needed) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   std::unique_lock<std::mutex> lock(mutex_);
   Reply reply;
   while (true) {
-    if (auto it = replies_.find(request.request_id); it != replies_.end()) {
+    if (auto it = replies_.find(request_id); it != replies_.end()) {
       reply = it->second;
       replies_.erase(it);
       break;
@@ -235,14 +234,30 @@ guidance::GuidanceChannel::Reply WorkerNode::Ask(const guidance::Observation& ob
       reply.outcome = Outcome::kCancelled;
       break;
     }
+    if (not_needed != nullptr && not_needed->load()) {
+      reply.outcome = Outcome::kNotNeeded;
+      break;
+    }
     if (std::chrono::steady_clock::now() >= deadline) {
       reply.outcome = Outcome::kTimedOut;
       break;
     }
-    changed_.wait_for(lock, std::chrono::milliseconds(100));
+    // `not_needed` is set from a planner's thread, which cannot wake us: look every 20 ms.
+    changed_.wait_for(lock, std::chrono::milliseconds(not_needed != nullptr ? 20 : 100));
   }
-  waiting_for_.clear();
   return reply;
+}
+
+void WorkerNode::Withdraw(const std::string& request_id, const std::string& reason) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    outstanding_.erase(request_id);
+    replies_.erase(request_id);
+  }
+  idl::RequestWithdrawal withdrawal;
+  withdrawal.request_id = request_id;
+  withdrawal.reason = reason;
+  bus_->Publish(withdrawal);
 }
 
 void WorkerNode::RunJob(const idl::JobAssignment& job) {
@@ -293,6 +308,8 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     o.clock = job.budget_clock;
     o.seed = job.seed;
     o.max_iterations_per_call = job.max_iterations;
+    o.lookahead = job.lookahead;
+    o.speculate = job.speculate;
     o.cancel = &cancel_;
     std::unique_ptr<grtc::RobotBackend> robot;
     if (options_.robot != nullptr) {
@@ -315,6 +332,8 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
   }();
   std::lock_guard<std::mutex> lock(mutex_);
   job_id_.clear();
+  outstanding_.clear();
+  replies_.clear();
 }
 
 void WorkerNode::Run(const std::atomic<bool>& stop) {

@@ -47,19 +47,21 @@ class WorkerNode : private guidance::GuidanceChannel {
                      double budget_s, uint32_t actions);
   idl::Bus& bus() { return *bus_; }
   const std::string& job_id() const { return job_id_; }
-  const std::string& last_request_id() const { return last_request_; }
 
  private:
   WorkerNode(WorkerOptions options, const core::Clock& clock)
       : options_(std::move(options)), clock_(clock) {}
-  Reply Ask(const guidance::Observation& observation, const std::string& observation_json,
-            double timeout_s) override;
+  std::string Send(const guidance::Observation& observation,
+                   const std::string& observation_json) override;
+  Reply Wait(const std::string& request_id, double timeout_s,
+             const std::atomic<bool>* not_needed) override;
+  void Withdraw(const std::string& request_id, const std::string& reason) override;
   void RunJob(const idl::JobAssignment& job);
   // Polls the provider's health until stop_; publishes changes and cancels on an emergency stop.
   void WatchHealth();
   std::string_view backend() const;
-  // Hands `reply` to Ask() if it is waiting for `request_id`; drops it otherwise (stale or not
-  // ours).
+  // Keeps `reply` for Wait() if `request_id` is one of this job's outstanding requests; drops it
+  // otherwise (stale, withdrawn or not ours).
   void Deliver(const std::string& request_id, Reply reply);
 
   WorkerOptions options_;
@@ -74,9 +76,8 @@ class WorkerNode : private guidance::GuidanceChannel {
   std::atomic<bool> cancel_{false};
   std::string cancel_reason_;  // why cancel_ was set (the orchestrator's reason, an e-stop)
   const std::atomic<bool>* stop_ = nullptr;
-  std::string waiting_for_;  // the request id being waited on
+  std::set<std::string> outstanding_;  // requests sent and neither answered nor withdrawn
   std::map<std::string, Reply> replies_;
-  std::string last_request_;
   uint64_t requests_ = 0;
   idl::RobotStatus last_status_;  // as the job last reported it, before health overrides it
   RobotHealth health_;

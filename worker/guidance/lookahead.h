@@ -1,0 +1,56 @@
+// Look-ahead requests: a robot that has its action asks its operator for the next one at once, on
+// the scene it expects after this action (the target reached: ExpectedAfter), so that the operator
+// decides while the robot plans and executes. Once the push is planned, the plan's predicted end
+// (PredictedAfter) replaces that guess if it differs beyond the tolerance (an answer already given
+// stands if it stands on the prediction). When the action is over, the answer stands only if the
+// scene turned out as the operator was shown it; otherwise the look-ahead request is withdrawn with
+// the reason and replaced by a request on the real scene, and its answer is never executed.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <core/high_level_action.h>
+#include <worker/guidance/guidance_source.h>
+
+namespace gf::worker::guidance {
+
+// How far an object may end from where the operator was shown it before an answer about it is
+// stale, and how close to a push's target such a moved object may end: pushes in clutter nudge
+// neighbours by several centimetres (measured on the paper's scenes: 5 to 16 cm), which is harmless
+// unless it moves the object the answer pushes or puts something into the target the operator
+// chose as free (the target region's radius is 0.1 m; objects are about 0.05 m in half-size).
+inline constexpr double kLookaheadTolerance_m = 0.05;
+inline constexpr double kLookaheadTargetClearance_m = 0.15;
+
+// What the operator is shown for the action after `push`: the pushed object at its target's centre
+// (yaw unchanged), every other object and the robot as they stand, one more action done and it
+// succeeded, `time_left_s` left; `expected_after` names the push.
+Observation ExpectedAfter(const Observation& now, const core::HighLevelAction& push,
+                          double time_left_s);
+
+// The same once the push is planned: the scene as the plan predicts it at the push's end (the
+// robot and every object where the plan leaves them).
+Observation PredictedAfter(const Observation& now, const core::HighLevelAction& push,
+                           const core::Pose2& robot, const std::vector<core::Pose2>& objects,
+                           double time_left_s);
+
+// The object that moved most between two views of a scene, if any moved more than `tolerance_m`:
+// its index and the distance.
+std::optional<std::pair<size_t, double>> MovedMost(const Observation& a, const Observation& b,
+                                                   double tolerance_m = kLookaheadTolerance_m);
+
+// Why the look-ahead request shown as `shown` (an ExpectedAfter) cannot stand whatever its answer,
+// or none: the push it assumed did not succeed on the real scene `now`.
+std::optional<std::string> FailedExpectation(const Observation& shown, const Observation& now);
+
+// Why `answer`, given on `shown`, does not stand on the real scene `now`, or none. A reach stands.
+// A push stands when its object is within `tolerance_m` of where the operator saw it, and no object
+// that moved more than `tolerance_m` from where it was shown ended within `target_clearance_m` of
+// the push's target.
+std::optional<std::string> StaleAnswer(const Observation& shown, const Observation& now,
+                                       const core::HighLevelAction& answer,
+                                       double tolerance_m = kLookaheadTolerance_m,
+                                       double target_clearance_m = kLookaheadTargetClearance_m);
+
+}  // namespace gf::worker::guidance
