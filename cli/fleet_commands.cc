@@ -95,6 +95,7 @@ orchestrator::DecideFn SyntheticDecide(uint64_t seed) {
     orchestrator::AutomaticDecision out;
     out.think_s = d.extra_time_s;
     out.answer.reach = d.action.is_reach();
+    out.answer.basis = d.basis;
     if (!out.answer.reach) {
       out.answer.object = parsed->scene->objects[d.action.object].name;
       out.answer.x = d.action.target.x();
@@ -113,6 +114,9 @@ struct RunArgs {
   bool resume = false;
   bool lookahead = false;  // on for every condition
   bool speculate = false;
+  bool suggest = false;
+  double fallback_after_s = 0.0;
+  std::string execution;  // empty: each condition's
   DdsArgs dds;
   std::string log_level = "warn";
 };
@@ -251,8 +255,18 @@ int RunExperiment(const RunArgs& args) {
   op.experiment = experiment->name;
   if (op.count == 0) op.count = experiment->operator_count;
   for (orchestrator::Condition& c : experiment->conditions) {
+    if (args.fallback_after_s > 0.0 && !(c.suggest || args.suggest)) {
+      fmt::print(stderr,
+                 "guidefleet run: --fallback-after needs suggestions: condition {} has no "
+                 "`suggest`; add --suggest\n",
+                 c.name);
+      return 2;
+    }
     c.lookahead = c.lookahead || args.lookahead;
     c.speculate = c.speculate || args.speculate;
+    c.suggest = c.suggest || args.suggest;
+    if (args.fallback_after_s > 0.0) c.fallback_after_s = args.fallback_after_s;
+    if (!args.execution.empty()) c.execution = *core::kExecutionPaceNames.Parse(args.execution);
   }
   CatchStopSignals();
   int robots = args.robots;
@@ -288,6 +302,8 @@ int RunExperiment(const RunArgs& args) {
 
 struct ServeArgs {
   OperatorArgs op;
+  orchestrator::ServedJobOptions overlap;
+  std::string execution;  // empty: as submitted
   int robots = 4;
   std::string workers = "local";
   std::string db = "guidefleet.db";
@@ -308,8 +324,11 @@ int RunServe(const ServeArgs& args) {
   fmt::print(stderr,
              "serving: submit jobs with `guidefleet submit SCENE... --db {}`; Ctrl-C stops\n",
              args.db);
-  auto report = orchestrator::RunService(*session->fleet, *session->ledger, StopFlag(),
-                                         [&](const std::string& line) { session->Progress(line); });
+  orchestrator::ServedJobOptions served = args.overlap;
+  if (!args.execution.empty()) served.execution = core::kExecutionPaceNames.Parse(args.execution);
+  auto report = orchestrator::RunService(
+      *session->fleet, *session->ledger, StopFlag(),
+      [&](const std::string& line) { session->Progress(line); }, served);
   session->fleet->BeginShutdown();
   session->recorder->Flush();
   if (!report.ok()) {
@@ -464,6 +483,17 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
   run->add_flag("--speculate", run_args->speculate,
                 "Every condition's robots plan the reach while they wait for an answer (the "
                 "experiment's `speculate`)");
+  run->add_flag("--suggest", run_args->suggest,
+                "Every condition's requests carry a suggested action, the paper's heuristic (the "
+                "experiment's `suggest`)");
+  run->add_option("--fallback-after", run_args->fallback_after_s,
+                  "Seconds after which a robot with no answer follows its suggestion (needs "
+                  "--suggest or the experiment's `suggest`; recorded as the source \"fallback\")")
+      ->check(kPositive);
+  run->add_option("--execution", run_args->execution,
+                  "How simulated robots execute: fast, or realtime (a push takes as long as a real "
+                  "one; execution never counts against the time limit)")
+      ->check(CLI::IsMember(core::kExecutionPaceNames.Names()));
   run->add_flag("--resume", run_args->resume,
                 "Finish the newest unfinished run of this experiment in --db");
   run->add_option("--worker-log-level", run_args->log_level, "Log level of the local workers")
@@ -492,6 +522,23 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   serve->add_option("--worker-log-level", serve_args->log_level, "Log level of the local workers")
       ->capture_default_str();
+  serve->add_flag("--lookahead", serve_args->overlap.lookahead,
+                  "Robots ask for their next action while planning this one (docs/planning.md)");
+  serve->add_flag("--speculate", serve_args->overlap.speculate,
+                  "Robots plan the reach while they wait for an answer");
+  serve->add_flag("--suggest", serve_args->overlap.suggest,
+                  "Every request carries a suggested action (the paper's heuristic), staged at the "
+                  "terminal: Enter accepts it");
+  serve
+      ->add_option("--fallback-after", serve_args->overlap.fallback_after_s,
+                   "Seconds after which a robot with no answer follows its suggestion (needs "
+                   "--suggest)")
+      ->check(kPositive)
+      ->needs(serve->get_option("--suggest"));
+  serve
+      ->add_option("--execution", serve_args->execution,
+                   "How simulated robots execute: fast, or realtime")
+      ->check(CLI::IsMember(core::kExecutionPaceNames.Names()));
   serve_args->dds.Register(*serve);
   serve_args->op.Register(*serve,
                           "Who answers the robots: human at the terminal (default) or synthetic");

@@ -2,6 +2,7 @@
 // sessions. Both talk to the orchestrator's terminal server over HTTP (terminal/http_client.h),
 // with the same command protocol as the web page (terminal/operator_commands.h).
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include <fmt/format.h>
@@ -36,20 +37,38 @@ core::Result<nlohmann::json> FetchSnapshot(const Endpoint& at) {
   return doc;
 }
 
+// A request's suggested action, as the observation carries it; null when it has none.
+nlohmann::json SuggestionOf(const nlohmann::json& request) {
+  if (!request.contains("observation") || !request["observation"].is_object()) return nullptr;
+  const nlohmann::json& obs = request["observation"];
+  if (!obs.contains("suggestion") || !obs["suggestion"].is_object()) return nullptr;
+  return obs["suggestion"];
+}
+
+// "reach", "push o4 -> (1.550, 0.120)", or "-".
+std::string SuggestionText(const nlohmann::json& request) {
+  const nlohmann::json s = SuggestionOf(request);
+  if (!s.is_object()) return "-";
+  if (s.value("action", "") == "reach") return "reach";
+  return fmt::format("push {} -> ({:.3f}, {:.3f})", s.value("object", "?"), s.value("x", 0.0),
+                     s.value("y", 0.0));
+}
+
 void PrintTable(const nlohmann::json& snapshot) {
   const auto& requests = snapshot["requests"];
   fmt::print("{} open requests, queue order {}\n", requests.size(),
              snapshot.value("policy", std::string("?")));
   if (requests.empty()) return;
-  fmt::print("{:<24} {:<10} {:<22} {:>9} {:>9} {:>8}  {}\n", "REQUEST", "ROBOT", "STATE", "WAITING",
-             "LEFT", "ACTIONS", "LAST OUTCOME");
+  fmt::print("{:<24} {:<10} {:<22} {:>9} {:>9} {:>8}  {:<16} {}\n", "REQUEST", "ROBOT", "STATE",
+             "WAITING", "LEFT", "ACTIONS", "LAST OUTCOME", "SUGGESTION");
   for (const auto& r : requests) {
     std::string st = r.value("state", "");
     if (st == "claimed") st += " by " + r.value("operator", "");
     if (r.value("deferred", false)) st += " (later)";
-    fmt::print("{:<24} {:<10} {:<22} {:>7.1f} s {:>7.0f} s {:>8}  {}\n", r.value("request_id", ""),
-               r.value("robot_id", ""), st, r.value("waiting_s", 0.0), r.value("time_left_s", 0.0),
-               r.value("actions_so_far", 0), r.value("last_outcome", ""));
+    fmt::print("{:<24} {:<10} {:<22} {:>7.1f} s {:>7.0f} s {:>8}  {:<16} {}\n",
+               r.value("request_id", ""), r.value("robot_id", ""), st, r.value("waiting_s", 0.0),
+               r.value("time_left_s", 0.0), r.value("actions_so_far", 0),
+               r.value("last_outcome", ""), SuggestionText(r));
   }
 }
 
@@ -88,15 +107,49 @@ int RunQueue(const QueueArgs& args) {
 struct AnswerArgs {
   Endpoint at;
   std::string request_id;
+  bool accept = false;  // send the request's suggestion
   bool reach = false;
   std::string object;
   std::string target;
   std::string operator_id = "cli";
 };
 
+// Whether `command` (an answer) is the suggestion, an edit of it, or another action.
+std::string Basis(const nlohmann::json& suggestion, const nlohmann::json& command) {
+  const bool reach = command.value("reach", false);
+  if (suggestion.value("action", "") == "reach") return reach ? "suggestion" : "own";
+  if (reach || suggestion.value("object", "") != command.value("object", "")) return "own";
+  const double dx = suggestion.value("x", 0.0) - command.value("x", 0.0);
+  const double dy = suggestion.value("y", 0.0) - command.value("y", 0.0);
+  return std::hypot(dx, dy) < 1e-9 ? "suggestion" : "changed";
+}
+
 int RunAnswer(const AnswerArgs& args) {
   nlohmann::json command = {{"op", "answer"}, {"request_id", args.request_id}};
-  if (args.reach) {
+  // The request's suggestion, to send (--accept) or to say how this answer relates to it.
+  nlohmann::json suggestion = nullptr;
+  if (auto snapshot = FetchSnapshot(args.at); snapshot.ok()) {
+    for (const auto& r : (*snapshot)["requests"]) {
+      if (r.value("request_id", "") == args.request_id) suggestion = SuggestionOf(r);
+    }
+  } else if (args.accept) {
+    fmt::print(stderr, "guidefleet answer: {}\n", snapshot.message());
+    return 1;
+  }
+  if (args.accept) {
+    if (!suggestion.is_object()) {
+      fmt::print(stderr, "guidefleet answer: request {} is not open or carries no suggestion\n",
+                 args.request_id);
+      return 1;
+    }
+    if (suggestion.value("action", "") == "reach") {
+      command["reach"] = true;
+    } else {
+      command["object"] = suggestion.value("object", "");
+      command["x"] = suggestion.value("x", 0.0);
+      command["y"] = suggestion.value("y", 0.0);
+    }
+  } else if (args.reach) {
     command["reach"] = true;
   } else {
     double x = 0.0, y = 0.0;
@@ -110,6 +163,7 @@ int RunAnswer(const AnswerArgs& args) {
     command["x"] = x;
     command["y"] = y;
   }
+  if (suggestion.is_object()) command["basis"] = Basis(suggestion, command);
   auto reply = terminal::HttpCall(args.at.host, args.at.port, "POST",
                                   "/api/command?operator=" + args.operator_id, command.dump());
   if (!reply.ok()) {
@@ -126,10 +180,12 @@ int RunAnswer(const AnswerArgs& args) {
     fmt::print(stderr, "guidefleet answer: refused: {}\n", result.value("error", "no reason"));
     return 1;
   }
-  fmt::print("answered {}: {}\n", args.request_id,
-             args.reach ? std::string("reach the goal")
-                        : fmt::format("push {} to ({}, {})", args.object,
-                                      command["x"].get<double>(), command["y"].get<double>()));
+  fmt::print("answered {}: {}{}\n", args.request_id,
+             command.value("reach", false)
+                 ? std::string("reach the goal")
+                 : fmt::format("push {} to ({}, {})", command.value("object", ""),
+                               command["x"].get<double>(), command["y"].get<double>()),
+             command.contains("basis") ? " [" + command["basis"].get<std::string>() + "]" : "");
   return 0;
 }
 
@@ -152,6 +208,8 @@ void RegisterQueueCommands(CLI::App& root, int& exit_code) {
       "answer", "Answer one request: reach the goal, or push an object to a target point");
   answer->add_option("request_id", answer_args->request_id, "The request (see `guidefleet queue`)")
       ->required();
+  auto* accept = answer->add_flag("--accept", answer_args->accept,
+                                  "Send the request's suggested action (see `guidefleet queue`)");
   auto* reach = answer->add_flag("--reach", answer_args->reach, "Reach for the goal now");
   auto* object = answer->add_option("--object", answer_args->object, "The object to push, by name");
   auto* target = answer->add_option("--target", answer_args->target,
@@ -160,12 +218,15 @@ void RegisterQueueCommands(CLI::App& root, int& exit_code) {
   target->needs(object);
   reach->excludes(object);
   reach->excludes(target);
+  accept->excludes(reach);
+  accept->excludes(object);
+  accept->excludes(target);
   answer->add_option("--operator", answer_args->operator_id, "Your operator name")
       ->capture_default_str();
   answer_args->at.Register(*answer);
   answer->callback([answer_args, &exit_code] {
-    if (!answer_args->reach && answer_args->object.empty()) {
-      throw CLI::ValidationError("answer", "give --reach, or --object NAME --target X,Y");
+    if (!answer_args->accept && !answer_args->reach && answer_args->object.empty()) {
+      throw CLI::ValidationError("answer", "give --accept, --reach, or --object NAME --target X,Y");
     }
     exit_code = RunAnswer(*answer_args);
   });

@@ -51,6 +51,11 @@ void RunOptions::Register(CLI::App& app, bool with_planner) {
                  "prototype's dt 1 ms, exact contacts); recorded with each run")
       ->check(CLI::IsMember(core::kPhysicsNames.Names()))
       ->capture_default_str();
+  app.add_option("--execution", execution,
+                 "How the simulated robot executes: fast, or realtime (a push takes as long as a "
+                 "real one; execution never counts against the time limit)")
+      ->check(CLI::IsMember(core::kExecutionPaceNames.Names()))
+      ->capture_default_str();
   app.add_option("--hand", hand,
                  "The robot's hand, instead of the scene's (prototype unless the scene names "
                  "one): " +
@@ -88,6 +93,7 @@ worker::grtc::GrtcOptions RunOptions::ToGrtc(const std::string& planner_name,
   o.reality_gap.mass_scale = mass_scale;
   o.reality_gap.pose_noise_m = pose_noise_m;
   o.reality_gap.seed = run_seed;
+  o.execution = core::kExecutionPaceNames.Parse(execution).value_or(core::ExecutionPace::kFast);
   return o;
 }
 

@@ -29,7 +29,8 @@ struct RunOptions {
   double mass_scale = 1.0;
   double pose_noise_m = 0.0;
   std::string physics = "fast";
-  std::string hand;  // empty: the scene's own
+  std::string execution = "fast";  // core::kExecutionPaceNames: a simulated robot's pace
+  std::string hand;                // empty: the scene's own
 
   // The physics settings the planners simulate with (--physics).
   sim::PhysicsSettings Physics() const;

@@ -27,6 +27,12 @@ inline constexpr EnumNames<JobGuidance, 4> kJobGuidanceNames{
       {JobGuidance::kNamo, "namo"},
       {JobGuidance::kNone, "none"}}}};
 
+// How a simulated robot carries out its plans: as fast as the simulation runs, or paced to the
+// wall clock so that a push takes the time a real one would (worker/grtc/sim_robot.h).
+enum class ExecutionPace { kFast, kRealtime };
+inline constexpr EnumNames<ExecutionPace, 2> kExecutionPaceNames{
+    {{{ExecutionPace::kFast, "fast"}, {ExecutionPace::kRealtime, "realtime"}}}};
+
 // Who answers the queue: the synthetic operator (a program) or people at the terminal.
 enum class OperatorKind { kSynthetic, kHuman };
 inline constexpr EnumNames<OperatorKind, 2> kOperatorKindNames{

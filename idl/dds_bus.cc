@@ -114,6 +114,9 @@ struct Traits<JobAssignment> : TraitsBase {
     c.max_iterations = m.max_iterations;
     c.lookahead = m.lookahead;
     c.speculate = m.speculate;
+    c.suggest = m.suggest;
+    c.fallback_after_s = m.fallback_after_s;
+    c.execution = Str(core::kExecutionPaceNames.Name(m.execution));
     return c;
   }
   static JobAssignment FromC(const C& c) {
@@ -129,13 +132,17 @@ struct Traits<JobAssignment> : TraitsBase {
             c.seed,
             c.max_iterations,
             c.lookahead,
-            c.speculate};
+            c.speculate,
+            c.suggest,
+            c.fallback_after_s,
+            core::kExecutionPaceNames.Parse(Str(c.execution)).value_or(core::ExecutionPace::kFast)};
   }
   static bool NamesKnown(const C& c) {
     return core::kPlannerNames.Parse(Str(c.planner)) &&
            core::kJobGuidanceNames.Parse(Str(c.guidance)) &&
            core::kBudgetClockNames.Parse(Str(c.budget_clock)) &&
-           core::kPhysicsNames.Parse(Str(c.physics));
+           core::kPhysicsNames.Parse(Str(c.physics)) &&
+           core::kExecutionPaceNames.Parse(Str(c.execution));
   }
 };
 
@@ -208,11 +215,12 @@ struct Traits<GuidanceRequest> : TraitsBase {
     c.time_left_s = m.time_left_s;
     c.actions_so_far = m.actions_so_far;
     c.last_outcome = Str(m.last_outcome);
+    c.ahead = m.ahead;
     return c;
   }
   static GuidanceRequest FromC(const C& c) {
-    return {HeaderFromC(c), Str(c.request_id), Str(c.job_id),      Str(c.observation_json),
-            c.time_left_s,  c.actions_so_far,  Str(c.last_outcome)};
+    return {HeaderFromC(c), Str(c.request_id), Str(c.job_id),       Str(c.observation_json),
+            c.time_left_s,  c.actions_so_far,  Str(c.last_outcome), c.ahead};
   }
 };
 
@@ -235,11 +243,12 @@ struct Traits<GuidanceAnswer> : TraitsBase {
     c.y = m.y;
     c.operator_id = Str(m.operator_id);
     c.decision_s = m.decision_s;
+    c.basis = Str(m.basis);
     return c;
   }
   static GuidanceAnswer FromC(const C& c) {
-    return {HeaderFromC(c),     Str(c.request_id), c.reach, Str(c.object), c.x, c.y,
-            Str(c.operator_id), c.decision_s};
+    return {HeaderFromC(c),     Str(c.request_id), c.reach,     Str(c.object), c.x, c.y,
+            Str(c.operator_id), c.decision_s,      Str(c.basis)};
   }
 };
 

@@ -72,8 +72,8 @@ bool WellFormed(const WorkerAnnouncement& m) {
 
 bool WellFormed(const JobAssignment& m) {
   return HeaderOk(m.header) && IdOk(m.job_id) && Text({&m.scene_json}) &&
-         Finite({m.time_limit_s, m.push_time_limit_s}) && m.time_limit_s > 0.0 &&
-         m.push_time_limit_s > 0.0;
+         Finite({m.time_limit_s, m.push_time_limit_s, m.fallback_after_s}) &&
+         m.time_limit_s > 0.0 && m.push_time_limit_s > 0.0 && m.fallback_after_s >= 0.0;
 }
 
 bool WellFormed(const JobCancel& m) {
@@ -91,8 +91,11 @@ bool WellFormed(const GuidanceRequest& m) {
 }
 
 bool WellFormed(const GuidanceAnswer& m) {
+  const bool basis_known =
+      m.basis.empty() || m.basis == "suggestion" || m.basis == "changed" || m.basis == "own";
   return HeaderOk(m.header) && IdOk(m.request_id) && Text({&m.object, &m.operator_id}) &&
-         Finite({m.x, m.y, m.decision_s}) && m.decision_s >= 0.0 && (m.reach || !m.object.empty());
+         basis_known && Finite({m.x, m.y, m.decision_s}) && m.decision_s >= 0.0 &&
+         (m.reach || !m.object.empty());
 }
 
 bool WellFormed(const RequestWithdrawal& m) {

@@ -43,6 +43,9 @@ struct JobAssignment {
   uint64_t max_iterations = 0;
   bool lookahead = false;
   bool speculate = false;
+  bool suggest = false;
+  double fallback_after_s = 0.0;  // 0: never
+  core::ExecutionPace execution = core::ExecutionPace::kFast;
 };
 
 struct JobCancel {
@@ -70,6 +73,7 @@ struct GuidanceRequest {
   double time_left_s = 0.0;
   uint32_t actions_so_far = 0;
   std::string last_outcome;
+  bool ahead = false;  // a look-ahead request (the robot still busy with its current action)
 };
 
 struct GuidanceAnswer {
@@ -81,6 +85,7 @@ struct GuidanceAnswer {
   double y = 0.0;
   std::string operator_id;
   double decision_s = 0.0;  // claim to answer
+  std::string basis;        // "suggestion", "changed", "own" or "": taken from the suggestion?
 };
 
 struct RequestWithdrawal {  // robot to orchestrator

@@ -168,6 +168,17 @@ bool OperatorQueue::Withdraw(const std::string& request_id, const std::string& r
   return true;
 }
 
+int OperatorQueue::Needed(const std::string& robot_id) {
+  int changed = 0;
+  for (auto& [id, r] : requests_) {
+    if (r.robot_id == robot_id && r.open() && r.ahead) {
+      r.ahead = false;
+      ++changed;
+    }
+  }
+  return changed;
+}
+
 std::vector<std::string> OperatorQueue::WithdrawRobot(const std::string& robot_id,
                                                       const std::string& reason, int64_t now_ns) {
   std::vector<std::string> ids;

@@ -61,6 +61,9 @@ class OperatorQueue {
                                int64_t now_ns);
   // Withdraws an open request; false if it is unknown or no longer open.
   bool Withdraw(const std::string& request_id, const std::string& reason, int64_t now_ns);
+  // `robot_id` now waits for its open look-aheads: they are served as ordinary requests. Returns
+  // how many changed.
+  int Needed(const std::string& robot_id);
   // Withdraws every open request of a robot; returns their ids.
   std::vector<std::string> WithdrawRobot(const std::string& robot_id, const std::string& reason,
                                          int64_t now_ns);

@@ -91,8 +91,11 @@ void Order(Policy policy, const PolicyContext& c, std::vector<Request>& requests
       OrderRoundRobin(c, requests);
       break;
   }
-  std::stable_partition(requests.begin(), requests.end(),
-                        [](const Request& r) { return !r.deferred; });
+  // Robots waiting first, then look-aheads, then what an operator deferred.
+  std::stable_sort(requests.begin(), requests.end(), [](const Request& a, const Request& b) {
+    auto group = [](const Request& r) { return r.deferred ? 2 : (r.ahead ? 1 : 0); };
+    return group(a) < group(b);
+  });
 }
 
 }  // namespace gf::operator_queue

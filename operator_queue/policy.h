@@ -6,7 +6,8 @@
 //                     served yet)
 //   robot-rr          round robin over robots, starting after the robot served last; each robot's
 //                     requests oldest first
-// Deferred requests come after all others, in the same policy's order. Every tie breaks by
+// Look-ahead requests (Request::ahead) come after the requests whose robots wait, and deferred
+// requests after all others, each group in the same policy's order. Every tie breaks by
 // creation time, then request id, so an order is a pure function of the queue's state and the
 // time.
 #pragma once

@@ -30,7 +30,10 @@ struct Request {
   int64_t deadline_ns = 0;
 
   RequestState state = RequestState::kPending;
-  bool deferred = false;    // an operator said "later": served after the others until claimed
+  bool deferred = false;  // an operator said "later": served after the others until claimed
+  // A look-ahead (the robot asks for its next action while still busy with this one): served after
+  // the requests whose robots wait, until its robot comes to wait for it (OperatorQueue::Needed).
+  bool ahead = false;
   std::string operator_id;  // who claimed it
   int64_t shown_ns = 0;
   int64_t claimed_ns = 0;  // when this operator took it

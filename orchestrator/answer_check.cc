@@ -17,10 +17,17 @@ core::Status CheckAnswer(const core::Scene& scene, const OperatorAnswer& a) {
   return core::Status::Ok();
 }
 
+core::Status CheckBasis(const OperatorAnswer& a) {
+  if (a.basis.empty() || a.basis == "suggestion" || a.basis == "changed" || a.basis == "own")
+    return core::Status::Ok();
+  return core::Status::Error("basis \"" + a.basis + "\" is not one of suggestion, changed, own");
+}
+
 std::string AnswerJson(const OperatorAnswer& a) {
-  const nlohmann::json json =
+  nlohmann::json json =
       a.reach ? nlohmann::json{{"reach", true}}
               : nlohmann::json{{"reach", false}, {"object", a.object}, {"x", a.x}, {"y", a.y}};
+  if (!a.basis.empty()) json["basis"] = a.basis;
   return json.dump();
 }
 

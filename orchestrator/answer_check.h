@@ -13,7 +13,11 @@ namespace gf::orchestrator {
 // is a reach) and put its target on the shelf's interior. The refusal says which and why.
 core::Status CheckAnswer(const core::Scene& scene, const OperatorAnswer& answer);
 
-// {"reach": true} or {"reach": false, "object": ..., "x": ..., "y": ...}, as recorded.
+// An answer's basis is empty or one of suggestion, changed, own.
+core::Status CheckBasis(const OperatorAnswer& answer);
+
+// {"reach": true} or {"reach": false, "object": ..., "x": ..., "y": ...}, as recorded, with
+// "basis" when the operator said whether it was the suggestion.
 std::string AnswerJson(const OperatorAnswer& answer);
 
 }  // namespace gf::orchestrator

@@ -274,11 +274,12 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   Experiment x;
   x.source = origin;
   x.text = text;
-  RejectUnknown(root,
-                {"name", "seed", "time_limit_s", "push_time_limit_s", "planner", "budget_clock",
-                 "physics", "lookahead", "speculate", "repetitions", "max_iterations",
-                 "rerun_on_worker_loss", "operator", "condition", "robot"},
-                "", problems);
+  RejectUnknown(
+      root,
+      {"name", "seed", "time_limit_s", "push_time_limit_s", "planner", "budget_clock", "physics",
+       "lookahead", "speculate", "suggest", "fallback_after_s", "execution", "repetitions",
+       "max_iterations", "rerun_on_worker_loss", "operator", "condition", "robot"},
+      "", problems);
   if (auto name = root["name"].value<std::string>()) {
     x.name = *name;
   } else {
@@ -293,6 +294,9 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   ReadName(root, "physics", "", x.physics, core::kPhysicsNames, problems);
   Read(root, "lookahead", "", x.lookahead, problems, "true or false");
   Read(root, "speculate", "", x.speculate, problems, "true or false");
+  Read(root, "suggest", "", x.suggest, problems, "true or false");
+  Read(root, "fallback_after_s", "", x.fallback_after_s, problems, "a number of seconds");
+  ReadName(root, "execution", "", x.execution, core::kExecutionPaceNames, problems);
   Read(root, "repetitions", "", x.repetitions, problems, "a positive integer");
   Read(root, "max_iterations", "", x.max_iterations, problems, "a non-negative integer");
   Read(root, "rerun_on_worker_loss", "", x.rerun_on_worker_loss, problems, "true or false");
@@ -333,7 +337,8 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       }
       RejectUnknown(*t,
                     {"name", "scenes", "robots", "guidance", "planner", "time_limit_s",
-                     "push_time_limit_s", "budget_clock", "physics", "lookahead", "speculate"},
+                     "push_time_limit_s", "budget_clock", "physics", "lookahead", "speculate",
+                     "suggest", "fallback_after_s", "execution"},
                     prefix, problems);
       Condition c;
       c.planner = x.planner;
@@ -343,6 +348,9 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       c.physics = x.physics;
       c.lookahead = x.lookahead;
       c.speculate = x.speculate;
+      c.suggest = x.suggest;
+      c.fallback_after_s = x.fallback_after_s;
+      c.execution = x.execution;
       if (auto name = (*t)["name"].value<std::string>()) {
         c.name = *name;
         if (!names.insert(c.name).second)
@@ -360,6 +368,16 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       ReadName(*t, "physics", prefix, c.physics, core::kPhysicsNames, problems);
       Read(*t, "lookahead", prefix, c.lookahead, problems, "true or false");
       Read(*t, "speculate", prefix, c.speculate, problems, "true or false");
+      Read(*t, "suggest", prefix, c.suggest, problems, "true or false");
+      Read(*t, "fallback_after_s", prefix, c.fallback_after_s, problems, "a number of seconds");
+      ReadName(*t, "execution", prefix, c.execution, core::kExecutionPaceNames, problems);
+      if (c.fallback_after_s < 0.0) {
+        problems.Add(t->get("fallback_after_s"), prefix + "fallback_after_s",
+                     "must be 0 (off) or a positive number of seconds");
+      } else if (c.fallback_after_s > 0.0 && !c.suggest) {
+        problems.Add(t->get("fallback_after_s"), prefix + "fallback_after_s",
+                     "needs suggest = true: a robot falls back on its suggestion");
+      }
       ResolveScenes(t->get("scenes"), base_dir, prefix + "scenes", c, problems);
       x.conditions.push_back(std::move(c));
     }

@@ -27,8 +27,11 @@ struct Condition {
   double push_time_limit_s = 0.0;
   core::BudgetClock budget_clock = core::BudgetClock::kWall;  // inherits the experiment's
   core::PhysicsKind physics = core::PhysicsKind::kFast;       // inherits the experiment's
-  bool lookahead = false;  // inherits the experiment's (JobSettings)
-  bool speculate = false;  // inherits the experiment's
+  bool lookahead = false;         // inherits the experiment's (JobSettings)
+  bool speculate = false;         // inherits the experiment's
+  bool suggest = false;           // inherits the experiment's
+  double fallback_after_s = 0.0;  // inherits the experiment's; needs suggest
+  core::ExecutionPace execution = core::ExecutionPace::kFast;  // inherits the experiment's
 };
 
 struct Experiment {
@@ -43,6 +46,9 @@ struct Experiment {
   core::PhysicsKind physics = core::PhysicsKind::kFast;
   bool lookahead = false;
   bool speculate = false;
+  bool suggest = false;
+  double fallback_after_s = 0.0;  // 0: off
+  core::ExecutionPace execution = core::ExecutionPace::kFast;
   int repetitions = 1;
   uint64_t max_iterations = 0;
   bool rerun_on_worker_loss = true;

@@ -111,6 +111,9 @@ void Fleet::OnStatus(const idl::RobotStatus& m) {
           m.fault.empty() ? change->previous_fault : m.fault);
   }
   FleetChanged();
+  const bool waits =
+      m.state == core::RobotState::kWaiting || m.state == core::RobotState::kSpeculating;
+  if (waits && router_.Needed(robot) > 0) QueueChanged();
   if (change->state) {
     log_.RobotStateEntered({robot, m.job_id, std::string(core::kRobotStateNames.Name(m.state)),
                             m.phase, m.header.stamp_ns});
@@ -131,6 +134,7 @@ void Fleet::OnRequest(const idl::GuidanceRequest& m) {
   r.time_left_s = m.time_left_s;
   r.actions_so_far = m.actions_so_far;
   r.last_outcome = m.last_outcome;
+  r.ahead = m.ahead;
   r.created_ns = m.header.stamp_ns;
   const JobOrder* order = jobs_.Find(m.job_id);
   if (order != nullptr && order->settings.budget_clock == core::BudgetClock::kWall) {
@@ -238,6 +242,9 @@ core::Status Fleet::Assign(const JobOrder& job, const std::string& robot_id) {
   m.max_iterations = job.max_iterations;
   m.lookahead = job.settings.lookahead;
   m.speculate = job.settings.speculate;
+  m.suggest = job.settings.suggest;
+  m.fallback_after_s = job.settings.fallback_after_s;
+  m.execution = job.settings.execution;
   return bus_->Publish(m);
 }
 
@@ -288,6 +295,7 @@ core::Status Fleet::Answer(const std::string& request_id, const std::string& ope
     std::lock_guard<std::mutex> lock(mutex_);
     const auto request = router_.Find(request_id);
     if (!request) return core::Status::Error("no request " + request_id);
+    if (core::Status s = CheckBasis(a); !s.ok()) return s;
     if (!a.reach) {
       const JobOrder* order = jobs_.Find(request->job_id);
       if (order == nullptr)
@@ -313,6 +321,7 @@ core::Status Fleet::Answer(const std::string& request_id, const std::string& ope
   m.y = a.y;
   m.operator_id = operator_id;
   m.decision_s = decision_s;
+  m.basis = a.basis;
   return bus_->Publish(m);
 }
 

@@ -22,6 +22,10 @@ struct JobSettings {
   // the reach while it waits.
   bool lookahead = false;
   bool speculate = false;
+  bool suggest = false;  // every request carries the paper's heuristic's action as a suggestion
+  double fallback_after_s = 0.0;  // > 0 (with suggest): follow it after waiting this long
+  // A simulated robot's pace; execution never counts against T_overall (it is recorded apart).
+  core::ExecutionPace execution = core::ExecutionPace::kFast;
 };
 
 // One job for one worker (Fleet::Assign puts it on the wire).

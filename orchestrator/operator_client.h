@@ -17,6 +17,9 @@ struct OperatorAnswer {
   std::string object;  // by name, for a push
   double x = 0.0;
   double y = 0.0;
+  // Whether it is the request's suggestion: "suggestion" (as staged), "changed" (edited), "own"
+  // (another action), or empty (the request had none, or the operator does not say).
+  std::string basis = {};
 };
 
 class OperatorClient {

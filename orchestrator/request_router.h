@@ -41,6 +41,8 @@ class RequestRouter {
                                                const std::string& answer_json, int64_t now_ns);
   // Withdraws an open request, in the queue and in the record; false if it is not open.
   bool Withdraw(const std::string& request_id, const std::string& reason, int64_t now_ns);
+  // `robot_id` waits: its look-aheads are served as ordinary requests from now on (how many).
+  int Needed(const std::string& robot_id) { return queue_.Needed(robot_id); }
   // Withdraws every open request of `robot_id`, in the queue and in the record; returns how many.
   size_t WithdrawRobot(const std::string& robot_id, const std::string& reason, int64_t now_ns);
 

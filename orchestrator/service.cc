@@ -9,7 +9,8 @@
 namespace gf::orchestrator {
 
 core::Result<ServiceReport> RunService(Fleet& fleet, Ledger& ledger, const std::atomic<bool>& stop,
-                                       const std::function<void(const std::string&)>& progress) {
+                                       const std::function<void(const std::string&)>& progress,
+                                       const ServedJobOptions& overlap) {
   auto id = ledger.BeginService("serve");
   if (!id.ok()) return id.status();
   fleet.SetExperiment(*id);
@@ -31,6 +32,11 @@ core::Result<ServiceReport> RunService(Fleet& fleet, Ledger& ledger, const std::
           continue;
         }
         progress("queued " + jobs[i].id);
+        settings[i].lookahead = settings[i].lookahead || overlap.lookahead;
+        settings[i].speculate = settings[i].speculate || overlap.speculate;
+        settings[i].suggest = settings[i].suggest || overlap.suggest;
+        if (overlap.fallback_after_s > 0.0) settings[i].fallback_after_s = overlap.fallback_after_s;
+        if (overlap.execution) settings[i].execution = *overlap.execution;
         dispatcher.Add(
             {jobs[i], {jobs[i].id, *scene.scene, jobs[i].scene_json, settings[i], jobs[i].seed}});
       }

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <orchestrator/fleet.h>
@@ -19,7 +20,18 @@ struct ServiceReport {
   int interrupted = 0;
 };
 
+// What every served job does, on top of what it was submitted with (`guidefleet serve --lookahead
+// --speculate --suggest --fallback-after S --execution realtime`; JobSettings).
+struct ServedJobOptions {
+  bool lookahead = false;
+  bool speculate = false;
+  bool suggest = false;
+  double fallback_after_s = 0.0;  // > 0: with suggest, follow the suggestion after this long
+  std::optional<core::ExecutionPace> execution;  // none: as submitted (fast)
+};
+
 core::Result<ServiceReport> RunService(Fleet& fleet, Ledger& ledger, const std::atomic<bool>& stop,
-                                       const std::function<void(const std::string&)>& progress);
+                                       const std::function<void(const std::string&)>& progress,
+                                       const ServedJobOptions& overlap = {});
 
 }  // namespace gf::orchestrator

@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include <orchestrator/answer_check.h>
 #include <terminal/operator_commands.h>
 
 namespace gf::terminal {
@@ -20,6 +21,11 @@ core::Status ParseAnswer(const json& command, orchestrator::OperatorAnswer& answ
   if (command.contains("reach") && !command["reach"].is_boolean())
     return core::Status::Error("\"reach\" must be true or false");
   answer.reach = command.value("reach", false);
+  if (command.contains("basis")) {
+    if (!command["basis"].is_string()) return core::Status::Error("\"basis\" must be a string");
+    answer.basis = command["basis"].get<std::string>();
+    if (core::Status s = orchestrator::CheckBasis(answer); !s.ok()) return s;
+  }
   if (answer.reach) return core::Status::Ok();
   if (core::Status s = RequireString(command, "object", answer.object); !s.ok()) {
     return core::Status::Error("a push needs \"object\" (a name) and \"x\", \"y\" (metres); " +

@@ -24,6 +24,7 @@ json RequestJson(const operator_queue::Request& r, int64_t now_ns) {
       {"state", std::string(operator_queue::RequestStateName(r.state))},
       {"operator", r.operator_id},
       {"deferred", r.deferred},
+      {"ahead", r.ahead},
       {"created_ms", Ms(r.created_ns)},
       {"waiting_s", static_cast<double>(now_ns - r.created_ns) * 1e-9},
       {"time_left_s", r.slack_s(now_ns)},

@@ -30,9 +30,11 @@ const state = {
   selected: null,     // object name
   target: null,       // {x, y}
   reach: false,       // "reach the goal" staged
+  staged: null,       // the request's suggestion as staged: {reach} or {object, x, y}; null if none
   watch: false,       // this page only watches
   claimRefused: new Set(),
   reported: new Set(),  // request ids whose drawing we reported
+  seen: new Set(),      // request ids this page has listed (a new one in the background alerts)
   sceneKey: null,       // what the scene panel shows now
   seq: 0,
 };
@@ -124,6 +126,7 @@ function onSnapshot(snapshot) {
       showMessage(`${gone.robot_id}'s request was ${gone.state}: ${gone.reason}`, true);
     }
   }
+  alertIfNew(snapshot);
   state.snapshot = snapshot;
   state.receivedAt = performance.now();
   // A refused claim stands while another operator holds the request; once it is claimed or gone,
@@ -140,6 +143,53 @@ function onSnapshot(snapshot) {
     fresh.forEach((id) => state.reported.add(id));
     send({ op: "drawn", request_ids: fresh });
   });
+}
+
+// While the page is in the background, a new request shows in the tab's title and, if the operator
+// ticked "sound", beeps; the title comes back when the page does.
+const BASE_TITLE = document.title;
+function alertIfNew(snapshot) {
+  const fresh = snapshot.requests.filter((r) => !state.seen.has(r.request_id));
+  snapshot.requests.forEach((r) => state.seen.add(r.request_id));
+  if (document.hidden && fresh.length > 0 && !state.watch) {
+    document.title = `(${snapshot.requests.length}) ${fresh[0].robot_id} asks · ${BASE_TITLE}`;
+    if ($("sound").checked) beep();
+  }
+  if (!document.hidden) document.title = BASE_TITLE;
+}
+document.addEventListener("visibilitychange", () => { if (!document.hidden) document.title = BASE_TITLE; });
+
+function beep() {
+  try {
+    const audio = new (window.AudioContext || window.webkitAudioContext)();
+    const tone = audio.createOscillator();
+    tone.frequency.value = 880;
+    tone.connect(audio.destination);
+    tone.start();
+    tone.stop(audio.currentTime + 0.15);
+  } catch (e) { /* no audio: the title still says it */ }
+}
+
+// The operator takes request `id` out of the policy's order: the one held now goes back ("later"),
+// the chosen one is claimed and focused with its suggestion staged.
+function take(id) {
+  const requests = state.snapshot?.requests || [];
+  const r = requests.find((q) => q.request_id === id);
+  if (!r || state.watch || id === state.focusedId) return;
+  if (r.state === "claimed" && r.operator !== operatorName) {
+    showMessage(`${r.robot_id}'s request is being answered by ${r.operator}`, true);
+    return;
+  }
+  const current = focused();
+  if (current && current.state === "claimed" && current.operator === operatorName)
+    send({ op: "later", request_id: current.request_id });
+  clearAction();
+  state.focusedId = id;
+  state.claimRefused.delete(id);
+  stageSuggestion(r);
+  if (r.state !== "claimed") send({ op: "claim", request_id: id });
+  showMessage("", false);
+  render();
 }
 
 function mine(r) {
@@ -163,8 +213,10 @@ function updateFocus() {
   if (current && mine(current)) return;
   const held = requests.find((r) => r.state === "claimed" && r.operator === operatorName);
   const next = held || requests.find(mine) || null;
-  if ((next?.request_id || null) !== state.focusedId) clearAction();
+  const moved = (next?.request_id || null) !== state.focusedId;
+  if (moved) clearAction();
   state.focusedId = next ? next.request_id : null;
+  if (moved && next) stageSuggestion(next);
   if (next && next.state !== "claimed") send({ op: "claim", request_id: next.request_id });
 }
 
@@ -318,6 +370,7 @@ function renderQueue() {
     const theirs = r.state === "claimed" && r.operator !== operatorName;
     const li = html("li", (r.request_id === state.focusedId ? "focused" : "") + (theirs ? " theirs" : ""), undefined, list);
     li.dataset.id = r.request_id;
+    li.onclick = () => take(r.request_id);
     const top = html("div", "top", undefined, li);
     html("span", "robot", r.robot_id, top);
     const wait = r.waiting_s + dt;
@@ -374,6 +427,12 @@ function renderScene() {
 
 function describeAction() {
   if (state.watch) return "Watching: the synthetic operator answers. Open ?operator=NAME to answer.";
+  if (basis() === "suggestion") {
+    const s = state.staged;
+    const what = s.reach ? "reach for the goal"
+      : `push ${s.object} to (${fmt(s.x)}, ${fmt(s.y)})`;
+    return `Suggested: ${what} — Enter to accept, or change it` + (s.note ? ` (${s.note})` : "");
+  }
   if (state.reach) return "Reach for the goal — Enter to send";
   if (state.selected && state.target)
     return `Push ${state.selected} to (${fmt(state.target.x)}, ${fmt(state.target.y)}) — Enter to send`;
@@ -439,6 +498,32 @@ function clearAction() {
   state.selected = null;
   state.target = null;
   state.reach = false;
+  state.staged = null;
+}
+
+// Stages the request's suggested action, if it carries one: Enter sends it as it is.
+function stageSuggestion(r) {
+  const s = r.observation && r.observation.suggestion;
+  if (!s) return;
+  if (s.action === "reach") {
+    state.reach = true;
+    state.staged = { reach: true, note: s.note };
+  } else {
+    state.selected = s.object;
+    state.target = { x: s.x, y: s.y };
+    state.staged = { reach: false, object: s.object, x: s.x, y: s.y, note: s.note };
+  }
+}
+
+// How what is staged now relates to the suggestion: "suggestion", "changed", "own", or null when
+// the request carried none.
+function basis() {
+  const s = state.staged;
+  if (!s) return null;
+  if (s.reach) return state.reach ? "suggestion" : "own";
+  if (state.reach || state.selected !== s.object) return "own";
+  const same = state.target && state.target.x === s.x && state.target.y === s.y;
+  return same ? "suggestion" : "changed";
 }
 
 function objectAt(event) {
@@ -479,7 +564,9 @@ function placeTarget(scene, x, y) {
 
 function stageReach() {
   if (!focused()) return;
+  const staged = state.staged;  // a staged suggestion still counts: this is "own" or the same
   clearAction();
+  state.staged = staged;
   state.reach = true;
   showMessage("", false);
   renderScene();
@@ -488,8 +575,10 @@ function stageReach() {
 function sendAction() {
   const r = focused();
   if (!r) return;
+  const b = basis();
+  const withBasis = (command) => (b ? { ...command, basis: b } : command);
   if (state.reach) {
-    send({ op: "answer", request_id: r.request_id, reach: true });
+    send(withBasis({ op: "answer", request_id: r.request_id, reach: true }));
     return;
   }
   if (!state.selected) { showMessage("nothing to send: select an object and a target, or reach (R)", true); return; }
@@ -498,7 +587,8 @@ function sendAction() {
   const object = scene.objects.find((o) => o.name === state.selected);
   if (!object || object.goal) { showMessage(`${state.selected} cannot be pushed: it is the goal`, true); return; }
   if (!inside(scene.shelf, state.target.x, state.target.y)) { showMessage("the target is outside the shelf", true); return; }
-  send({ op: "answer", request_id: r.request_id, object: state.selected, x: state.target.x, y: state.target.y });
+  send(withBasis({ op: "answer", request_id: r.request_id, object: state.selected, x: state.target.x,
+    y: state.target.y }));
 }
 
 function later() {
@@ -547,10 +637,22 @@ document.addEventListener("keydown", (event) => {
   const r = focused();
   switch (event.key) {
     case "Enter": sendAction(); break;
-    case "Escape": clearAction(); showMessage("", false); renderScene(); break;
+    case "Escape": {  // clears the action; a suggestion it replaced still counts (basis "own")
+      const staged = state.staged;
+      clearAction();
+      state.staged = staged;
+      showMessage("", false);
+      renderScene();
+      break;
+    }
     case "r": case "R": stageReach(); break;
     case "l": case "L": later(); break;
     case "Tab": cycleObject(event.shiftKey ? -1 : 1); break;
+    case "1": case "2": case "3": case "4": case "5": case "6": case "7": case "8": case "9": {
+      const nth = (state.snapshot?.requests || [])[Number(event.key) - 1];
+      if (nth) take(nth.request_id);
+      break;
+    }
     case "P":
       if (state.snapshot) {
         const p = state.snapshot.policies;

@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <map>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,7 +16,8 @@ const std::filesystem::path kExperiments =
     std::filesystem::path(GUIDEFLEET_SOURCE_DIR) / "experiments";
 
 TEST(ExperimentTest, TheShippedExperimentsLoad) {
-  for (const char* name : {"quick.toml", "paper-parallel.toml", "paper-planners.toml"}) {
+  for (const char* name :
+       {"quick.toml", "paper-parallel.toml", "paper-planners.toml", "zero-idle.toml"}) {
     auto x = LoadExperiment(kExperiments / name);
     ASSERT_TRUE(x.ok()) << name << ": " << x.message();
     EXPECT_FALSE(x->conditions.empty());
@@ -25,6 +27,36 @@ TEST(ExperimentTest, TheShippedExperimentsLoad) {
   EXPECT_EQ(quick->conditions[1].robots, 2);
   EXPECT_EQ(quick->conditions[1].scenes.size(), 2u);                 // relative to the file
   EXPECT_EQ(quick->conditions[1].planner, core::PlannerKind::kRrt);  // inherited
+}
+
+TEST(ExperimentTest, OverlapOptionsAreReadPerConditionAndInherited) {
+  const auto x = LoadExperiment(kExperiments / "zero-idle.toml");
+  ASSERT_TRUE(x.ok()) << x.message();
+  std::map<std::string, const Condition*> by_name;
+  for (const Condition& c : x->conditions) by_name[c.name] = &c;
+  ASSERT_TRUE(by_name.count("baseline-4") && by_name.count("everything-8"));
+  const Condition& baseline = *by_name["baseline-4"];
+  EXPECT_FALSE(baseline.lookahead || baseline.speculate || baseline.suggest);
+  const Condition& all = *by_name["everything-8"];
+  EXPECT_TRUE(all.lookahead && all.speculate && all.suggest);
+  EXPECT_EQ(all.robots, 8);
+  EXPECT_EQ(all.budget_clock, core::BudgetClock::kCpu);  // inherited
+
+  const auto inherited = ParseExperiment(
+      "name = \"x\"\nspeculate = true\n[[condition]]\nname = \"a\"\nscenes = "
+      "\"builtin:paper-s1\"\n[[condition]]\nname = \"b\"\nscenes = \"builtin:paper-s1\"\n"
+      "speculate = false\nlookahead = true\n",
+      "x.toml", "/tmp");
+  ASSERT_TRUE(inherited.ok()) << inherited.message();
+  EXPECT_TRUE(inherited->conditions[0].speculate);
+  EXPECT_FALSE(inherited->conditions[1].speculate);
+  EXPECT_TRUE(inherited->conditions[1].lookahead);
+  const auto bad = ParseExperiment(
+      "name = \"x\"\n[[condition]]\nname = \"a\"\nscenes = \"builtin:paper-s1\"\n"
+      "lookahead = \"yes\"\n",
+      "bad.toml", "/tmp");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("condition[0].lookahead"), std::string::npos) << bad.message();
 }
 
 TEST(ExperimentTest, ParallelScenesAreDealtIntoGroupsOfFour) {

@@ -170,6 +170,41 @@ TEST_F(FleetTest, AnswersAreCheckedAgainstTheScenesAndDeliveredToTheirRobot) {
   EXPECT_FALSE(fleet_->Answer("r1/j1/1", "op", {true, "", 0, 0}).ok());  // answered once
 }
 
+TEST_F(FleetTest, ARobotWithdrawsOnlyItsOwnRequestAndTheAnswerCarriesTheOperatorsTime) {
+  std::vector<idl::GuidanceAnswer> delivered;
+  auto robot = wire_.Join("r1");
+  robot->Subscribe([&](const idl::GuidanceAnswer& a) { delivered.push_back(a); });
+  ASSERT_TRUE(robot->Start().ok());
+  ASSERT_TRUE(JoinWithJob(*robot, "j1"));
+  ASSERT_TRUE(robot->Publish(Request("r1/j1/1", "j1")).ok());
+  ASSERT_TRUE(robot->Publish(Request("r1/j1/2", "j1")).ok());
+  // Another process speaking as r2 cannot withdraw r1's request.
+  const auto intruder = Robot("r2");
+  idl::RequestWithdrawal forged{};
+  forged.request_id = "r1/j1/1";
+  forged.reason = "forged";
+  ASSERT_TRUE(intruder->Publish(forged).ok());
+  EXPECT_TRUE(fleet_->IsOpen("r1/j1/1"));
+  EXPECT_EQ(log_.Withdrawal("r1/j1/1"), "(none)");
+  // r1 itself can: it found the reach on its own.
+  idl::RequestWithdrawal own{};
+  own.request_id = "r1/j1/1";
+  own.reason = "solved on its own: an exact reach was found";
+  ASSERT_TRUE(robot->Publish(own).ok());
+  EXPECT_FALSE(fleet_->IsOpen("r1/j1/1"));
+  EXPECT_EQ(log_.Withdrawal("r1/j1/1"), own.reason);
+  EXPECT_FALSE(fleet_->Answer("r1/j1/1", "op", {true, "", 0, 0}).ok());
+  const auto closed = fleet_->RecentlyClosed();
+  ASSERT_FALSE(closed.empty());
+  EXPECT_EQ(closed[0].end_reason, own.reason);
+  // The other request is answered 2.5 s after it was claimed: the answer says so.
+  ASSERT_TRUE(fleet_->Claim("r1/j1/2", "op").ok());
+  clock_.Advance(2.5);
+  ASSERT_TRUE(fleet_->Answer("r1/j1/2", "op", {true, "", 0, 0}).ok());
+  ASSERT_EQ(delivered.size(), 1u);
+  EXPECT_NEAR(delivered[0].decision_s, 2.5, 1e-9);
+}
+
 TEST_F(FleetTest, ALostWorkerRaisesAnEventAndItsRequestsAreWithdrawn) {
   const auto robot = Robot("r1");
   ASSERT_TRUE(JoinWithJob(*robot, "j1"));

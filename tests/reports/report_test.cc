@@ -122,6 +122,47 @@ class ReportTest : public ::testing::Test {
   std::unique_ptr<Database> db_;
 };
 
+TEST_F(ReportTest, WhereTheTimeWentWithFanOutUtilisationAndThroughput) {
+  // The parallel runs' records split their time; the individual ones (written before) do not.
+  Exec("UPDATE job_results SET result_json = ? WHERE job_id = 'j1'",
+       {std::string(R"({"time_split": {"planning_s": 20, "executing_s": 2, "waiting_s": 6,
+         "speculating_s": 5, "idle_s": 1, "paper_idle_s": 3, "operator_s": 3},
+         "requests": {"lookaheads_used": 2, "lookaheads_replaced": 1,
+         "lookaheads_discarded": 0, "solved_while_waiting": true}})")});
+  Exec("UPDATE job_results SET result_json = ? WHERE job_id = 'j2'",
+       {std::string(R"({"time_split": {"planning_s": 25, "executing_s": 3, "waiting_s": 6.5,
+         "speculating_s": 0, "idle_s": 4, "paper_idle_s": 2, "operator_s": 3},
+         "requests": {"lookaheads_used": 0, "lookaheads_replaced": 0,
+         "lookaheads_discarded": 1, "solved_while_waiting": false}})")});
+  Exec("UPDATE jobs SET assigned_ns = ?, finished_ns = ? WHERE id = 'j1'", {At(0), At(10)});
+  Exec("UPDATE jobs SET assigned_ns = ?, finished_ns = ? WHERE id = 'j2'", {At(0), At(12)});
+  const nlohmann::ordered_json j = ReportJson(Build());
+  ASSERT_EQ(j["time"].size(), 1u);  // the individual runs have no time split
+  const auto& t = j["time"][0];
+  EXPECT_EQ(t["condition"], "parallel");
+  EXPECT_EQ(t["runs"], 2);
+  EXPECT_NEAR(t["planning_s"]["mean"].get<double>(), 22.5, kMs);
+  EXPECT_NEAR(t["executing_s"]["mean"].get<double>(), 2.5, kMs);
+  EXPECT_NEAR(t["speculating_s"]["mean"].get<double>(), 2.5, kMs);
+  EXPECT_NEAR(t["idle_s"]["mean"].get<double>(), 2.5, kMs);
+  EXPECT_NEAR(t["paper_idle_s"]["mean"].get<double>(), 2.5, kMs);
+  EXPECT_NEAR(t["operator_s"]["mean"].get<double>(), 3.0, kMs);
+  EXPECT_EQ(t["lookaheads_used"], 2);
+  EXPECT_EQ(t["lookaheads_replaced"], 1);
+  EXPECT_EQ(t["lookaheads_discarded"], 1);
+  EXPECT_EQ(t["solved_while_waiting"], 1);
+  // neglect (20 + 2 + 25 + 3) plus interaction (3 + 3), over interaction.
+  EXPECT_NEAR(t["fan_out"].get<double>(), 56.0 / 6.0, 1e-9);
+  // q1 (2 s), q2 (3 s) and q3 (1 s) of one operator over 12 s; one success in 12 operator-s.
+  EXPECT_NEAR(t["wall_s"].get<double>(), 12.0, kMs);
+  EXPECT_EQ(t["operators"], 1);
+  EXPECT_NEAR(t["utilisation"].get<double>(), 0.5, 1e-4);
+  EXPECT_NEAR(t["successes_per_operator_hour"].get<double>(), 300.0, 0.1);
+  const std::string text = ReportText(Build());
+  EXPECT_THAT(text, HasSubstr("paper idle s"));
+  EXPECT_THAT(text, HasSubstr("successes/op-hour"));
+}
+
 TEST_F(ReportTest, PerConditionSuccessTimesAndFailures) {
   const nlohmann::ordered_json j = ReportJson(Build());
   ASSERT_EQ(j["conditions"].size(), 2u);

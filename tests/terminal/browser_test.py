@@ -12,6 +12,7 @@ request; the text client lists and answers; the reports are served live. Saves s
 SCREENSHOT_DIR.
 """
 import json
+import sqlite3
 import math
 import os
 import subprocess
@@ -55,7 +56,7 @@ class TerminalInTheBrowser(unittest.TestCase):
         cls.url = f"http://127.0.0.1:{cls.port}/"
         cls.log = open(os.path.join(cls.tmp.name, "serve.log"), "w")
         cls.serve = subprocess.Popen(
-            [BINARY, "serve", "--robots", "4", "--operator", "human", "--port", str(cls.port),
+            [BINARY, "serve", "--robots", "4", "--operator", "human", "--suggest", "--port", str(cls.port),
              "--domain", str(exclusive_domain()), "--db", cls.db],
             stdout=cls.log, stderr=subprocess.STDOUT)
         cls.addClassCleanup(cls.stop_serve)  # runs even when the rest of setUpClass fails
@@ -215,6 +216,40 @@ class TerminalInTheBrowser(unittest.TestCase):
                            lambda: "refused" in self.message(self.page) and self.message(self.page))
         self.assertIn("off the shelf", message)
         self.page.find_element(By.TAG_NAME, "body").send_keys(Keys.ESCAPE)
+
+    def test_3b_a_staged_suggestion_is_accepted_with_enter_and_recorded_as_such(self):
+        # "Later" on the request test 3 left half-edited: the next one comes up with its
+        # suggestion staged.
+        before = self.focused_request(self.page)["request_id"]
+        self.page.find_element(By.TAG_NAME, "body").send_keys("l")
+        rid = wait_for("another focused request",
+                       lambda: (self.focused_id(self.page) not in (None, before)) and
+                       self.focused_id(self.page), 120)
+        request = next(r for r in self.fetch_snapshot()["requests"] if r["request_id"] == rid)
+        suggestion = request["observation"]["suggestion"]
+        action = wait_for("the staged suggestion", lambda: "Suggested:" in self.page.find_element(
+            By.ID, "action").text and self.page.find_element(By.ID, "action").text, 10)
+        if suggestion["action"] == "push":
+            self.assertIn(f"push {suggestion['object']}", action)
+            wait_for("the staged target", lambda: self.page.find_elements(By.CSS_SELECTOR, "#scene .target"), 5)
+        else:
+            self.assertIn("reach for the goal", action)
+        self.shot(self.page, "terminal-suggestion-staged")
+        self.page.find_element(By.TAG_NAME, "body").send_keys(Keys.ENTER)
+        wait_for("the answer to leave the queue", lambda: all(
+            r["request_id"] != rid for r in self.fetch_snapshot()["requests"]), 10)
+
+        def recorded():
+            with sqlite3.connect(f"file:{self.db}?mode=ro", uri=True) as db:
+                row = db.execute("SELECT answer_json FROM guidance_requests WHERE request_id = ?",
+                                 (rid,)).fetchone()
+            return row and row[0] and json.loads(row[0])
+        answer = wait_for("the recorded answer", recorded, 10, 0.25)
+        self.assertEqual(answer["basis"], "suggestion")
+        self.assertEqual(answer["reach"], suggestion["action"] == "reach")
+        if suggestion["action"] == "push":
+            self.assertEqual(answer["object"], suggestion["object"])
+            self.assertAlmostEqual(answer["x"], suggestion["x"])
 
     def test_4_object_target_confirm_delivers_the_action_and_the_robot_executes_it(self):
         moved = False

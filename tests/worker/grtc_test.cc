@@ -8,6 +8,7 @@
 #include <core/robot_geometry.h>
 #include <worker/grtc/grtc.h>
 #include <worker/grtc/run_result_json.h>
+#include <worker/grtc/sim_robot.h>
 #include <worker/grtc/speculative_reach.h>
 #include <worker/guidance/no_guidance.h>
 #include <worker/guidance/remote_guidance.h>
@@ -209,6 +210,32 @@ TEST(GrtcTest, LookAheadAsksOnTheExpectedSceneThenOnThePlannedOne) {
   EXPECT_LT((op.lookaheads[1].objects[1].position() - core::Vec2(1.50, 0.20)).norm(), 0.1);
   EXPECT_EQ(op.lookaheads[1].actions_so_far, 1u);
   EXPECT_TRUE(r.lookahead);
+}
+
+TEST(SimRobotTest, PacedExecutionTakesTheMotionsOwnTimeUntilCancelled) {
+  const auto model = Model(testing::Cylinders({{1.70, 0.0}}));
+  const std::vector<sim::ControlSegment> forward = {{{0.02, 0.0, 0.0}, 0.5}};
+  std::atomic<bool> cancel{false};
+  SimRobot paced(*model, {}, core::ExecutionPace::kRealtime, &cancel);
+  const core::Stopwatch half_second;
+  ASSERT_TRUE(paced.Execute(forward, {}).ok());
+  EXPECT_GE(half_second.wall_s(), 0.5);  // a real robot's 0.5 s
+  // A cancel ends the pacing: 20 s of motion do not take 20 s.
+  const std::vector<sim::ControlSegment> long_wait = {{{0.0, 0.0, 0.0}, 20.0}};
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    cancel = true;
+  });
+  const core::Stopwatch cancelled;
+  paced.Execute(long_wait, {});
+  canceller.join();
+  EXPECT_LT(cancelled.wall_s(), 10.0);
+  // Unpaced, the same world ends in the same state: pacing changes the time, not the motion.
+  SimRobot fast(*model, {});
+  fast.Execute(forward, {});
+  SimRobot slow(*model, {}, core::ExecutionPace::kRealtime);
+  slow.Execute(forward, {});
+  EXPECT_DOUBLE_EQ(fast.world().RobotPose().x, slow.world().RobotPose().x);
 }
 
 TEST(SpeculativeReachTest, StopCancelsASearchThatHasNotFoundTheReach) {

@@ -149,6 +149,39 @@ TEST(SyntheticOperatorTest, SwitchingRobotsCostsTime) {
   EXPECT_GE(op.Next(obs).extra_time_s, 100.0);
 }
 
+TEST(SyntheticOperatorTest, TakesASuggestionThatAgreesQuicklyAndSaysHowItAnswered) {
+  const core::Scene scene =
+      testing::Cylinders({{1.70, 0.0}, {1.60, -0.04}, {1.45, -0.10}, {1.45, 0.15}});
+  const Observation plain = Observe(scene);
+  // Its own choice first, from a twin with the same seed: the suggestion to compare with.
+  const Decision own = SyntheticOperator(3).Next(plain);
+  ASSERT_FALSE(own.action.is_reach());
+  std::vector<double> taken, changed, ignored;
+  for (uint64_t seed = 1; seed <= 300; ++seed) {
+    Observation obs = plain;
+    SyntheticOperator agreeing(seed), editing(seed), ignoring(seed);
+    obs.suggestion = core::HighLevelAction::Push(
+        own.action.object, own.action.target + core::Vec2(0.03, 0.0));  // within 5 cm
+    const Decision a = agreeing.Next(obs);
+    EXPECT_EQ(a.basis, "suggestion");
+    EXPECT_DOUBLE_EQ(a.action.target.x(), obs.suggestion->target.x());  // sent as suggested
+    taken.push_back(a.extra_time_s);
+    obs.suggestion = core::HighLevelAction::Push(own.action.object, {1.70, 0.25});
+    const Decision c = editing.Next(obs);
+    EXPECT_EQ(c.basis, "changed");
+    changed.push_back(c.extra_time_s);
+    obs.suggestion = core::HighLevelAction::Reach();
+    const Decision i = ignoring.Next(obs);
+    EXPECT_EQ(i.basis, "own");
+    ignored.push_back(i.extra_time_s);
+    // Without a suggestion the same seed decides in the same time as when ignoring one.
+    EXPECT_DOUBLE_EQ(SyntheticOperator(seed).Next(plain).extra_time_s, i.extra_time_s);
+  }
+  EXPECT_NEAR(core::Mean(taken), 1.2, 0.15);  // the model's assumption (synthetic_operator.h)
+  EXPECT_NEAR(core::Mean(changed), 2.8, 0.4);
+  EXPECT_NEAR(core::Mean(ignored), 2.8, 0.4);
+}
+
 TEST(NamoGuidanceTest, MovesBlockersOutOfTheSweptVolumeLastPlannedFirst) {
   // One blocker on the reach, plenty of room.
   const core::Scene scene = testing::Cylinders({{1.70, 0.0}, {1.55, -0.06}});

@@ -11,6 +11,7 @@
 #include <worker/guidance/lookahead.h>
 #include <worker/guidance/observation_json.h>
 #include <worker/guidance/remote_guidance.h>
+#include <worker/guidance/scripted_guidance.h>
 
 #include "worker_scenes.h"
 
@@ -106,18 +107,6 @@ TEST(LookaheadTest, AnAnswerStandsUnlessItsObjectMovedOrSomethingMovedIntoItsTar
   Observation moved_away = real;
   moved_away.objects[3] = {1.45, -0.35, 0.0};
   EXPECT_FALSE(StaleAnswer(shown, moved_away, next));
-}
-
-TEST(LookaheadTest, MovedMostFindsTheLargestMoveBeyondTheTolerance) {
-  const Observation a = Observe(Scene());
-  Observation b = a;
-  b.objects[2].x += 0.04;
-  EXPECT_FALSE(MovedMost(a, b));
-  b.objects[3].y += 0.09;
-  const auto most = MovedMost(a, b);
-  ASSERT_TRUE(most);
-  EXPECT_EQ(most->first, 3u);
-  EXPECT_NEAR(most->second, 0.09, 1e-12);
 }
 
 // A channel whose operators answer as scripted: by request number (1, 2, ...), at once or after a
@@ -254,33 +243,38 @@ TEST(RemoteGuidanceTest, AStaleAnswerIsNotExecutedAndTheRobotAsksAgain) {
   EXPECT_EQ(remote.Waiting().lookaheads_discarded, 1);
 }
 
-TEST(RemoteGuidanceTest, ThePlannedPushRefinesAnUnansweredLookAhead) {
+TEST(RemoteGuidanceTest, ThePlannedPushKeepsAQuestionAndReasksAnAnswerThatWillNotStand) {
   ScriptedChannel channel;
   channel.scripts[1] = {Push("o1", {1.55, 0.25}, 0.0), 0.0};
-  channel.scripts[3] = {Reach(0.0), 0.0};  // request 2 stays unanswered
+  channel.scripts[3] = {Reach(0.0), 0.0};
   RemoteGuidance remote(channel, core::BudgetClock::kWall);
   const Observation now = Observe(Scene());
   const Decision first = remote.Next(now);
   remote.LookAhead(ExpectedAfter(now, first.action, 250.0));
-  // The plan predicts o1 within 3 cm of the target's centre: the question stands.
   std::vector<core::Pose2> planned = now.objects;
-  planned[1] = {1.56, 0.23, 0.0};
+  planned[1] = {1.55, 0.16, 0.0};  // 9 cm short of the target's centre
+  planned[2] = {1.60, 0.19, 0.0};  // o2 shoved 7 cm
+  // Unanswered: the question stays, however far the plan says things move.
   remote.LookAhead(PredictedAfter(now, first.action, now.robot, planned, 240.0));
   EXPECT_EQ(channel.sent.size(), 2u);
-  // A second refinement that moves o1 9 cm off: replaced by a look-ahead on the planned scene.
-  planned[1] = {1.55, 0.16, 0.0};
+  EXPECT_TRUE(channel.withdrawn.empty());
+  // Now the operator answers it: push o2, which the plan moves 7 cm. A second prediction (the
+  // same) finds the answer will not stand and asks again on the planned scene, before the robot
+  // needs it.
+  channel.scripts[2] = {Push("o2", {1.70, 0.25}, 0.0), 0.0};
   remote.LookAhead(PredictedAfter(now, first.action, now.robot, planned, 240.0));
-  ASSERT_EQ(channel.withdrawn.size(), 1u);
-  EXPECT_EQ(channel.withdrawn[0].first, "r1/j/2");
-  EXPECT_THAT(channel.withdrawn[0].second, StartsWith("replaced by a look-ahead on the planned"));
   ASSERT_EQ(channel.sent.size(), 3u);
   EXPECT_EQ(channel.sent[2].expected_after, "push o1 -> (1.550, 0.250) as planned");
-  const Decision second =
-      remote.Next(After(now, first.action, {1.55, 0.16}, core::ActionOutcome::kSucceeded));
+  EXPECT_THAT(channel.sent[2].replaces,
+              HasSubstr("the answer to look-ahead r1/j/2 was not used: o2, the object to push"));
+  Observation real = After(now, first.action, {1.55, 0.16}, core::ActionOutcome::kSucceeded);
+  real.objects[2] = planned[2];
+  const Decision second = remote.Next(real);
   EXPECT_TRUE(second.action.is_reach());
   EXPECT_EQ(second.request_id, "r1/j/3");
   EXPECT_EQ(remote.Waiting().lookaheads_used, 1);
-  EXPECT_EQ(remote.Waiting().lookaheads_replaced, 1);
+  EXPECT_EQ(remote.Waiting().lookaheads_discarded, 1);
+  EXPECT_EQ(remote.Waiting().lookaheads_replaced, 0);
 }
 
 TEST(RemoteGuidanceTest, ARobotThatSolvedTheReachWithdrawsItsRequestWithTheReason) {
@@ -302,6 +296,38 @@ TEST(RemoteGuidanceTest, ARobotThatSolvedTheReachWithdrawsItsRequestWithTheReaso
   EXPECT_EQ(remote.Waiting().withdrawn_solved, 1);
   // No operator was on it: all of the wait is the paper's idle time.
   EXPECT_NEAR(remote.Waiting().paper_idle_s, remote.Waiting().waiting_s, 1e-12);
+}
+
+TEST(RemoteGuidanceTest, RequestsCarryTheSuggestionAndTheAnswerSaysItWasTaken) {
+  ScriptedChannel channel;
+  GuidanceChannel::Reply taken = Push("o1", {1.55, 0.25}, 0.0);
+  taken.basis = "suggestion";
+  channel.scripts[1] = {taken, 0.0};
+  ScriptedGuidance suggester({{core::HighLevelAction::Push(1, {1.55, 0.25}), 0.0}});
+  RemoteGuidance remote(channel, core::BudgetClock::kWall, &suggester);
+  const Decision d = remote.Next(Observe(Scene()));
+  ASSERT_EQ(channel.sent.size(), 1u);
+  ASSERT_TRUE(channel.sent[0].suggestion.has_value());
+  EXPECT_EQ(channel.sent[0].suggestion->object, 1u);
+  EXPECT_EQ(d.basis, "suggestion");
+  EXPECT_THAT(d.note, HasSubstr("[suggestion]"));
+  EXPECT_EQ(remote.Waiting().suggestions_taken, 1);
+  EXPECT_EQ(remote.Parameters().front().second, "scripted");
+}
+
+TEST(RemoteGuidanceTest, WithAFallbackTheRobotFollowsItsSuggestionWhenNoAnswerComes) {
+  ScriptedChannel channel;  // nobody answers
+  ScriptedGuidance suggester({{core::HighLevelAction::Push(2, {1.70, 0.25}), 0.0}});
+  RemoteGuidance remote(channel, core::BudgetClock::kCpu, &suggester, /*fallback_after_s=*/0.05);
+  const Decision d = remote.Next(Observe(Scene()));
+  EXPECT_EQ(d.source, "fallback");  // never the operator's
+  EXPECT_TRUE(d.basis.empty());
+  ASSERT_FALSE(d.action.is_reach());
+  EXPECT_EQ(d.action.object, 2u);
+  EXPECT_GE(d.extra_time_s, 0.05);  // the wait counts
+  ASSERT_EQ(channel.withdrawn.size(), 1u);
+  EXPECT_EQ(channel.withdrawn[0].second, "no answer in 0.05 s: the robot follows its suggestion");
+  EXPECT_EQ(remote.Waiting().fallbacks, 1);
 }
 
 TEST(RemoteGuidanceTest, AnUnusedLookAheadIsWithdrawnWhenTheRunEnds) {

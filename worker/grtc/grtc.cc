@@ -60,8 +60,10 @@ class Run {
         source_(source),
         o_(options),
         observer_(observer),
-        own_robot_(options.robot == nullptr ? std::make_unique<SimRobot>(model, options.reality_gap)
-                                            : nullptr),
+        own_robot_(options.robot == nullptr
+                       ? std::make_unique<SimRobot>(model, options.reality_gap, options.execution,
+                                                    options.cancel)
+                       : nullptr),
         robot_(options.robot != nullptr ? *options.robot : *own_robot_),
         view_(model) {}
 
@@ -277,6 +279,7 @@ RunResult Run::Describe() const {
   result.hand = std::string(core::kHandNames.Name(model_.scene().hand));
   result.physics = model_.settings().Describe();
   result.backend = std::string(robot_.Name());
+  result.execution = std::string(core::kExecutionPaceNames.Name(o_.execution));
   result.lookahead = o_.lookahead && source_.WaitsForSomeone();
   result.speculate = o_.speculate && source_.WaitsForSomeone();
   return result;
@@ -317,10 +320,11 @@ ActionRecord Run::NextAction(guidance::Observation& obs, const sim::WorldState& 
 
   ActionRecord record;
   record.action = decision.action;
-  record.source = source_.Name();
+  record.source = decision.source.empty() ? source_.Name() : decision.source;
   record.note = decision.note;
   record.decision_time_s = decision_time;
   record.request_id = decision.request_id;
+  record.basis = decision.basis;
   if (speculation) {
     const PlanResult reach = speculation->Stop();
     result.speculating_s += speculation->wall_s();

@@ -51,6 +51,7 @@ struct GrtcOptions {
   double backoff_m = 0.15;
   uint64_t max_iterations_per_call = 0;  // > 0: iteration-limited calls (bit-reproducible runs)
   RealityGap reality_gap;                // for the simulated robot made when `robot` is null
+  core::ExecutionPace execution = core::ExecutionPace::kFast;  // of that simulated robot
   // Not owned: the robot to drive (a real one, say); null: a SimRobot of the planning model.
   RobotBackend* robot = nullptr;
   const std::atomic<bool>* cancel = nullptr;  // not owned: set to end the run early (kCancelled)
@@ -77,6 +78,7 @@ struct ActionRecord {
   double planning_time_s = 0.0;                // approach + push (or reach) planning, budget clock
   std::string approach_kind;                   // which approaching state was reached, when one was
   std::string request_id;                      // the operator request it answered, if any
+  std::string basis;  // "suggestion", "changed", "own" (Decision::basis), or empty
 };
 
 struct PlanningCall {
@@ -112,14 +114,16 @@ struct RunResult {
   std::string failure_detail;
   // For execution failures: "missed_goal" or an ExecutionFailureName ("hit_shelf", ...).
   std::string execution_failure;
-  std::string backend;           // "sim", "ros2"
-  double planning_time_s = 0.0;  // overall: guidance + every planning call, budget clock
+  std::string backend;             // "sim", "ros2"
+  std::string execution = "fast";  // a simulated robot's pace (core::kExecutionPaceNames)
+  double planning_time_s = 0.0;    // overall: guidance + every planning call, budget clock
   double guidance_time_s = 0.0;
   PhaseTimes phases;
   double wall_time_s = 0.0;
   double idle_time_s = 0.0;  // waiting for an operator's answer (wall clock): waiting.waiting_s
   bool lookahead = false;    // the options it ran with
   bool speculate = false;
+  bool suggest = false;  // its requests carried suggestions (set by whoever made the source)
   guidance::WaitAccount waiting;      // how its requests went (guidance_source.h)
   double executing_s = 0.0;           // carrying out plans and backing off (wall clock)
   double speculating_s = 0.0;         // planning the reach while waiting (wall clock)

@@ -38,6 +38,7 @@ std::string ActionRecordJson(const ActionRecord& a, const core::Scene& scene) {
   item["planning_time_s"] = a.planning_time_s;
   if (!a.approach_kind.empty()) item["approach"] = a.approach_kind;
   if (!a.request_id.empty()) item["request_id"] = a.request_id;
+  if (!a.basis.empty()) item["basis"] = a.basis;
   item["note"] = a.note;
   return item.dump();
 }
@@ -54,6 +55,7 @@ std::string RunResultJson(const RunResult& r, const core::Scene& scene, int inde
   doc["execution_failure"] =
       r.execution_failure.empty() ? nullptr : ordered_json(r.execution_failure);
   doc["backend"] = r.backend;
+  doc["execution"] = r.execution;
   doc["planning_time_s"] = r.planning_time_s;
   doc["guidance_time_s"] = r.guidance_time_s;
   doc["phases"] = {{"guidance_s", r.phases.guidance_s},
@@ -64,7 +66,7 @@ std::string RunResultJson(const RunResult& r, const core::Scene& scene, int inde
   doc["idle_time_s"] = r.idle_time_s;
   // Where the robot's time went, and how its requests went (docs/metrics.md).
   const guidance::WaitAccount& w = r.waiting;
-  doc["overlap"] = {{"lookahead", r.lookahead}, {"speculate", r.speculate}};
+  doc["overlap"] = {{"lookahead", r.lookahead}, {"speculate", r.speculate}, {"suggest", r.suggest}};
   doc["time_split"] = {{"planning_s", r.planning_time_s - r.guidance_time_s},
                        {"executing_s", r.executing_s},
                        {"waiting_s", w.waiting_s},
@@ -77,6 +79,10 @@ std::string RunResultJson(const RunResult& r, const core::Scene& scene, int inde
                      {"lookaheads_replaced", w.lookaheads_replaced},
                      {"lookaheads_discarded", w.lookaheads_discarded},
                      {"withdrawn_solved", w.withdrawn_solved},
+                     {"suggestions_taken", w.suggestions_taken},
+                     {"suggestions_changed", w.suggestions_changed},
+                     {"suggestions_ignored", w.suggestions_ignored},
+                     {"fallbacks", w.fallbacks},
                      {"speculations", r.speculations},
                      {"solved_while_waiting", r.solved_while_waiting}};
   doc["actions_proposed"] = r.actions_proposed;

@@ -1,6 +1,9 @@
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include <core/check.h>
+#include <core/clock.h>
 #include <worker/grtc/sim_robot.h>
 
 namespace gf::worker::grtc {
@@ -64,8 +67,9 @@ ExecutionFailure FailureOf(sim::Violation violation) {
   return ExecutionFailure::kUnstable;
 }
 
-SimRobot::SimRobot(const sim::WorldModel& planning_model, const RealityGap& gap)
-    : gap_(gap), rng_(gap.seed) {
+SimRobot::SimRobot(const sim::WorldModel& planning_model, const RealityGap& gap,
+                   core::ExecutionPace pace, const std::atomic<bool>* cancel)
+    : gap_(gap), pace_(pace), cancel_(cancel), rng_(gap.seed) {
   if (gap.friction_scale != 1.0 || gap.mass_scale != 1.0) {
     auto model =
         sim::WorldModel::Create(Perturbed(planning_model.scene(), gap), planning_model.settings());
@@ -77,18 +81,31 @@ SimRobot::SimRobot(const sim::WorldModel& planning_model, const RealityGap& gap)
 
 SimRobot::~SimRobot() = default;
 
+void SimRobot::Pace(double started_s, double simulated_s) const {
+  if (pace_ != core::ExecutionPace::kRealtime) return;
+  while (core::WallSeconds() - started_s < simulated_s) {
+    if (cancel_ != nullptr && cancel_->load()) return;
+    const double left = simulated_s - (core::WallSeconds() - started_s);
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::min(left, 0.05)));
+  }
+}
+
 Execution SimRobot::Execute(const std::vector<sim::ControlSegment>& controls,
                             const WorldSink& on_sample) {
   Execution out;
   out.robot_path.push_back(world_->RobotPose().position());
   const double dt = world_->model().settings().timestep_s;
   const int chunk = std::max(1, static_cast<int>(std::lround(kSampleInterval_s / dt)));
+  const double started = core::WallSeconds();
+  double simulated = 0.0;
   for (const sim::ControlSegment& segment : controls) {
     int remaining = static_cast<int>(std::lround(segment.duration_s / dt));
     while (remaining > 0) {
       const int steps = std::min(chunk, remaining);
       const sim::PropagateResult r = world_->Propagate(segment.control, steps * dt);
       remaining -= steps;
+      simulated += steps * dt;
+      Pace(started, simulated);
       out.robot_path.push_back(world_->RobotPose().position());
       if (on_sample) on_sample(*world_);
       if (!r.validity.ok()) {
@@ -108,12 +125,14 @@ void SimRobot::BackOff(double distance_m) {
                                0.0};
   const int chunks = static_cast<int>(std::lround(distance_m / kBackOffSpeed / kSampleInterval_s));
   const int steps = std::max(1, static_cast<int>(std::lround(kSampleInterval_s / dt)));
+  const double started = core::WallSeconds();
   for (int k = 0; k < chunks; ++k) {
     const sim::WorldState before = world_->GetState();
     if (!world_->Propagate(back, steps * dt).validity.ok()) {
       world_->SetState(before);
       return;
     }
+    Pace(started, (k + 1) * steps * dt);
   }
 }
 

@@ -2,12 +2,17 @@
 // Plans are executed here; the state it ends in is what the robot observes next. Optionally the
 // physics is perturbed (objects' friction and mass scaled, Gaussian noise on the observed object
 // positions) to model the reality gap; unperturbed, execution reproduces the plan exactly.
+// Paced (core::ExecutionPace::kRealtime), every execution and back-off takes the wall-clock time
+// its simulated motion lasts, as a real robot's would; a set `cancel` ends the pacing (the rest
+// runs at once).
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <core/job_kinds.h>
 #include <core/random.h>
 #include <sim/world.h>
 #include <worker/grtc/robot_backend.h>
@@ -28,7 +33,9 @@ ExecutionFailure FailureOf(sim::Violation violation);
 class SimRobot : public RobotBackend {
  public:
   // `planning_model` must outlive the SimRobot; with a gap, the SimRobot builds its own model.
-  SimRobot(const sim::WorldModel& planning_model, const RealityGap& gap);
+  SimRobot(const sim::WorldModel& planning_model, const RealityGap& gap,
+           core::ExecutionPace pace = core::ExecutionPace::kFast,
+           const std::atomic<bool>* cancel = nullptr);
   ~SimRobot() override;
 
   std::string_view Name() const override { return "sim"; }
@@ -44,7 +51,12 @@ class SimRobot : public RobotBackend {
  private:
   std::unique_ptr<sim::WorldModel> own_model_;  // set when the physics is perturbed
   std::unique_ptr<sim::World> world_;
+  // Sleeps until `simulated_s` of motion since `started_s` (wall) have passed, when paced.
+  void Pace(double started_s, double simulated_s) const;
+
   RealityGap gap_;
+  core::ExecutionPace pace_;
+  const std::atomic<bool>* cancel_;
   core::Rng rng_;
 };
 

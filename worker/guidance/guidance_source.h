@@ -31,6 +31,10 @@ struct Observation {
   // answer to r1/j1/3 was not used: o4, the object to push, ended 0.071 m from where it was
   // shown").
   std::string replaces;
+  // A suggested action, staged for the operator (the paper's heuristic, Algorithm 3), and why;
+  // none when the robot offers none.
+  std::optional<core::HighLevelAction> suggestion;
+  std::string suggestion_note;
 
   // Not part of what an operator sees: set by the robot, from another thread, when it no longer
   // needs this decision (it found an exact way to the goal on its own while waiting). A source
@@ -49,6 +53,12 @@ struct Decision {
   double extra_time_s = 0.0;
   std::string note;        // why, for logs and records (e.g. "o4 blocks the corridor at 0.21 m")
   std::string request_id;  // the operator request it answers; empty for local sources
+  // For an answer to a request with a suggestion: "suggestion" (taken as staged), "changed" (the
+  // suggested object, another target, or ...) or "own"; empty when there was none to take.
+  std::string basis = {};
+  // Who decided, when not the source itself (its Name()): "fallback" for a robot that followed its
+  // suggestion because no answer came (remote_guidance.h).
+  std::string source = {};
 };
 
 // How a run's requests to an operator went, as the robot saw them (docs/metrics.md). All wall
@@ -59,8 +69,12 @@ struct WaitAccount {
   int lookaheads_replaced = 0;   // withdrawn unanswered: the push they assumed did not succeed
   int lookaheads_discarded = 0;  // answered, but the scene turned out otherwise (lookahead.h)
   int withdrawn_solved = 0;      // requests withdrawn because the robot solved the reach itself
-  double waiting_s = 0.0;        // the robot blocked on an answer
-  double operator_s = 0.0;       // the operators' time on its answers (claim to answer)
+  int suggestions_taken = 0;     // answers that were the suggestion, changed it, or ignored it
+  int suggestions_changed = 0;
+  int suggestions_ignored = 0;
+  int fallbacks = 0;        // requests withdrawn because the robot followed its suggestion instead
+  double waiting_s = 0.0;   // the robot blocked on an answer
+  double operator_s = 0.0;  // the operators' time on its answers (claim to answer)
   // The paper's planner idle time: waiting while no operator was working on the request (waiting
   // minus the operator's own time on it), so 0 for a robot whose operator serves only it.
   double paper_idle_s = 0.0;

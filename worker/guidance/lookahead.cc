@@ -36,16 +36,6 @@ Observation PredictedAfter(const Observation& now, const core::HighLevelAction& 
   return predicted;
 }
 
-std::optional<std::pair<size_t, double>> MovedMost(const Observation& a, const Observation& b,
-                                                   double tolerance_m) {
-  std::optional<std::pair<size_t, double>> most;
-  for (size_t i = 0; i < a.objects.size() && i < b.objects.size(); ++i) {
-    const double moved = (a.objects[i].position() - b.objects[i].position()).norm();
-    if (moved > tolerance_m && (!most || moved > most->second)) most = std::make_pair(i, moved);
-  }
-  return most;
-}
-
 std::optional<std::string> FailedExpectation(const Observation& shown, const Observation& now) {
   const core::Scene& scene = *now.scene;
   if (!shown.last_action || shown.last_action->is_reach()) return "it expected no push";

@@ -1,10 +1,11 @@
 // Look-ahead requests: a robot that has its action asks its operator for the next one at once, on
 // the scene it expects after this action (the target reached: ExpectedAfter), so that the operator
-// decides while the robot plans and executes. Once the push is planned, the plan's predicted end
-// (PredictedAfter) replaces that guess if it differs beyond the tolerance (an answer already given
-// stands if it stands on the prediction). When the action is over, the answer stands only if the
-// scene turned out as the operator was shown it; otherwise the look-ahead request is withdrawn with
-// the reason and replaced by a request on the real scene, and its answer is never executed.
+// decides while the robot plans and executes. Once the push is planned, an answer already given is
+// checked against the plan's predicted end (PredictedAfter) and, if it does not stand there, asked
+// again at once on the planned scene; an unanswered look-ahead stays as it is. When the action is
+// over, the answer stands only if the scene turned out as the operator was shown it; otherwise the
+// look-ahead request is withdrawn with the reason and replaced by a request on the real scene, and
+// its answer is never executed.
 #pragma once
 
 #include <optional>
@@ -34,11 +35,6 @@ Observation ExpectedAfter(const Observation& now, const core::HighLevelAction& p
 Observation PredictedAfter(const Observation& now, const core::HighLevelAction& push,
                            const core::Pose2& robot, const std::vector<core::Pose2>& objects,
                            double time_left_s);
-
-// The object that moved most between two views of a scene, if any moved more than `tolerance_m`:
-// its index and the distance.
-std::optional<std::pair<size_t, double>> MovedMost(const Observation& a, const Observation& b,
-                                                   double tolerance_m = kLookaheadTolerance_m);
 
 // Why the look-ahead request shown as `shown` (an ExpectedAfter) cannot stand whatever its answer,
 // or none: the push it assumed did not succeed on the real scene `now`.

@@ -50,6 +50,16 @@ std::string ObservationToJson(const Observation& obs) {
   doc["time_left_s"] = obs.time_left_s;
   if (!obs.expected_after.empty()) doc["expected_after"] = obs.expected_after;
   if (!obs.replaces.empty()) doc["replaces"] = obs.replaces;
+  if (obs.suggestion) {
+    json suggestion = {{"action", obs.suggestion->is_reach() ? "reach" : "push"},
+                       {"note", obs.suggestion_note}};
+    if (!obs.suggestion->is_reach() && obs.suggestion->object < obs.scene->objects.size()) {
+      suggestion["object"] = obs.scene->objects[obs.suggestion->object].name;
+      suggestion["x"] = obs.suggestion->target.x();
+      suggestion["y"] = obs.suggestion->target.y();
+    }
+    doc["suggestion"] = suggestion;
+  }
   return doc.dump();
 }
 
@@ -86,6 +96,18 @@ core::Result<ParsedObservation> ObservationFromJson(const std::string& text) {
     obs.time_left_s = doc.value("time_left_s", 0.0);
     obs.expected_after = doc.value("expected_after", "");
     obs.replaces = doc.value("replaces", "");
+    if (doc.contains("suggestion") && doc["suggestion"].is_object()) {
+      const json& s = doc["suggestion"];
+      obs.suggestion_note = s.value("note", "");
+      if (s.value("action", "") == "reach") {
+        obs.suggestion = core::HighLevelAction::Reach();
+      } else {
+        const auto index = core::FindObject(*out.scene, s.at("object").get<std::string>());
+        if (!index) return core::Status::Error("observation: suggestion names an unknown object");
+        obs.suggestion =
+            core::HighLevelAction::Push(*index, {s.at("x").get<double>(), s.at("y").get<double>()});
+      }
+    }
     return out;
   } catch (const json::exception& e) {
     return core::Status::Error(std::string("observation: ") + e.what());

@@ -3,7 +3,8 @@
 //   {"robot_id": "r1", "scene": {...scene file...}, "robot": {"x", "y", "yaw"},
 //    "objects": [{"name", "x", "y", "yaw"}, ...], "actions_so_far": 2, "last_outcome":
 //    "push_failed", "last_action": {"object", "x", "y"}, "time_left_s": 251.3,
-//    "expected_after": "push o4 -> (1.550, 0.120) succeeds", "replaces": "..."}
+//    "expected_after": "push o4 -> (1.550, 0.120) succeeds", "replaces": "...",
+//    "suggestion": {"action": "push", "object", "x", "y", "note"} | {"action": "reach", "note"}}
 // (`last_action`: the push `last_outcome` belongs to; `expected_after`: only for look-ahead
 // requests, `replaces`: only for a request that replaces one, lookahead.h).
 #pragma once

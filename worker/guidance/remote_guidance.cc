@@ -11,8 +11,18 @@ namespace gf::worker::guidance {
 
 void RemoteGuidance::LookAhead(const Observation& expected) {
   if (lookahead_) return Refine(expected);
+  lookahead_ = Pending{Ask(expected), expected, {}};
+}
+
+std::string RemoteGuidance::Ask(Observation observation) {
   ++account_.requests;
-  lookahead_ = Pending{channel_.Send(expected, ObservationToJson(expected)), expected, {}};
+  last_suggestion_.reset();
+  if (suggester_ != nullptr) {
+    last_suggestion_ = suggester_->Next(observation);
+    observation.suggestion = last_suggestion_->action;
+    observation.suggestion_note = last_suggestion_->note;
+  }
+  return channel_.Send(observation, ObservationToJson(observation));
 }
 
 void RemoteGuidance::Refine(const Observation& expected) {
@@ -21,41 +31,37 @@ void RemoteGuidance::Refine(const Observation& expected) {
     GuidanceChannel::Reply early = channel_.Wait(pending.request_id, 0.0, nullptr);
     if (early.outcome == GuidanceChannel::Outcome::kAnswered) {
       account_.operator_s += early.decision_s;  // the robot did not wait for it
+      CountBasis(early.basis);
       pending.reply = early;
     }
   }
-  std::string why;
-  if (pending.reply) {
-    const Decision d = Decide(pending.request_id, *pending.reply, expected);
-    if (const auto stale = StaleAnswer(pending.shown, expected, d.action)) why = *stale;
-  } else if (const auto moved = MovedMost(pending.shown, expected)) {
-    why = fmt::format("the planned push leaves {} {:.3f} m from where it was shown",
-                      expected.scene->objects[moved->first].name, moved->second);
-  }
-  if (why.empty()) {
-    // The answer (or the question) stands; later checks compare with the better prediction.
+  // Unanswered, the question stands: replacing it would throw away the operator's thinking so far,
+  // and its answer is checked against the real scene anyway.
+  if (!pending.reply) return;
+  const Decision d = Decide(pending.request_id, *pending.reply, expected);
+  const std::optional<std::string> stale = StaleAnswer(pending.shown, expected, d.action);
+  if (!stale) {
+    // The answer stands on the plan's prediction: the last check compares with that instead.
     pending.shown.objects = expected.objects;
     pending.shown.robot = expected.robot;
     return;
   }
-  if (pending.reply) {
-    ++account_.lookaheads_discarded;
-  } else {
-    channel_.Withdraw(pending.request_id, "replaced by a look-ahead on the planned scene: " + why);
-    ++account_.lookaheads_replaced;
-  }
+  // The answer will not stand: ask again at once, on the planned scene, while the robot executes.
+  ++account_.lookaheads_discarded;
   Observation asked = expected;
-  asked.replaces =
-      (pending.reply ? "the answer to look-ahead " + pending.request_id + " was not used: "
-                     : "look-ahead " + pending.request_id + " was withdrawn: ") +
-      why;
-  ++account_.requests;
-  lookahead_ = Pending{channel_.Send(asked, ObservationToJson(asked)), expected, {}};
+  asked.replaces = "the answer to look-ahead " + pending.request_id + " was not used: " + *stale;
+  lookahead_ = Pending{Ask(asked), expected, {}};
 }
 
 void RemoteGuidance::RunEnded() {
   if (lookahead_) channel_.Withdraw(lookahead_->request_id, "the robot's run ended");
   lookahead_.reset();
+}
+
+void RemoteGuidance::CountBasis(const std::string& basis) {
+  if (basis == "suggestion") ++account_.suggestions_taken;
+  if (basis == "changed") ++account_.suggestions_changed;
+  if (basis == "own") ++account_.suggestions_ignored;
 }
 
 GuidanceChannel::Reply RemoteGuidance::Await(const std::string& request_id,
@@ -68,6 +74,7 @@ GuidanceChannel::Reply RemoteGuidance::Await(const std::string& request_id,
   if (reply.outcome == GuidanceChannel::Outcome::kAnswered) {
     account_.operator_s += reply.decision_s;
     account_.paper_idle_s += waited - std::min(waited, reply.decision_s);
+    CountBasis(reply.basis);
   } else if (reply.outcome != GuidanceChannel::Outcome::kCancelled) {
     account_.paper_idle_s += waited;
   }
@@ -78,6 +85,7 @@ Decision RemoteGuidance::Decide(const std::string& request_id, const GuidanceCha
                                 const Observation& observation) {
   Decision d;
   d.request_id = request_id;
+  d.basis = reply.basis;
   switch (reply.outcome) {
     case GuidanceChannel::Outcome::kAnswered:
       if (reply.reach) {
@@ -90,6 +98,7 @@ Decision RemoteGuidance::Decide(const std::string& request_id, const GuidanceCha
                                                reply.target);
         d.note = "operator " + reply.operator_id + ": push " + reply.object;
       }
+      if (!reply.basis.empty()) d.note += " [" + reply.basis + "]";
       break;
     case GuidanceChannel::Outcome::kWithdrawn:
       d.note = "request withdrawn: " + reply.reason + "; reaching";
@@ -133,6 +142,28 @@ std::optional<Decision> RemoteGuidance::FromLookAhead(const Observation& observa
   return d;
 }
 
+Decision RemoteGuidance::AwaitOrFallBack(const std::string& request_id,
+                                         const Observation& observation) {
+  const std::optional<Decision> suggestion = last_suggestion_;
+  if (fallback_after_s_ <= 0.0 || !suggestion || observation.time_left_s <= fallback_after_s_)
+    return Decide(request_id, Await(request_id, observation), observation);
+  Observation bounded = observation;
+  bounded.time_left_s = fallback_after_s_;
+  const GuidanceChannel::Reply reply = Await(request_id, bounded);
+  if (reply.outcome != GuidanceChannel::Outcome::kTimedOut)
+    return Decide(request_id, reply, observation);
+  const std::string why =
+      fmt::format("no answer in {:g} s: the robot follows its suggestion", fallback_after_s_);
+  channel_.Withdraw(request_id, why);
+  ++account_.fallbacks;
+  Decision d = *suggestion;
+  d.request_id = request_id;
+  d.source = "fallback";
+  d.basis.clear();
+  d.note = why + " (" + suggestion->note + ")";
+  return d;
+}
+
 Decision RemoteGuidance::Next(const Observation& observation) {
   const double started = core::WallSeconds();
   std::string replaces;
@@ -141,9 +172,8 @@ Decision RemoteGuidance::Next(const Observation& observation) {
   if (!decided) {
     Observation asked = observation;
     asked.replaces = replaces;
-    ++account_.requests;
-    const std::string request_id = channel_.Send(asked, ObservationToJson(asked));
-    decided = Decide(request_id, Await(request_id, observation), observation);
+    const std::string request_id = Ask(asked);
+    decided = AwaitOrFallBack(request_id, observation);
     if (!replaces.empty()) decided->note += " (" + replaces + ")";
   }
   // With a CPU budget clock the wait is not in the call's measured CPU time: it is added.

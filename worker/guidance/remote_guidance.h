@@ -29,6 +29,7 @@ class GuidanceChannel {
     core::Vec2 target{0.0, 0.0};
     std::string operator_id;
     double decision_s = 0.0;  // the operator's time on it, claim to answer
+    std::string basis;        // "suggestion", "changed", "own", or empty (unknown)
     std::string reason;       // for withdrawals
   };
   virtual ~GuidanceChannel() = default;
@@ -45,11 +46,21 @@ class GuidanceChannel {
 
 class RemoteGuidance : public GuidanceSource {
  public:
-  RemoteGuidance(GuidanceChannel& channel, core::BudgetClock clock)
-      : channel_(channel), clock_(clock) {}
+  // `suggester` (not owned, may be null): whose decision each request carries as a suggestion.
+  // `fallback_after_s` > 0 (with a suggester): a request on the real scene that has no answer after
+  // that long is withdrawn and the robot follows its suggestion (the action's source "fallback",
+  // never the operator's).
+  RemoteGuidance(GuidanceChannel& channel, core::BudgetClock clock,
+                 GuidanceSource* suggester = nullptr, double fallback_after_s = 0.0)
+      : channel_(channel),
+        clock_(clock),
+        suggester_(suggester),
+        fallback_after_s_(fallback_after_s) {}
 
   std::string Name() const override { return "operator"; }
-  std::vector<std::pair<std::string, std::string>> Parameters() const override { return {}; }
+  std::vector<std::pair<std::string, std::string>> Parameters() const override {
+    return {{"suggestions", suggester_ != nullptr ? suggester_->Name() : "none"}};
+  }
   Decision Next(const Observation& observation) override;
   bool WaitsForSomeone() const override { return true; }
   void LookAhead(const Observation& expected) override;
@@ -57,6 +68,14 @@ class RemoteGuidance : public GuidanceSource {
   WaitAccount Waiting() const override { return account_; }
 
  private:
+  // Counts an answer's basis (Decision::basis).
+  void CountBasis(const std::string& basis);
+  // Sends `observation` with the suggester's suggestion, if there is a suggester; its id. The
+  // suggestion is kept in last_suggestion_.
+  std::string Ask(Observation observation);
+  // Waits for a request on the real scene; with a fallback, follows the suggestion instead when
+  // no answer comes in time.
+  Decision AwaitOrFallBack(const std::string& request_id, const Observation& observation);
   // Waits for the reply to `request_id`, accounting the wait and the operator's time.
   GuidanceChannel::Reply Await(const std::string& request_id, const Observation& observation);
   // The decision a reply makes (the request withdrawn if the robot solved the reach itself).
@@ -77,6 +96,9 @@ class RemoteGuidance : public GuidanceSource {
 
   GuidanceChannel& channel_;
   core::BudgetClock clock_;
+  GuidanceSource* suggester_;
+  double fallback_after_s_;
+  std::optional<Decision> last_suggestion_;
   WaitAccount account_;
   std::optional<Pending> lookahead_;
 };

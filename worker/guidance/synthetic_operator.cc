@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -44,12 +45,21 @@ bool Approachable(const core::Scene& scene, const std::vector<core::Pose2>& pose
 
 }  // namespace
 
+namespace {
+
+// The parameters (mu, sigma) of a log-normal with mean m and standard deviation s.
+std::pair<double, double> LogNormal(double m, double s) {
+  const double sigma = std::sqrt(std::log(1.0 + (s * s) / (m * m)));
+  return {std::log(m) - 0.5 * sigma * sigma, sigma};
+}
+
+}  // namespace
+
 SyntheticOperator::SyntheticOperator(uint64_t seed, Options options)
-    : options_(options), seed_(seed), rng_(seed) {
-  // A log-normal with the requested mean m and standard deviation s.
-  const double m = options_.mean_decision_s, s = options_.sd_decision_s;
-  log_sigma_ = std::sqrt(std::log(1.0 + (s * s) / (m * m)));
-  log_mu_ = std::log(m) - 0.5 * log_sigma_ * log_sigma_;
+    : options_(options), seed_(seed), rng_(seed), accept_rng_(seed + 0x5eed) {
+  std::tie(log_mu_, log_sigma_) = LogNormal(options_.mean_decision_s, options_.sd_decision_s);
+  std::tie(accept_log_mu_, accept_log_sigma_) =
+      LogNormal(options_.accept_mean_s, options_.accept_sd_s);
 }
 
 std::vector<std::pair<std::string, std::string>> SyntheticOperator::Parameters() const {
@@ -61,7 +71,10 @@ std::vector<std::pair<std::string, std::string>> SyntheticOperator::Parameters()
           {"corridor_margin_m", core::FormatNumber(options_.corridor_margin_m)},
           {"tries_per_object", std::to_string(options_.tries_per_object)},
           {"max_push_m", core::FormatNumber(options_.max_push_m)},
-          {"reach_budget_fraction", core::FormatNumber(options_.reach_budget_fraction)}};
+          {"reach_budget_fraction", core::FormatNumber(options_.reach_budget_fraction)},
+          {"accept_mean_s", core::FormatNumber(options_.accept_mean_s)},
+          {"accept_sd_s", core::FormatNumber(options_.accept_sd_s)},
+          {"agree_m", core::FormatNumber(options_.agree_m)}};
 }
 
 double SyntheticOperator::DrawDecisionTime() {
@@ -70,8 +83,38 @@ double SyntheticOperator::DrawDecisionTime() {
 
 Decision SyntheticOperator::Next(const Observation& obs) {
   double time = DrawDecisionTime();
-  if (!last_robot_.empty() && obs.robot_id != last_robot_) time += options_.switching_cost_s;
+  double switching = 0.0;
+  if (!last_robot_.empty() && obs.robot_id != last_robot_) switching = options_.switching_cost_s;
+  time += switching;
   last_robot_ = obs.robot_id;
+  Decision d = Decide(obs, time);
+  if (obs.suggestion) {
+    Weigh(obs, d);
+    if (d.basis == "suggestion")
+      d.extra_time_s =
+          std::exp(accept_log_mu_ + accept_log_sigma_ * accept_rng_.Normal()) + switching;
+  }
+  return d;
+}
+
+void SyntheticOperator::Weigh(const Observation& obs, Decision& d) {
+  const core::HighLevelAction& s = *obs.suggestion;
+  const core::HighLevelAction& own = d.action;
+  if (s.is_reach() && own.is_reach()) {
+    d.basis = "suggestion";
+  } else if (!s.is_reach() && !own.is_reach() && s.object == own.object) {
+    d.basis = (s.target - own.target).norm() <= options_.agree_m ? "suggestion" : "changed";
+    if (d.basis == "suggestion") {
+      d.action = s;
+      last_target_ = s.target;
+    }
+  } else {
+    d.basis = "own";
+  }
+  if (d.basis == "suggestion") d.note = "took the suggestion; " + d.note;
+}
+
+Decision SyntheticOperator::Decide(const Observation& obs, double time) {
   // Learn from the previous action's outcome: the observation says which push it was (with
   // look-ahead requests, the last one this operator decided may be a later one); older
   // observations do not, and then it is the last one decided.

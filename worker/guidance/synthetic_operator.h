@@ -18,6 +18,15 @@
 // standard deviation `sd_decision_s`: calibrated to the paper (13.6 s of guidance over 4.9 proposed
 // actions: about 2.8 s an action, with a spread like a person's). Serving a different robot than
 // the last one adds `switching_cost_s`. All parameters are recorded with every result.
+//
+// Suggestions. When a request carries a suggested action (Observation::suggestion), the operator
+// still decides by its own policy, then compares: the same action (a reach, or a push of the same
+// object to a target within `agree_m`) is taken as suggested ("suggestion") in a seeded log-normal
+// time of mean `accept_mean_s`, sd `accept_sd_s`, drawn from a stream of its own; a push of the
+// suggested object elsewhere is "changed", anything else "own", both in the full decision time.
+// These times are a model of a person, not measurements: the paper gives only the 2.8 s a full
+// decision takes; 1.2 s to confirm a staged action (look at the scene, see the suggestion is
+// right, press Enter) is our assumption, and so is the full time for an edited one.
 #pragma once
 
 #include <map>
@@ -38,6 +47,9 @@ class SyntheticOperator : public GuidanceSource {
     int tries_per_object = 2;
     double max_push_m = 0.35;
     double reach_budget_fraction = 0.5;  // with less of the budget left, go for the goal
+    double accept_mean_s = 1.2;          // taking a suggestion that agrees
+    double accept_sd_s = 0.6;
+    double agree_m = 0.05;  // suggested and own targets this close agree
   };
 
   SyntheticOperator(uint64_t seed, Options options);
@@ -51,10 +63,20 @@ class SyntheticOperator : public GuidanceSource {
   double DrawDecisionTime();
 
  private:
+  // The policy's decision on `observation`, taking `time` (s).
+  Decision Decide(const Observation& observation, double time);
+  // Compares `d` with the observation's suggestion: sets its basis and, when it agrees, the time
+  // taking it takes.
+  void Weigh(const Observation& observation, Decision& d);
+
+ public:
+ private:
   Options options_;
   uint64_t seed_;
   core::Rng rng_;
+  core::Rng accept_rng_;  // the accept times' own stream: the decision times stay as without
   double log_mu_, log_sigma_;
+  double accept_log_mu_, accept_log_sigma_;
   std::string last_robot_;
   double run_budget_s_ = 0.0;  // the time left at this run's first request
   double last_time_left_s_ = 0.0;

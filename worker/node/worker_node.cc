@@ -10,6 +10,7 @@
 #include <worker/grtc/grtc.h>
 #include <worker/grtc/run_result_json.h>
 #include <worker/guidance/guidance_factory.h>
+#include <worker/guidance/heuristic_guidance.h>
 #include <worker/node/worker_node.h>
 
 #ifndef GUIDEFLEET_VERSION
@@ -146,6 +147,7 @@ core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions
     reply.target = {answer.x, answer.y};
     reply.operator_id = answer.operator_id;
     reply.decision_s = answer.decision_s;
+    reply.basis = answer.basis;
     self->Deliver(answer.request_id, std::move(reply));
   });
   if (core::Status s = node->bus_->Start(); !s.ok()) return s;
@@ -211,6 +213,7 @@ std::string WorkerNode::Send(const guidance::Observation& observation,
   request.last_outcome = observation.last_outcome
                              ? std::string(core::ActionOutcomeName(*observation.last_outcome))
                              : "";
+  request.ahead = !observation.expected_after.empty();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     outstanding_.insert(request.request_id);
@@ -291,10 +294,13 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     auto model = sim::WorldModel::Create(scene, sim::PhysicsSettings::Of(job.physics));
     if (!model.ok()) return refuse(model.message());
     std::unique_ptr<guidance::GuidanceSource> source;
+    std::unique_ptr<guidance::GuidanceSource> suggester;  // outlives `source`, which uses it
     const bool remote = job.guidance == core::JobGuidance::kOperator;
     if (remote) {
       guidance::GuidanceChannel& channel = *this;
-      source = std::make_unique<guidance::RemoteGuidance>(channel, job.budget_clock);
+      if (job.suggest) suggester = std::make_unique<guidance::HeuristicGuidance>(job.seed);
+      source = std::make_unique<guidance::RemoteGuidance>(channel, job.budget_clock,
+                                                          suggester.get(), job.fallback_after_s);
     } else {
       auto made = guidance::MakeGuidance(std::string(core::kJobGuidanceNames.Name(job.guidance)),
                                          scene, job.seed);
@@ -310,6 +316,7 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     o.max_iterations_per_call = job.max_iterations;
     o.lookahead = job.lookahead;
     o.speculate = job.speculate;
+    o.execution = job.execution;
     o.cancel = &cancel_;
     std::unique_ptr<grtc::RobotBackend> robot;
     if (options_.robot != nullptr) {
@@ -320,6 +327,7 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     }
     JobObserver observer(*this, scene, remote);
     grtc::RunResult result = grtc::RunGrtc(**model, *source, o, &observer);
+    result.suggest = suggester != nullptr;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (result.failure == grtc::RunFailure::kCancelled && !cancel_reason_.empty() &&
