@@ -50,7 +50,13 @@ core::Result<std::vector<RunRecord>> RunReader::Runs(const RunSelection& s) {
       "COALESCE(json_extract(r.result_json, '$.requests.lookaheads_used'), 0), "
       "COALESCE(json_extract(r.result_json, '$.requests.lookaheads_replaced'), 0), "
       "COALESCE(json_extract(r.result_json, '$.requests.solved_while_waiting'), 0), "
-      "COALESCE(json_extract(r.result_json, '$.requests.lookaheads_discarded'), 0) "
+      "COALESCE(json_extract(r.result_json, '$.requests.lookaheads_discarded'), 0), "
+      "TRIM(CASE WHEN json_extract(r.result_json, '$.overlap.lookahead') THEN 'lookahead ' ELSE '' "
+      "END || CASE WHEN json_extract(r.result_json, '$.overlap.speculate') THEN 'speculate ' ELSE "
+      "'' END || CASE WHEN json_extract(r.result_json, '$.overlap.suggest') THEN 'suggest ' ELSE "
+      "'' "
+      "END || CASE WHEN json_extract(r.result_json, '$.execution') = 'realtime' THEN 'realtime' "
+      "ELSE '' END) "
       "FROM jobs j JOIN experiments e ON e.id = j.experiment_id "
       "JOIN conditions c ON c.id = j.condition_id "
       "JOIN job_results r ON r.job_id = j.id AND r.attempt = j.attempts "
@@ -93,6 +99,7 @@ core::Result<std::vector<RunRecord>> RunReader::Runs(const RunSelection& s) {
     run.lookaheads_replaced = AsInt(r[27]);
     run.solved_while_waiting = AsInt(r[28]) != 0;
     run.lookaheads_discarded = AsInt(r[29]);
+    run.options = AsText(r[30]);
     out.push_back(std::move(run));
   }
   return out;

@@ -53,6 +53,9 @@ struct RunRecord {
   double paper_idle_s = 0.0, operator_s = 0.0;
   int64_t lookaheads_used = 0, lookaheads_replaced = 0, lookaheads_discarded = 0;
   bool solved_while_waiting = false;
+  // The options it ran with (the record's `overlap` and `execution`), e.g. "lookahead speculate
+  // suggest realtime"; empty for none, or for records written before they existed.
+  std::string options;
 };
 
 struct ConditionInfoRecord {

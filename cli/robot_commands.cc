@@ -34,6 +34,8 @@ struct WorkerArgs {
   std::string backend = "sim";
   DdsArgs dds;
   int64_t parent_pid = 0;
+  bool lookahead = false;
+  bool speculate = false;
   // ros2
   std::string ns;
   std::optional<uint32_t> ros_domain;
@@ -55,6 +57,8 @@ int RunWorker(WorkerArgs args) {
   CatchStopSignals();
   worker::node::WorkerOptions options;
   options.robot_id = args.robot_id;
+  options.lookahead = args.lookahead;
+  options.speculate = args.speculate;
   std::unique_ptr<hardware::Ros2Link> link;
   if (args.backend == "ros2") {
     args.ros2.ns = args.ns;
@@ -151,6 +155,11 @@ void RegisterRobotCommands(CLI::App& root, int& exit_code) {
       ->check(CLI::IsMember({"sim", "ros2"}))
       ->capture_default_str();
   w->dds.Register(*worker, "DDS domain id of the fleet");
+  worker->add_flag(
+      "--lookahead", w->lookahead,
+      "Ask for the next action while planning this one, in every job (docs/planning.md)");
+  worker->add_flag("--speculate", w->speculate,
+                   "Plan the reach while waiting for an answer, in every job");
   worker
       ->add_option("--parent-pid", w->parent_pid, "Exit when this process (the orchestrator) exits")
       ->group("");

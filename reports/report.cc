@@ -72,6 +72,7 @@ core::Result<std::vector<Run>> LoadRuns(analytics::RunReader& reader,
     run.lookaheads_replaced = static_cast<int>(r.lookaheads_replaced);
     run.lookaheads_discarded = static_cast<int>(r.lookaheads_discarded);
     run.solved_while_waiting = r.solved_while_waiting;
+    run.options = r.options;
     run.successful = static_cast<int>(r.actions_succeeded);
     run.backend = r.backend;
     run.execution_failure = r.execution_failure;
@@ -167,6 +168,10 @@ void AddTimeSplit(const std::vector<Run>& runs, const std::vector<Request>& requ
     t.experiment = c.experiment;
     t.condition = c.condition;
     t.runs = static_cast<int>(list.size());
+    t.options = list.front()->options.empty() ? "-" : list.front()->options;
+    for (const Run* r : list) {
+      if (r->options != list.front()->options) t.options = "mixed";
+    }
     t.planning_s = Describe(Column(list, &Run::planning_only_s));
     t.executing_s = Describe(Column(list, &Run::executing_s));
     t.waiting_s = Describe(Column(list, &Run::idle_s));

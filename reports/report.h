@@ -56,6 +56,7 @@ struct Run {
   double paper_idle_s = 0.0, operator_s = 0.0;
   int lookaheads_used = 0, lookaheads_replaced = 0, lookaheads_discarded = 0;
   bool solved_while_waiting = false;
+  std::string options;  // analytics::RunRecord::options
 };
 
 // How the failed runs of a group failed: planning, execution, time-out, anything else.
@@ -85,6 +86,9 @@ struct TimeRow {
   std::string experiment;
   std::string condition;
   int runs = 0;
+  // What its runs ran with ("lookahead speculate suggest realtime", "-" for none; "mixed" when
+  // they differ).
+  std::string options;
   // Per run: planning (every planning call, budget clock), executing, waiting for an answer, of
   // it speculating (planning the reach meanwhile) and idle (nothing to compute), the paper's
   // planner idle time (waiting while no operator was on the request) and the operators' time on

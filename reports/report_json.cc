@@ -60,6 +60,7 @@ ordered_json ReportJson(const Report& r) {
   for (const TimeRow& t : r.time) {
     time.push_back({{"experiment", t.experiment},
                     {"condition", t.condition},
+                    {"options", t.options},
                     {"runs", t.runs},
                     {"planning_s", Json(t.planning_s)},
                     {"executing_s", Json(t.executing_s)},

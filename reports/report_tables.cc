@@ -131,6 +131,7 @@ std::vector<Table> ReportTables(const Report& r) {
     time.Row()
         .Text("experiment", t.experiment)
         .Text("condition", t.condition)
+        .Text("options", t.options)
         .Count("runs", t.runs)
         .StatCell("planning s", t.planning_s)
         .StatCell("executing s", t.executing_s)

@@ -89,6 +89,21 @@ TEST(PolicyTest, DeferredRequestsComeLastInEveryPolicy) {
   }
 }
 
+TEST(PolicyTest, LookAheadsComeAfterWaitingRobotsAndBeforeDeferredOnes) {
+  // a is oldest but a look-ahead; b waits; c was deferred; d is a newer look-ahead.
+  Request a = Make("a", "r1", 1, 100), b = Make("b", "r2", 2, 100), c = Make("c", "r3", 3, 100),
+          d = Make("d", "r4", 4, 100);
+  a.ahead = true;
+  d.ahead = true;
+  c.deferred = true;
+  for (Policy p :
+       {Policy::kFifo, Policy::kLeastSlack, Policy::kShortestService, Policy::kRobotRoundRobin}) {
+    PolicyContext context;
+    context.now_ns = 10 * kSecond;
+    EXPECT_EQ(Ordered(p, context, {d, c, b, a}), (Ids{"b", "a", "d", "c"})) << PolicyName(p);
+  }
+}
+
 TEST(PolicyTest, OrdersAreTheSameWhateverTheInputOrder) {
   std::vector<Request> requests = {Make("a", "r1", 0, 50), Make("b", "r2", 0, 50),
                                    Make("c", "r1", 0, 50), Make("d", "r3", 0, 50)};

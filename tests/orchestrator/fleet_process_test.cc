@@ -157,8 +157,20 @@ TEST_F(FleetProcessTest, QuickExperimentRecordsEveryJobAndEveryRequestsLifecycle
     auto idle =
         d.Query("SELECT SUM(idle_time_s) FROM job_results WHERE robot_id = ?", {r.robot_id});
     EXPECT_NEAR(r.idle_s, AsDouble((*idle)[0][0]), 1e-6) << r.robot_id;
-    EXPECT_NEAR(r.planning_share + r.executing_share + r.waiting_share + r.no_work_share, 1.0,
-                1e-9);
+    EXPECT_NEAR(r.planning_share + r.executing_share + r.waiting_share + r.speculating_share +
+                    r.no_work_share,
+                1.0, 1e-9);
+  }
+  // The paper's planner idle time: 0 for a robot whose operator serves only it (what is left is
+  // the delivery of each request and answer), more when two robots share the operator.
+  ASSERT_EQ(report->time.size(), 2u);
+  for (const auto& t : report->time) {
+    EXPECT_EQ(t.runs, 2) << t.condition;
+    EXPECT_LE(t.paper_idle_s.mean, t.waiting_s.mean + 1e-9) << t.condition;
+    if (t.condition == "individual") {
+      EXPECT_LT(t.paper_idle_s.mean, 0.5);
+    }
+    EXPECT_GT(t.operator_s.mean, 0.0) << t.condition;
   }
   EXPECT_FALSE(report->timelines.empty());
   ASSERT_TRUE(report->comparison.has_value());

@@ -205,6 +205,22 @@ TEST_F(FleetTest, ARobotWithdrawsOnlyItsOwnRequestAndTheAnswerCarriesTheOperator
   EXPECT_NEAR(delivered[0].decision_s, 2.5, 1e-9);
 }
 
+TEST_F(FleetTest, ALookAheadWaitsBehindWaitingRobotsUntilItsRobotComesToWaitForIt) {
+  const auto robot = Robot("r1");
+  ASSERT_TRUE(JoinWithJob(*robot, "j1"));
+  idl::GuidanceRequest ahead = Request("r1/j1/1", "j1");
+  ahead.ahead = true;
+  ASSERT_TRUE(robot->Publish(ahead).ok());
+  ASSERT_EQ(fleet_->OpenRequests().size(), 1u);
+  EXPECT_TRUE(fleet_->OpenRequests()[0].ahead);
+  // r1 finishes its push and waits: its look-ahead is now an ordinary request.
+  idl::RobotStatus waiting{};
+  waiting.job_id = "j1";
+  waiting.state = core::RobotState::kSpeculating;
+  ASSERT_TRUE(robot->Publish(waiting).ok());
+  EXPECT_FALSE(fleet_->OpenRequests()[0].ahead);
+}
+
 TEST_F(FleetTest, ALostWorkerRaisesAnEventAndItsRequestsAreWithdrawn) {
   const auto robot = Robot("r1");
   ASSERT_TRUE(JoinWithJob(*robot, "j1"));

@@ -125,12 +125,14 @@ class ReportTest : public ::testing::Test {
 TEST_F(ReportTest, WhereTheTimeWentWithFanOutUtilisationAndThroughput) {
   // The parallel runs' records split their time; the individual ones (written before) do not.
   Exec("UPDATE job_results SET result_json = ? WHERE job_id = 'j1'",
-       {std::string(R"({"time_split": {"planning_s": 20, "executing_s": 2, "waiting_s": 6,
+       {std::string(R"({"overlap": {"lookahead": true, "speculate": true, "suggest": false},
+         "time_split": {"planning_s": 20, "executing_s": 2, "waiting_s": 6,
          "speculating_s": 5, "idle_s": 1, "paper_idle_s": 3, "operator_s": 3},
          "requests": {"lookaheads_used": 2, "lookaheads_replaced": 1,
          "lookaheads_discarded": 0, "solved_while_waiting": true}})")});
   Exec("UPDATE job_results SET result_json = ? WHERE job_id = 'j2'",
-       {std::string(R"({"time_split": {"planning_s": 25, "executing_s": 3, "waiting_s": 6.5,
+       {std::string(R"({"overlap": {"lookahead": true, "speculate": true, "suggest": false},
+         "time_split": {"planning_s": 25, "executing_s": 3, "waiting_s": 6.5,
          "speculating_s": 0, "idle_s": 4, "paper_idle_s": 2, "operator_s": 3},
          "requests": {"lookaheads_used": 0, "lookaheads_replaced": 0,
          "lookaheads_discarded": 1, "solved_while_waiting": false}})")});
@@ -141,6 +143,7 @@ TEST_F(ReportTest, WhereTheTimeWentWithFanOutUtilisationAndThroughput) {
   const auto& t = j["time"][0];
   EXPECT_EQ(t["condition"], "parallel");
   EXPECT_EQ(t["runs"], 2);
+  EXPECT_EQ(t["options"], "lookahead speculate");
   EXPECT_NEAR(t["planning_s"]["mean"].get<double>(), 22.5, kMs);
   EXPECT_NEAR(t["executing_s"]["mean"].get<double>(), 2.5, kMs);
   EXPECT_NEAR(t["speculating_s"]["mean"].get<double>(), 2.5, kMs);

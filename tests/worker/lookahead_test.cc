@@ -90,12 +90,15 @@ TEST(LookaheadTest, AnAnswerStandsUnlessItsObjectMovedOrSomethingMovedIntoItsTar
   Observation real = After(now, push, {1.55, 0.18}, core::ActionOutcome::kSucceeded);
   EXPECT_FALSE(StaleAnswer(shown, real, next));
   EXPECT_FALSE(StaleAnswer(shown, real, core::HighLevelAction::Reach()));
-  // The object the answer pushes was nudged 6 cm: stale.
+  // The object the answer pushes was nudged 6 cm: no more than a push promises, it stands; 12 cm
+  // is more: stale.
   Observation nudged = real;
-  nudged.objects[2].x += 0.06;
+  nudged.objects[2].x -= 0.06;
+  EXPECT_FALSE(StaleAnswer(shown, nudged, next));
+  nudged.objects[2].x -= 0.06;
   const auto moved = StaleAnswer(shown, nudged, next);
   ASSERT_TRUE(moved);
-  EXPECT_EQ(*moved, "o2, the object to push, ended 0.060 m from where it was shown");
+  EXPECT_EQ(*moved, "o2, the object to push, ended 0.120 m from where it was shown");
   // A neighbour moved 20 cm and ended in the next push's target: stale.
   Observation crowded = real;
   crowded.objects[3] = {1.68, 0.20, 0.0};
@@ -232,7 +235,7 @@ TEST(RemoteGuidanceTest, AStaleAnswerIsNotExecutedAndTheRobotAsksAgain) {
   const Decision first = remote.Next(now);
   remote.LookAhead(ExpectedAfter(now, first.action, 250.0));
   Observation real = After(now, first.action, {1.56, 0.21}, core::ActionOutcome::kSucceeded);
-  real.objects[2].y += 0.07;  // the push shoved o2, the look-ahead's object
+  real.objects[2].y += 0.12;  // the push shoved o2, the look-ahead's object
   const Decision second = remote.Next(real);
   EXPECT_EQ(second.request_id, "r1/j/3");
   EXPECT_DOUBLE_EQ(second.action.target.x(), 1.75);
@@ -253,12 +256,12 @@ TEST(RemoteGuidanceTest, ThePlannedPushKeepsAQuestionAndReasksAnAnswerThatWillNo
   remote.LookAhead(ExpectedAfter(now, first.action, 250.0));
   std::vector<core::Pose2> planned = now.objects;
   planned[1] = {1.55, 0.16, 0.0};  // 9 cm short of the target's centre
-  planned[2] = {1.60, 0.19, 0.0};  // o2 shoved 7 cm
+  planned[2] = {1.60, 0.24, 0.0};  // o2 shoved 12 cm
   // Unanswered: the question stays, however far the plan says things move.
   remote.LookAhead(PredictedAfter(now, first.action, now.robot, planned, 240.0));
   EXPECT_EQ(channel.sent.size(), 2u);
   EXPECT_TRUE(channel.withdrawn.empty());
-  // Now the operator answers it: push o2, which the plan moves 7 cm. A second prediction (the
+  // Now the operator answers it: push o2, which the plan moves 12 cm. A second prediction (the
   // same) finds the answer will not stand and asks again on the planned scene, before the robot
   // needs it.
   channel.scripts[2] = {Push("o2", {1.70, 0.25}, 0.0), 0.0};

@@ -52,7 +52,8 @@ std::optional<std::string> FailedExpectation(const Observation& shown, const Obs
 }
 
 std::optional<std::string> StaleAnswer(const Observation& shown, const Observation& now,
-                                       const core::HighLevelAction& answer, double tolerance_m,
+                                       const core::HighLevelAction& answer,
+                                       double object_tolerance_m, double moved_m,
                                        double target_clearance_m) {
   if (answer.is_reach()) return std::nullopt;
   const core::Scene& scene = *now.scene;
@@ -61,12 +62,12 @@ std::optional<std::string> StaleAnswer(const Observation& shown, const Observati
   auto moved = [&](size_t i) {
     return (now.objects[i].position() - shown.objects[i].position()).norm();
   };
-  if (const double m = moved(answer.object); m > tolerance_m) {
+  if (const double m = moved(answer.object); m > object_tolerance_m) {
     return fmt::format("{}, the object to push, ended {:.3f} m from where it was shown",
                        scene.objects[answer.object].name, m);
   }
   for (size_t i = 0; i < now.objects.size(); ++i) {
-    if (i == answer.object || moved(i) <= tolerance_m) continue;
+    if (i == answer.object || moved(i) <= moved_m) continue;
     const double to_target = (now.objects[i].position() - answer.target).norm();
     if (to_target < target_clearance_m) {
       return fmt::format("{} moved {:.3f} m and ended {:.3f} m from the push's target",

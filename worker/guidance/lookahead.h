@@ -16,13 +16,18 @@
 
 namespace gf::worker::guidance {
 
-// How far an object may end from where the operator was shown it before an answer about it is
-// stale, and how close to a push's target such a moved object may end: pushes in clutter nudge
-// neighbours by several centimetres (measured on the paper's scenes: 5 to 16 cm), which is harmless
-// unless it moves the object the answer pushes or puts something into the target the operator
-// chose as free (the target region's radius is 0.1 m; objects are about 0.05 m in half-size).
-inline constexpr double kLookaheadTolerance_m = 0.05;
-inline constexpr double kLookaheadTargetClearance_m = 0.15;
+// When an answer given on an expected scene still stands on the real one. Pushes in clutter nudge
+// neighbours by several centimetres (5 to 20 cm on the paper's scenes, measured), and a push that
+// succeeds leaves its object anywhere in the target region (radius 0.1 m), so the expected scene
+// is never exact. That matters only if the answer's own object ended farther from where the
+// operator saw it than a push itself promises (`kLookaheadObjectTolerance_m`, the region's
+// radius: its approaching states are computed from where it really is), or if an object that
+// moved (more than `kLookaheadMoved_m`) ended inside the target region the operator chose as free
+// (`kLookaheadTargetClearance_m`). A first rule of 5 cm for the object and 15 cm for the target
+// discarded 15 of 26 answered look-aheads on S1-S8 (docs/benchmarks.md).
+inline constexpr double kLookaheadMoved_m = 0.05;
+inline constexpr double kLookaheadObjectTolerance_m = 0.10;
+inline constexpr double kLookaheadTargetClearance_m = 0.10;
 
 // What the operator is shown for the action after `push`: the pushed object at its target's centre
 // (yaw unchanged), every other object and the robot as they stand, one more action done and it
@@ -41,12 +46,13 @@ Observation PredictedAfter(const Observation& now, const core::HighLevelAction& 
 std::optional<std::string> FailedExpectation(const Observation& shown, const Observation& now);
 
 // Why `answer`, given on `shown`, does not stand on the real scene `now`, or none. A reach stands.
-// A push stands when its object is within `tolerance_m` of where the operator saw it, and no object
-// that moved more than `tolerance_m` from where it was shown ended within `target_clearance_m` of
-// the push's target.
+// A push stands when its object is within `object_tolerance_m` of where the operator saw it, and
+// no object that moved more than `moved_m` from where it was shown ended within
+// `target_clearance_m` of the push's target.
 std::optional<std::string> StaleAnswer(const Observation& shown, const Observation& now,
                                        const core::HighLevelAction& answer,
-                                       double tolerance_m = kLookaheadTolerance_m,
+                                       double object_tolerance_m = kLookaheadObjectTolerance_m,
+                                       double moved_m = kLookaheadMoved_m,
                                        double target_clearance_m = kLookaheadTargetClearance_m);
 
 }  // namespace gf::worker::guidance

@@ -65,12 +65,10 @@ class SyntheticOperator : public GuidanceSource {
  private:
   // The policy's decision on `observation`, taking `time` (s).
   Decision Decide(const Observation& observation, double time);
-  // Compares `d` with the observation's suggestion: sets its basis and, when it agrees, the time
-  // taking it takes.
+  // Compares `d` with the observation's suggestion and sets its basis; an agreeing suggestion
+  // becomes the action (Next draws the time taking it takes).
   void Weigh(const Observation& observation, Decision& d);
 
- public:
- private:
   Options options_;
   uint64_t seed_;
   core::Rng rng_;

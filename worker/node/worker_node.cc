@@ -314,8 +314,8 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     o.clock = job.budget_clock;
     o.seed = job.seed;
     o.max_iterations_per_call = job.max_iterations;
-    o.lookahead = job.lookahead;
-    o.speculate = job.speculate;
+    o.lookahead = job.lookahead || options_.lookahead;
+    o.speculate = job.speculate || options_.speculate;
     o.execution = job.execution;
     o.cancel = &cancel_;
     std::unique_ptr<grtc::RobotBackend> robot;

@@ -28,6 +28,10 @@ struct WorkerOptions {
   std::string robot_id;
   // Not owned, outlives the node: where each job's robot comes from; null: simulated robots.
   RobotProvider* robot = nullptr;
+  // On for every job this worker runs, whatever its assignment says (`guidefleet worker
+  // --lookahead --speculate`; docs/planning.md).
+  bool lookahead = false;
+  bool speculate = false;
 };
 
 class WorkerNode : private guidance::GuidanceChannel {
