@@ -49,7 +49,8 @@ TEST(WireNamesTest, AJobWithAnUnknownPlannerIsMalformedAndTheNextGoodOneArrives)
   ASSERT_TRUE(WaitForMatchedReaders(writer, 1, 10.0));
 
   // Two robots (two instances of the keyed topic), so that neither sample replaces the other.
-  auto write = [&](const char* robot, const char* job, const char* planner, const char* physics) {
+  auto write = [&](const char* robot, const char* job, const char* planner, const char* physics,
+                   const char* execution = "fast") {
     gf_wire_JobAssignment c{};
     c.robot_id = const_cast<char*>(robot);
     c.seq = 1;
@@ -60,29 +61,37 @@ TEST(WireNamesTest, AJobWithAnUnknownPlannerIsMalformedAndTheNextGoodOneArrives)
     c.guidance = const_cast<char*>("none");
     c.budget_clock = const_cast<char*>("wall");
     c.physics = const_cast<char*>(physics);
+    c.execution = const_cast<char*>(execution);
     c.time_limit_s = 10.0;
     c.push_time_limit_s = 5.0;
+    c.speculate = true;
+    c.fallback_after_s = 20.0;
     return dds_write(writer, &c);
   };
   ASSERT_EQ(write("r9", "bad", "bogus", "fast"), DDS_RETCODE_OK);
   ASSERT_EQ(write("r8", "bad physics", "rrt", "frictionless"), DDS_RETCODE_OK);
-  ASSERT_EQ(write("r1", "good", "kpiece", "authors"), DDS_RETCODE_OK);
+  ASSERT_EQ(write("r7", "bad pace", "rrt", "fast", "warp"), DDS_RETCODE_OK);
+  ASSERT_EQ(write("r1", "good", "kpiece", "authors", "realtime"), DDS_RETCODE_OK);
   {
     std::unique_lock<std::mutex> lock(mutex);
     ASSERT_TRUE(arrived.wait_for(lock, std::chrono::seconds(10), [&] { return !jobs.empty(); }));
   }
   // The counters move on the receive thread: wait (bounded) for the bad sample's.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (bus->stats().malformed < 2 && std::chrono::steady_clock::now() < deadline) {
+  while (bus->stats().malformed < 3 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  EXPECT_EQ(bus->stats().malformed, 2u);
+  EXPECT_EQ(bus->stats().malformed, 3u);
   std::lock_guard<std::mutex> lock(mutex);
   ASSERT_EQ(jobs.size(), 1u);
   EXPECT_EQ(jobs[0].job_id, "good");
   EXPECT_EQ(jobs[0].planner, core::PlannerKind::kKpiece);
   EXPECT_EQ(jobs[0].guidance, core::JobGuidance::kNone);
   EXPECT_EQ(jobs[0].physics, core::PhysicsKind::kAuthors);
+  EXPECT_EQ(jobs[0].execution, core::ExecutionPace::kRealtime);
+  EXPECT_TRUE(jobs[0].speculate);
+  EXPECT_FALSE(jobs[0].lookahead);
+  EXPECT_DOUBLE_EQ(jobs[0].fallback_after_s, 20.0);
   DeleteParticipant(*participant, dds.domain_id);
 }
 
