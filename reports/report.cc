@@ -19,6 +19,13 @@ using State = analytics::StateIntervalRecord;
 
 constexpr double kNs = 1e-9;
 
+// An answered request's operator time: from its claim (or its answer, if never claimed) to its
+// answer, in seconds.
+double BusySeconds(const Request& q) {
+  const int64_t claimed = q.claimed_ns != 0 ? q.claimed_ns : q.answered_ns;
+  return static_cast<double>(q.answered_ns - claimed) * kNs;
+}
+
 // One field of each run, as numbers.
 template <typename Field>
 std::vector<double> Column(const std::vector<const Run*>& runs, Field Run::*field) {
@@ -156,8 +163,7 @@ void AddTimeSplit(const std::vector<Run>& runs, const std::vector<Request>& requ
   for (const Request& q : requests) {
     auto c = condition_of.find(q.job_id);
     if (c == condition_of.end() || q.answered_ns == 0 || q.operator_id.empty()) continue;
-    const int64_t claimed = q.claimed_ns != 0 ? q.claimed_ns : q.answered_ns;
-    busy[c->second].first += static_cast<double>(q.answered_ns - claimed) * kNs;
+    busy[c->second].first += BusySeconds(q);
     busy[c->second].second.insert(q.operator_id);
   }
   for (const ConditionRow& c : report.conditions) {
@@ -294,8 +300,7 @@ core::Status AddOperators(analytics::RunReader& reader, const analytics::RunSele
     double response = 0.0;
     for (size_t i = 0; i < list.size(); ++i) {
       const Request& q = *list[i];
-      const int64_t claimed = q.claimed_ns != 0 ? q.claimed_ns : q.answered_ns;
-      o.busy_s += static_cast<double>(q.answered_ns - claimed) * kNs;
+      o.busy_s += BusySeconds(q);
       response += static_cast<double>(q.answered_ns - q.created_ns) * kNs;
       if (i > 0 && list[i - 1]->robot_id != q.robot_id) ++o.switches;
     }

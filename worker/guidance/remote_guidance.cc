@@ -100,9 +100,6 @@ Decision RemoteGuidance::Decide(const std::string& request_id, const GuidanceCha
       }
       if (!reply.basis.empty()) d.note += " [" + reply.basis + "]";
       break;
-    case GuidanceChannel::Outcome::kWithdrawn:
-      d.note = "request withdrawn: " + reply.reason + "; reaching";
-      break;
     case GuidanceChannel::Outcome::kNotNeeded:
       channel_.Withdraw(request_id, kSolvedOnItsOwn);
       ++account_.withdrawn_solved;

@@ -1,7 +1,7 @@
 // RemoteGuidance: high-level actions from an operator somewhere else - a person at the queue
 // terminal or the synthetic operator in the orchestrator - reached through a GuidanceChannel. Each
 // Next() sends the observation (or takes up the look-ahead request sent for it, lookahead.h) and
-// waits, wall clock, for the answer, a withdrawal, a cancel, the robot solving the reach itself
+// waits, wall clock, for the answer, a cancel, the robot solving the reach itself
 // (Observation::solved) or the end of the robot's time; the wait is the robot's waiting time. With
 // a CPU budget clock the wait is reported as extra decision time, so it counts inside T_overall as
 // the paper has it; with the wall clock it is already in the call's measured time.
@@ -21,7 +21,7 @@ inline constexpr const char* kSolvedOnItsOwn = "solved on its own: an exact reac
 
 class GuidanceChannel {
  public:
-  enum class Outcome { kAnswered, kWithdrawn, kCancelled, kTimedOut, kNotNeeded };
+  enum class Outcome { kAnswered, kCancelled, kTimedOut, kNotNeeded };
   struct Reply {
     Outcome outcome = Outcome::kTimedOut;
     bool reach = true;
@@ -30,7 +30,6 @@ class GuidanceChannel {
     std::string operator_id;
     double decision_s = 0.0;  // the operator's time on it, claim to answer
     std::string basis;        // "suggestion", "changed", "own", or empty (unknown)
-    std::string reason;       // for withdrawals
   };
   virtual ~GuidanceChannel() = default;
   // Publishes a request for `observation` and returns its id at once.

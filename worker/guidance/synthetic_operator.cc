@@ -43,10 +43,6 @@ bool Approachable(const core::Scene& scene, const std::vector<core::Pose2>& pose
   return false;
 }
 
-}  // namespace
-
-namespace {
-
 // The parameters (mu, sigma) of a log-normal with mean m and standard deviation s.
 std::pair<double, double> LogNormal(double m, double s) {
   const double sigma = std::sqrt(std::log(1.0 + (s * s) / (m * m)));
