@@ -14,6 +14,7 @@ add_executable(guidefleet
   scene_commands.cc
   sim_commands.cc
   stop_signal.cc
+  terminal_launch.cc
 )
 target_include_directories(guidefleet PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(guidefleet PRIVATE gf_terminal gf_reports gf_orchestrator gf_hardware gf_worker gf_analytics gf_idl gf_sim gf_core gf_warnings CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)

@@ -21,6 +21,7 @@
 #include <cli/positive.h>
 #include <cli/report_source.h>
 #include <cli/stop_signal.h>
+#include <cli/terminal_launch.h>
 #include <core/statistics.h>
 #include <operator_queue/policy.h>
 #include <orchestrator/automatic_operator.h>
@@ -41,8 +42,7 @@ namespace {
 struct OperatorArgs {
   std::string kind;    // synthetic | human; empty: the experiment's
   std::string policy;  // empty: the experiment's (fifo)
-  std::string bind = "127.0.0.1";
-  uint16_t port = 8080;
+  TerminalArgs terminal;
   double claim_timeout_s = 60.0;
   std::string experiment;  // the reports at /reports cover this experiment (empty: all)
   int count = 0;           // synthetic operators; 0: the experiment's (1)
@@ -61,10 +61,7 @@ struct OperatorArgs {
                    "Synthetic operators sharing the queue (default: the experiment's [operator] "
                    "count, 1)")
         ->check(CLI::Range(1, 16));
-    app.add_option("--bind", bind, "Address the operator terminal listens on")
-        ->capture_default_str();
-    app.add_option("--port", port, "Port of the operator terminal (0: any free port)")
-        ->capture_default_str();
+    terminal.Register(app);
     app.add_option("--claim-timeout", claim_timeout_s,
                    "Seconds an operator may hold a request without answering before it goes back "
                    "to the queue")
@@ -147,7 +144,7 @@ struct Session {
   std::unique_ptr<analytics::SqliteFleetLog> log;
   std::unique_ptr<orchestrator::Ledger> ledger;
   std::unique_ptr<orchestrator::Fleet> fleet;
-  std::unique_ptr<terminal::TerminalServer> terminal;
+  std::unique_ptr<LaunchedTerminal> terminal;
   std::optional<orchestrator::LocalWorkers> local;
   std::vector<std::unique_ptr<orchestrator::AutomaticOperator>> synthetic;
   std::mutex print;
@@ -188,7 +185,7 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
                                            core::SystemClock(), queue);
   if (!fleet.ok()) return fail(fleet.message());
   session->fleet = std::move(fleet).value();
-  terminal::TerminalOptions options{op.bind, op.port, op.kind == "synthetic", {}};
+  terminal::TerminalOptions options;
   options.reports =
       [db, experiment = op.experiment](const std::string& format) -> core::Result<std::string> {
     reports::ReportQuery query;
@@ -198,11 +195,11 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
     return format == "json" ? reports::ReportJson(*report).dump(2) + "\n"
                             : reports::ReportHtml(*report, /*live=*/true);
   };
-  auto terminal = terminal::TerminalServer::Start(options, *session->fleet, *session->fleet);
+  auto terminal = LaunchTerminal(op.terminal, op.kind == "human", std::move(options),
+                                 *session->fleet, *session->fleet);
   if (terminal.ok()) {
     session->terminal = std::move(terminal).value();
-    fmt::print(stderr, "operator terminal: {} (queue order: {})\n", session->terminal->url(),
-               op.policy);
+    fmt::print(stderr, "queue order: {}\n", op.policy);
   } else if (op.kind == "human") {
     return fail(terminal.message() + " (a human operator needs the terminal; try --port)");
   } else {

@@ -12,23 +12,53 @@
 #include <cli/commands.h>
 #include <cli/stop_signal.h>
 #include <terminal/http_client.h>
+#include <terminal/token_file.h>
 
 namespace gf::cli {
 namespace {
 
+// Where the terminal is, and the access token to present: --token, or the one the orchestrator
+// left in its token file for --operator (or its first operator).
 struct Endpoint {
   std::string host = "127.0.0.1";
   uint16_t port = 8080;
+  std::string token;
+  std::string token_file;  // empty: terminal::DefaultTokenFile(port)
+  std::string operator_id;
   void Register(CLI::App& app) {
     app.add_option("--host", host, "Where the orchestrator's terminal listens")
         ->capture_default_str();
     app.add_option("--port", port, "Its port")->capture_default_str();
+    app.add_option("--token", token,
+                   "The terminal's access token (default: from the token file the orchestrator "
+                   "left)");
+    app.add_option("--token-file", token_file,
+                   "The orchestrator's token file (default $XDG_RUNTIME_DIR/guidefleet/"
+                   "terminal-PORT.json)");
+    app.add_option("--operator", operator_id,
+                   "Whose token to use from the token file (default: its first operator)");
+  }
+  // The token to present; fails with the reason when there is none.
+  core::Result<std::string> Token() const {
+    if (!token.empty()) return token;
+    return terminal::ReadTokenFile(
+        token_file.empty() ? terminal::DefaultTokenFile(port) : token_file, operator_id);
+  }
+  core::Result<terminal::HttpReply> Call(const std::string& method, const std::string& target,
+                                         const std::string& body = "") const {
+    auto t = Token();
+    if (!t.ok()) return t.status();
+    return terminal::HttpCall(host, port, method, target, body, 10.0, terminal::BearerToken(*t));
   }
 };
 
 core::Result<nlohmann::json> FetchSnapshot(const Endpoint& at) {
-  auto reply = terminal::HttpCall(at.host, at.port, "GET", "/api/snapshot");
+  auto reply = at.Call("GET", "/api/snapshot");
   if (!reply.ok()) return reply.status();
+  if (reply->status == 401 || reply->status == 403) {
+    return core::Status::Error(fmt::format("{}:{} refused us (HTTP {}): {}", at.host, at.port,
+                                           reply->status, reply->body));
+  }
   nlohmann::json doc = nlohmann::json::parse(reply->body, nullptr, false);
   if (reply->status != 200 || !doc.is_object() || !doc.contains("requests")) {
     return core::Status::Error(fmt::format("{}:{} is not a guidefleet terminal (HTTP {})", at.host,
@@ -111,7 +141,6 @@ struct AnswerArgs {
   bool reach = false;
   std::string object;
   std::string target;
-  std::string operator_id = "cli";
 };
 
 // Whether `command` (an answer) is the suggestion, an edit of it, or another action.
@@ -164,8 +193,7 @@ int RunAnswer(const AnswerArgs& args) {
     command["y"] = y;
   }
   if (suggestion.is_object()) command["basis"] = Basis(suggestion, command);
-  auto reply = terminal::HttpCall(args.at.host, args.at.port, "POST",
-                                  "/api/command?operator=" + args.operator_id, command.dump());
+  auto reply = args.at.Call("POST", "/api/command", command.dump());
   if (!reply.ok()) {
     fmt::print(stderr, "guidefleet answer: {}\n", reply.message());
     return 1;
@@ -221,8 +249,6 @@ void RegisterQueueCommands(CLI::App& root, int& exit_code) {
   accept->excludes(reach);
   accept->excludes(object);
   accept->excludes(target);
-  answer->add_option("--operator", answer_args->operator_id, "Your operator name")
-      ->capture_default_str();
   answer_args->at.Register(*answer);
   answer->callback([answer_args, &exit_code] {
     if (!answer_args->accept && !answer_args->reach && answer_args->object.empty()) {

@@ -12,17 +12,21 @@ foreach(entry "index.html:kIndexHtml" "terminal.js:kTerminalJs" "terminal.css:kT
                 FILE ${CMAKE_CURRENT_SOURCE_DIR}/assets/${file})
   list(APPEND GF_TERMINAL_ASSETS ${out})
 endforeach()
+find_package(OpenSSL REQUIRED)
 add_library(gf_terminal
+  access.cc
+  access_token.cc
   assets.cc
   http_client.cc
   operator_commands.cc
   server.cc
   snapshot.cc
+  token_file.cc
   ${GF_TERMINAL_ASSETS}
 )
 target_link_libraries(gf_terminal
   PUBLIC gf_orchestrator gf_operator_queue gf_core nlohmann_json::nlohmann_json
-  PRIVATE gf_warnings Boost::boost spdlog::spdlog Threads::Threads)
+  PRIVATE gf_warnings Boost::boost spdlog::spdlog Threads::Threads OpenSSL::SSL OpenSSL::Crypto)
 # GCC 12 at -O3 reports "potential null pointer dereference" inside Boost.Asio 1.74's scheduler
 # (scheduler.ipp:325), inlined into our code; the warning stays on everywhere else.
 set_source_files_properties(server.cc http_client.cc PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

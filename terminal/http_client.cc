@@ -17,9 +17,11 @@ using tcp = net::ip::tcp;
 // Every step is asynchronous and the whole call runs for at most `timeout_s`: Beast's stream
 // timeout bounds asynchronous operations only, so a synchronous read could wait forever on a
 // server that accepts and never answers.
+HttpHeaders BearerToken(const std::string& token) { return {{"Authorization", "Bearer " + token}}; }
+
 core::Result<HttpReply> HttpCall(const std::string& host, uint16_t port, const std::string& method,
                                  const std::string& target, const std::string& body,
-                                 double timeout_s) {
+                                 double timeout_s, const HttpHeaders& headers) {
   const std::string where = host + ":" + std::to_string(port);
   auto failed = [&](const beast::error_code& ec) {
     return core::Status::Error("cannot reach the orchestrator's terminal at " + where + ": " +
@@ -31,13 +33,15 @@ core::Result<HttpReply> HttpCall(const std::string& host, uint16_t port, const s
   const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(timeout_s * 1000));
   http::request<http::string_body> request{method == "POST" ? http::verb::post : http::verb::get,
                                            target, 11};
-  request.set(http::field::host, host);
+  const bool v6 = host.find(':') != std::string::npos;
+  request.set(http::field::host, (v6 ? "[" + host + "]" : host) + ":" + std::to_string(port));
   request.set(http::field::user_agent, "guidefleet");
   if (method == "POST") {
     request.set(http::field::content_type, "application/json");
     request.body() = body;
     request.prepare_payload();
   }
+  for (const auto& [name, value] : headers) request.set(name, value);
   beast::flat_buffer buffer;
   http::response<http::string_body> response;
   std::optional<beast::error_code> outcome;

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <core/status.h>
 
@@ -14,10 +16,15 @@ struct HttpReply {
   std::string body;
 };
 
-// `method` "GET" or "POST"; fails with a readable reason when the server cannot be reached or does
-// not answer within `timeout_s`.
+using HttpHeaders = std::vector<std::pair<std::string, std::string>>;
+
+// {"Authorization", "Bearer TOKEN"}: how the text client presents the terminal's access token.
+HttpHeaders BearerToken(const std::string& token);
+
+// `method` "GET" or "POST"; Host is HOST:PORT. Fails with a readable reason when the server cannot
+// be reached or does not answer within `timeout_s`.
 core::Result<HttpReply> HttpCall(const std::string& host, uint16_t port, const std::string& method,
                                  const std::string& target, const std::string& body = "",
-                                 double timeout_s = 10.0);
+                                 double timeout_s = 10.0, const HttpHeaders& headers = {});
 
 }  // namespace gf::terminal

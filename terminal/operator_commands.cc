@@ -127,8 +127,8 @@ json RunCommand(orchestrator::OperatorClient& client, const std::string& operato
   reply["op"] = op;
   if (watch_only && op != "drawn") {
     reply["error"] =
-        "this page only watches (the synthetic operator answers); open it with ?operator=NAME "
-        "to answer";
+        "this page only watches: its access token does not answer (the synthetic operator does, "
+        "or it was opened with ?watch=1)";
     return reply;
   }
   try {

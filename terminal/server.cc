@@ -2,16 +2,22 @@
 #include <cctype>
 #include <chrono>
 #include <deque>
+#include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
+#include <type_traits>
 #include <utility>  // before Boost.Asio 1.74, whose awaitable.hpp uses std::exchange unincluded
 
 #include <boost/asio.hpp>
+#include <boost/asio/ssl.hpp>
 #include <boost/beast.hpp>
+#include <boost/beast/ssl.hpp>
 #include <spdlog/spdlog.h>
 
 #include <core/clock.h>
 #include <terminal/assets.h>
+#include <terminal/command_rate.h>
 #include <terminal/json_text.h>
 #include <terminal/operator_commands.h>
 #include <terminal/server.h>
@@ -24,12 +30,25 @@ namespace beast = boost::beast;
 namespace http = beast::http;
 namespace websocket = beast::websocket;
 namespace net = boost::asio;
+namespace ssl = net::ssl;
 using tcp = net::ip::tcp;
+
+using PlainStream = beast::tcp_stream;
+using TlsStream = beast::ssl_stream<beast::tcp_stream>;
+template <typename Stream>
+constexpr bool kTls = std::is_same_v<Stream, TlsStream>;
 
 constexpr auto kFleetFrame = std::chrono::milliseconds(100);  // fleet-only changes, at most 10 Hz
 constexpr size_t kMaxQueuedFrames = 32;  // a page that reads slower than this misses frames
+constexpr auto kRequestTime = std::chrono::seconds(15);  // a request's head and body, or idle
+constexpr size_t kMaxHeaderBytes = 8 * 1024;
 
-// The value of `key` in the target's query string, or "".
+double SteadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// The value of `key` in the target's query string, or "". Values are plain (operator names,
+// tokens, flags): only letters, digits and -_. are kept.
 std::string QueryValue(std::string_view target, std::string_view key) {
   const size_t q = target.find('?');
   if (q == std::string_view::npos) return "";
@@ -40,11 +59,10 @@ std::string QueryValue(std::string_view target, std::string_view key) {
     const size_t eq = pair.find('=');
     if (eq != std::string_view::npos && pair.substr(0, eq) == key) {
       std::string value(pair.substr(eq + 1));
-      // Operator names are plain: keep letters, digits and -_. only.
       std::erase_if(value, [](char c) {
         return !(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.');
       });
-      return value.substr(0, 40);
+      return value.substr(0, 64);
     }
     if (amp == std::string_view::npos) break;
     query = query.substr(amp + 1);
@@ -52,45 +70,84 @@ std::string QueryValue(std::string_view target, std::string_view key) {
   return "";
 }
 
+// The target without its token= pair: where a page opened with ?token= is sent on.
+std::string WithoutToken(std::string_view target) {
+  const size_t q = target.find('?');
+  if (q == std::string_view::npos) return std::string(target);
+  std::string out(target.substr(0, q));
+  std::string_view query = target.substr(q + 1);
+  char joint = '?';
+  while (!query.empty()) {
+    const size_t amp = query.find('&');
+    const std::string_view pair = query.substr(0, amp);
+    if (!pair.starts_with("token=") && pair != "token" && !pair.empty()) {
+      out += joint;
+      out += pair;
+      joint = '&';
+    }
+    if (amp == std::string_view::npos) break;
+    query = query.substr(amp + 1);
+  }
+  return out;
+}
+
+RequestKind KindOf(const http::request<http::string_body>& request, const std::string& path) {
+  if (websocket::is_upgrade(request)) return RequestKind::kWebSocket;
+  if (request.method() == http::verb::post) return RequestKind::kCommand;
+  if (path.starts_with("/api/")) return RequestKind::kRead;
+  return RequestKind::kPage;
+}
+
+// A page the snapshots go to: a WebSocket session over either stream.
+class PageSession {
+ public:
+  virtual ~PageSession() = default;
+  virtual void Send(std::shared_ptr<const std::string> frame) = 0;
+};
+
 class Server;
 
-class WsSession : public std::enable_shared_from_this<WsSession> {
+// One of the server's connection places, held by every session of one connection.
+class ConnectionSlot {
  public:
-  WsSession(tcp::socket socket, Server& server, std::string operator_id, bool watch)
-      : ws_(std::move(socket)),
-        server_(server),
-        operator_id_(std::move(operator_id)),
-        watch_(watch) {}
-  void Run(http::request<http::string_body> request);
-  void Send(std::shared_ptr<const std::string> frame);
+  explicit ConnectionSlot(std::atomic<int>& open) : open_(open) { ++open_; }
+  ~ConnectionSlot() { --open_; }
+  ConnectionSlot(const ConnectionSlot&) = delete;
+  ConnectionSlot& operator=(const ConnectionSlot&) = delete;
 
  private:
-  void DoRead();
-  void DoWrite();
-
-  websocket::stream<beast::tcp_stream> ws_;
-  Server& server_;
-  std::string operator_id_;
-  bool watch_;
-  beast::flat_buffer buffer_;
-  std::deque<std::shared_ptr<const std::string>> out_;
+  std::atomic<int>& open_;
 };
 
 class Server final : public TerminalServer {
  public:
   Server(orchestrator::OperatorClient& client, orchestrator::FleetView& view)
-      : client_(client), view_(view), acceptor_(ioc_) {}
+      : client_(client), view_(view), acceptor_(ioc_), retry_(ioc_) {}
   ~Server() override;
 
   core::Status Listen(const TerminalOptions& options);
-  bool pages_watch() const { return pages_watch_; }
   uint16_t port() const override { return port_; }
-  std::string url() const override { return "http://" + bind_ + ":" + std::to_string(port_) + "/"; }
+  std::string url() const override {
+    const bool v6 = bind_.find(':') != std::string::npos;
+    return std::string(tls_ ? "https://" : "http://") + (v6 ? "[" + bind_ + "]" : bind_) + ":" +
+           std::to_string(port_) + "/";
+  }
+  std::map<std::string, uint64_t> refusals() const override {
+    const std::lock_guard<std::mutex> lock(refusals_mutex_);
+    return refusals_;
+  }
 
+  const AccessRules& rules() const { return rules_; }
   orchestrator::OperatorClient& client() { return client_; }
-  std::string NextOperatorName() { return "web-" + std::to_string(++pages_); }
   std::shared_ptr<const std::string> CurrentSnapshot();
-  http::response<http::string_body> Handle(const http::request<http::string_body>& request);
+  http::response<http::string_body> Handle(const http::request<http::string_body>& request,
+                                           const Grant& grant);
+  // Counts a refusal of `kind` and logs it (the first 20 of a kind, then every 100th).
+  void Refused(const std::string& kind, const std::string& detail);
+  // Whether `operator_id` may send one more command over HTTP now. On the io thread only.
+  bool AllowHttpCommand(const std::string& operator_id) {
+    return http_rates_[operator_id].Allow(SteadySeconds());
+  }
 
   // Requests that take long (the reports) and run on their own thread.
   static bool IsSlow(const http::request<http::string_body>& request) {
@@ -102,11 +159,16 @@ class Server final : public TerminalServer {
   }
 
   // On the io thread only.
-  void Register(const std::shared_ptr<WsSession>& s) { sessions_.insert(s); }
-  void Unregister(const std::shared_ptr<WsSession>& s) { sessions_.erase(s); }
+  void Register(const std::shared_ptr<PageSession>& s) { sessions_.insert(s); }
+  void Unregister(const std::shared_ptr<PageSession>& s) { sessions_.erase(s); }
 
  private:
   void Accept();
+  void Serve(tcp::socket socket);
+  void RefuseConnection(tcp::socket socket);
+  // Runs the io context until the server stops; a handler that throws is logged and the
+  // terminal goes on.
+  void RunIo();
   // Pushes a snapshot whenever the fleet's version moves past `sent`, the version read before any
   // page could connect (so no change a page has not seen can be mistaken for one it has).
   void BroadcastLoop(orchestrator::FleetVersion sent);
@@ -115,85 +177,221 @@ class Server final : public TerminalServer {
   orchestrator::FleetView& view_;
   net::io_context ioc_;
   tcp::acceptor acceptor_;
+  net::steady_timer retry_;  // the next accept after one failed (no spinning on EMFILE)
+  std::optional<ssl::context> tls_;
+  AccessRules rules_;
   std::string bind_;
   uint16_t port_ = 0;
-  bool pages_watch_ = false;
+  int max_connections_ = 64;
+  std::atomic<int> connections_{0};
   std::function<core::Result<std::string>(const std::string&)> reports_;
-  std::atomic<int> pages_{0};
-  std::set<std::shared_ptr<WsSession>> sessions_;
+  std::set<std::shared_ptr<PageSession>> sessions_;
+  std::map<std::string, CommandRate> http_rates_;
+  mutable std::mutex refusals_mutex_;
+  std::map<std::string, uint64_t> refusals_;
   std::atomic<bool> stop_{false};
   std::thread io_thread_;
   std::thread broadcaster_;
   net::thread_pool slow_{1};
 };
 
-class HttpSession : public std::enable_shared_from_this<HttpSession> {
+template <typename Stream>
+class WsSession : public PageSession, public std::enable_shared_from_this<WsSession<Stream>> {
  public:
-  HttpSession(tcp::socket socket, Server& server) : stream_(std::move(socket)), server_(server) {}
-  void Run() { DoRead(); }
+  WsSession(Stream stream, Server& server, std::shared_ptr<ConnectionSlot> slot,
+            std::string operator_id, bool watch)
+      : ws_(std::move(stream)),
+        server_(server),
+        slot_(std::move(slot)),
+        operator_id_(std::move(operator_id)),
+        watch_(watch) {}
+  void Run(http::request<http::string_body> request);
+  void Send(std::shared_ptr<const std::string> frame) override;
+
+ private:
+  void DoRead();
+  void DoWrite();
+
+  websocket::stream<Stream> ws_;
+  Server& server_;
+  std::shared_ptr<ConnectionSlot> slot_;
+  std::string operator_id_;
+  bool watch_;
+  CommandRate rate_;
+  beast::flat_buffer buffer_;
+  std::deque<std::shared_ptr<const std::string>> out_;
+};
+
+template <typename Stream>
+class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
+ public:
+  HttpSession(Stream stream, Server& server, std::shared_ptr<ConnectionSlot> slot)
+      : stream_(std::move(stream)), server_(server), slot_(std::move(slot)) {}
+
+  void Run() {
+    if constexpr (kTls<Stream>) {
+      beast::get_lowest_layer(stream_).expires_after(kRequestTime);
+      stream_.async_handshake(ssl::stream_base::server,
+                              [self = this->shared_from_this()](beast::error_code ec) {
+                                if (ec) {
+                                  self->server_.Refused("tls", "TLS handshake: " + ec.message());
+                                  return;
+                                }
+                                self->DoRead();
+                              });
+    } else {
+      DoRead();
+    }
+  }
 
  private:
   void DoRead() {
-    request_ = {};
-    stream_.expires_after(std::chrono::seconds(60));
-    http::async_read(stream_, buffer_, request_,
-                     beast::bind_front_handler(&HttpSession::OnRead, shared_from_this()));
+    parser_.emplace();
+    parser_->header_limit(kMaxHeaderBytes);
+    parser_->body_limit(kMaxCommandBytes);
+    beast::get_lowest_layer(stream_).expires_after(kRequestTime);
+    http::async_read(stream_, buffer_, *parser_,
+                     beast::bind_front_handler(&HttpSession::OnRead, this->shared_from_this()));
   }
 
   void OnRead(beast::error_code ec, size_t) {
-    if (ec) {
-      stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
-      return;
+    if (ec == http::error::body_limit || ec == http::error::header_limit) {
+      server_.Refused("too_large", "a request over the limit");
+      return Respond(http::status::payload_too_large, "text/plain",
+                     "a request is at most " + std::to_string(kMaxCommandBytes) +
+                         " bytes of body and " + std::to_string(kMaxHeaderBytes) + " of head\n",
+                     /*close=*/true);
     }
-    if (websocket::is_upgrade(request_)) {
-      const std::string target(request_.target());
-      std::string name = QueryValue(target, "operator");
-      // A name the page made up itself (auto=1) does not make it an operator of a synthetic run.
-      const bool unnamed = name.empty() || QueryValue(target, "auto") == "1";
-      const bool watch = QueryValue(target, "watch") == "1" || (unnamed && server_.pages_watch());
-      if (name.empty()) name = server_.NextOperatorName();
-      std::make_shared<WsSession>(stream_.release_socket(), server_, std::move(name), watch)
+    if (ec == http::error::end_of_stream || ec == beast::error::timeout) return Close();
+    if (ec) {
+      server_.Refused("malformed", "an unreadable request: " + ec.message());
+      return Close();
+    }
+    request_ = parser_->release();
+    const std::string target(request_.target());
+    const std::string path = target.substr(0, target.find('?'));
+    const RequestKind kind = KindOf(request_, path);
+    const std::string token = QueryValue(target, "token");
+    auto header = [this](http::field f) {
+      const beast::string_view v = request_[f];
+      return std::string_view(v.data(), v.size());
+    };
+    const RequestFacts facts{kind,
+                             header(http::field::host),
+                             header(http::field::origin),
+                             header(http::field::cookie),
+                             header(http::field::authorization),
+                             header(http::field::content_type),
+                             token};
+    const Verdict verdict = Admit(server_.rules(), facts);
+    if (verdict.status != 200) {
+      server_.Refused(verdict.kind, verdict.reason);
+      if (kind == RequestKind::kCommand) {
+        const nlohmann::json reply = {{"type", "result"}, {"ok", false}, {"error", verdict.reason}};
+        return Respond(static_cast<http::status>(verdict.status), "application/json",
+                       JsonText(reply), kind == RequestKind::kWebSocket);
+      }
+      return Respond(static_cast<http::status>(verdict.status), "text/plain", verdict.reason + "\n",
+                     kind == RequestKind::kWebSocket);
+    }
+    if (verdict.token_in_address) {
+      // The cookie keeps the token; the address loses it.
+      auto r = std::make_shared<http::response<http::string_body>>(http::status::see_other,
+                                                                   request_.version());
+      r->set(http::field::server, "guidefleet");
+      r->set(http::field::location, WithoutToken(target));
+      r->set(http::field::set_cookie, TokenCookie(server_.rules(), verdict.token));
+      r->set(http::field::cache_control, "no-store");
+      r->set("Referrer-Policy", "no-referrer");
+      r->keep_alive(request_.keep_alive());
+      r->prepare_payload();
+      return Write(r);
+    }
+    const Grant grant = *verdict.grant;
+    if (kind == RequestKind::kWebSocket) {
+      if (path != "/ws") {
+        return Respond(http::status::not_found, "text/plain", "no WebSocket at " + path + "\n",
+                       true);
+      }
+      const bool watch = !grant.answers || QueryValue(target, "watch") == "1";
+      beast::get_lowest_layer(stream_).expires_never();
+      std::make_shared<WsSession<Stream>>(std::move(stream_), server_, slot_, grant.operator_id,
+                                          watch)
           ->Run(std::move(request_));
       return;
     }
+    if (kind == RequestKind::kCommand && !server_.AllowHttpCommand(grant.operator_id)) {
+      server_.Refused("rate", "operator " + grant.operator_id + " over its command rate");
+      const nlohmann::json reply = {
+          {"type", "result"},
+          {"ok", false},
+          {"error", "too many commands: at most " + std::to_string(int(CommandRate::kPerSecond)) +
+                        " a second"}};
+      return Respond(http::status::too_many_requests, "application/json", JsonText(reply), false);
+    }
     if (Server::IsSlow(request_)) {
       // Reports read the database: off the io thread, so pages keep getting their snapshots.
-      server_.RunSlow([self = shared_from_this()] {
+      server_.RunSlow([self = this->shared_from_this(), grant] {
         auto response = std::make_shared<http::response<http::string_body>>(
-            self->server_.Handle(self->request_));
+            self->server_.Handle(self->request_, grant));
         net::post(self->stream_.get_executor(), [self, response] { self->Write(response); });
       });
       return;
     }
-    Write(std::make_shared<http::response<http::string_body>>(server_.Handle(request_)));
+    Write(std::make_shared<http::response<http::string_body>>(server_.Handle(request_, grant)));
+  }
+
+  void Respond(http::status status, std::string_view type, std::string body, bool close) {
+    auto r = std::make_shared<http::response<http::string_body>>(status, request_.version());
+    r->set(http::field::server, "guidefleet");
+    r->set(http::field::content_type, std::string(type));
+    r->set(http::field::cache_control, "no-store");
+    r->keep_alive(!close && request_.keep_alive());
+    r->body() = std::move(body);
+    r->prepare_payload();
+    Write(r);
   }
 
   void Write(std::shared_ptr<http::response<http::string_body>> response) {
+    beast::get_lowest_layer(stream_).expires_after(kRequestTime);
     http::async_write(stream_, *response,
-                      [self = shared_from_this(), response](beast::error_code e, size_t) {
+                      [self = this->shared_from_this(), response](beast::error_code e, size_t) {
                         if (e) return;
                         if (response->need_eof()) {
-                          self->stream_.socket().shutdown(tcp::socket::shutdown_send, e);
+                          self->Close();
                         } else {
                           self->DoRead();
                         }
                       });
   }
 
-  beast::tcp_stream stream_;
+  void Close() {
+    beast::error_code ec;
+    if constexpr (kTls<Stream>) {
+      beast::get_lowest_layer(stream_).expires_after(std::chrono::seconds(2));
+      stream_.async_shutdown([self = this->shared_from_this()](beast::error_code) {});
+    } else {
+      stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+    }
+  }
+
+  Stream stream_;
   Server& server_;
+  std::shared_ptr<ConnectionSlot> slot_;
   beast::flat_buffer buffer_;
+  std::optional<http::request_parser<http::string_body>> parser_;
   http::request<http::string_body> request_;
 };
 
-void WsSession::Run(http::request<http::string_body> request) {
-  beast::get_lowest_layer(ws_).expires_never();
+template <typename Stream>
+void WsSession<Stream>::Run(http::request<http::string_body> request) {
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
   ws_.read_message_max(kMaxCommandBytes);  // a longer message closes the page's connection
-  ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
+  ws_.async_accept(request, [self = this->shared_from_this()](beast::error_code ec) {
     if (ec) return;
     self->server_.Register(self);
-    spdlog::info("terminal: operator {} connected", self->operator_id_);
+    spdlog::info("terminal: operator {} connected{}", self->operator_id_,
+                 self->watch_ ? " (watching)" : "");
     nlohmann::json hello = {
         {"type", "hello"}, {"operator", self->operator_id_}, {"watch", self->watch_}};
     self->Send(std::make_shared<const std::string>(JsonText(hello)));
@@ -202,32 +400,48 @@ void WsSession::Run(http::request<http::string_body> request) {
   });
 }
 
-void WsSession::DoRead() {
-  ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, size_t) {
+template <typename Stream>
+void WsSession<Stream>::DoRead() {
+  ws_.async_read(buffer_, [self = this->shared_from_this()](beast::error_code ec, size_t) {
     if (ec) {
+      if (ec == websocket::error::message_too_big) {
+        self->server_.Refused(
+            "too_large", "a WebSocket message over the limit from operator " + self->operator_id_);
+      }
       self->server_.Unregister(self);
       return;
     }
     const std::string text = beast::buffers_to_string(self->buffer_.data());
     self->buffer_.consume(self->buffer_.size());
-    const nlohmann::json reply =
-        RunCommand(self->server_.client(), self->operator_id_, text, self->watch_);
+    nlohmann::json reply;
+    if (!self->rate_.Allow(SteadySeconds())) {
+      self->server_.Refused("rate",
+                            "a page of operator " + self->operator_id_ + " over its command rate");
+      reply = {{"type", "result"},
+               {"ok", false},
+               {"error", "too many commands: at most " +
+                             std::to_string(int(CommandRate::kPerSecond)) + " a second"}};
+    } else {
+      reply = RunCommand(self->server_.client(), self->operator_id_, text, self->watch_);
+    }
     if (reply.value("op", "") != "drawn" || !reply.value("ok", false))
       self->Send(std::make_shared<const std::string>(JsonText(reply)));
     self->DoRead();
   });
 }
 
-void WsSession::Send(std::shared_ptr<const std::string> frame) {
+template <typename Stream>
+void WsSession<Stream>::Send(std::shared_ptr<const std::string> frame) {
   if (out_.size() >= kMaxQueuedFrames) return;
   out_.push_back(std::move(frame));
   if (out_.size() == 1) DoWrite();
 }
 
-void WsSession::DoWrite() {
+template <typename Stream>
+void WsSession<Stream>::DoWrite() {
   ws_.text(true);
   ws_.async_write(net::buffer(*out_.front()),
-                  [self = shared_from_this()](beast::error_code ec, size_t) {
+                  [self = this->shared_from_this()](beast::error_code ec, size_t) {
                     if (ec) {
                       self->server_.Unregister(self);
                       return;
@@ -246,9 +460,37 @@ Server::~Server() {
 }
 
 core::Status Server::Listen(const TerminalOptions& options) {
+  if (options.tokens.empty()) {
+    return core::Status::Error("terminal: no access token (nobody could come in)");
+  }
   beast::error_code ec;
   const auto address = net::ip::make_address(options.bind, ec);
   if (ec) return core::Status::Error("terminal: '" + options.bind + "' is not an IP address");
+  if (options.tls_cert_file.empty() != options.tls_key_file.empty()) {
+    return core::Status::Error("terminal: TLS needs both a certificate and its key");
+  }
+  if (!address.is_loopback() && options.tls_cert_file.empty()) {
+    return core::Status::Error(
+        "terminal: listening on " + options.bind +
+        " (beyond loopback) needs TLS: give --tls-cert and --tls-key (`guidefleet security tls "
+        "DIR` makes a self-signed pair for a lab)");
+  }
+  if (!options.tls_cert_file.empty()) {
+    tls_.emplace(ssl::context::tls_server);
+    tls_->set_options(ssl::context::default_workarounds | ssl::context::no_sslv2 |
+                      ssl::context::no_sslv3 | ssl::context::no_tlsv1 | ssl::context::no_tlsv1_1 |
+                      ssl::context::single_dh_use);
+    tls_->use_certificate_chain_file(options.tls_cert_file, ec);
+    if (ec) {
+      return core::Status::Error("terminal: cannot use the certificate " + options.tls_cert_file +
+                                 ": " + ec.message());
+    }
+    tls_->use_private_key_file(options.tls_key_file, ssl::context::pem, ec);
+    if (ec) {
+      return core::Status::Error("terminal: cannot use the key " + options.tls_key_file + ": " +
+                                 ec.message());
+    }
+  }
   const tcp::endpoint endpoint(address, options.port);
   acceptor_.open(endpoint.protocol(), ec);
   if (!ec) acceptor_.set_option(net::socket_base::reuse_address(true), ec);
@@ -260,21 +502,95 @@ core::Status Server::Listen(const TerminalOptions& options) {
   }
   bind_ = options.bind;
   port_ = acceptor_.local_endpoint().port();
-  pages_watch_ = options.pages_watch;
+  max_connections_ = options.max_connections;
   reports_ = options.reports;
+  rules_.tokens = options.tokens;
+  rules_.port = port_;
+  rules_.tls = tls_.has_value();
+  rules_.bind = options.bind;
+  rules_.hosts = options.allow_hosts;
+  rules_.origins = options.allow_origins;
   // Read before the first page can connect: every change after it reaches every page.
   const orchestrator::FleetVersion start = view_.WaitForChange({}, 0.0);
   Accept();
-  io_thread_ = std::thread([this] { ioc_.run(); });
+  io_thread_ = std::thread([this] { RunIo(); });
   broadcaster_ = std::thread([this, start] { BroadcastLoop(start); });
   return core::Status::Ok();
 }
 
+void Server::RunIo() {
+  while (!stop_) {
+    try {
+      ioc_.run();
+      return;
+    } catch (const std::exception& e) {
+      spdlog::error("terminal: a connection's handler failed, the terminal goes on: {}", e.what());
+    } catch (...) {
+      spdlog::error("terminal: a connection's handler failed, the terminal goes on");
+    }
+  }
+}
+
 void Server::Accept() {
   acceptor_.async_accept(net::make_strand(ioc_), [this](beast::error_code ec, tcp::socket socket) {
-    if (!ec) std::make_shared<HttpSession>(std::move(socket), *this)->Run();
-    if (!stop_) Accept();
+    if (stop_) return;
+    if (ec) {
+      // Out of descriptors (EMFILE) and the like: try again a little later, not at once.
+      spdlog::warn("terminal: cannot accept a connection: {}", ec.message());
+      retry_.expires_after(std::chrono::milliseconds(250));
+      retry_.async_wait([this](beast::error_code) {
+        if (!stop_) Accept();
+      });
+      return;
+    }
+    if (connections_.load() >= max_connections_) {
+      Refused("connections",
+              "at the limit of " + std::to_string(max_connections_) + " open connections");
+      RefuseConnection(std::move(socket));
+    } else {
+      Serve(std::move(socket));
+    }
+    Accept();
   });
+}
+
+void Server::Serve(tcp::socket socket) {
+  auto slot = std::make_shared<ConnectionSlot>(connections_);
+  if (tls_) {
+    std::make_shared<HttpSession<TlsStream>>(TlsStream(std::move(socket), *tls_), *this,
+                                             std::move(slot))
+        ->Run();
+  } else {
+    std::make_shared<HttpSession<PlainStream>>(PlainStream(std::move(socket)), *this,
+                                               std::move(slot))
+        ->Run();
+  }
+}
+
+void Server::RefuseConnection(tcp::socket socket) {
+  static const std::string kBusy =
+      "HTTP/1.1 503 Service Unavailable\r\nContent-Type: text/plain\r\nConnection: close\r\n"
+      "Content-Length: 44\r\n\r\ntoo many connections to this terminal now.\r\n";
+  auto held = std::make_shared<tcp::socket>(std::move(socket));
+  if (tls_) {  // a TLS client would not read plain text: just close
+    beast::error_code ignored;
+    held->close(ignored);
+    return;
+  }
+  net::async_write(*held, net::buffer(kBusy), [held](beast::error_code, size_t) {
+    beast::error_code ignored;
+    held->shutdown(tcp::socket::shutdown_both, ignored);
+    held->close(ignored);
+  });
+}
+
+void Server::Refused(const std::string& kind, const std::string& detail) {
+  uint64_t n = 0;
+  {
+    const std::lock_guard<std::mutex> lock(refusals_mutex_);
+    n = ++refusals_[kind];
+  }
+  if (n <= 20 || n % 100 == 0) spdlog::warn("terminal: refused ({}, {}): {}", kind, n, detail);
 }
 
 std::shared_ptr<const std::string> Server::CurrentSnapshot() {
@@ -310,12 +626,15 @@ void Server::BroadcastLoop(orchestrator::FleetVersion sent) {
   }
 }
 
-http::response<http::string_body> Server::Handle(const http::request<http::string_body>& request) {
+http::response<http::string_body> Server::Handle(const http::request<http::string_body>& request,
+                                                 const Grant& grant) {
   auto respond = [&](http::status status, std::string_view type, std::string body) {
     http::response<http::string_body> r{status, request.version()};
     r.set(http::field::server, "guidefleet");
     r.set(http::field::content_type, std::string(type));
     r.set(http::field::cache_control, "no-store");
+    r.set(http::field::x_frame_options, "DENY");  // no other page frames the terminal
+    r.set("X-Content-Type-Options", "nosniff");
     r.keep_alive(request.keep_alive());
     r.body() = std::move(body);
     r.prepare_payload();
@@ -323,34 +642,46 @@ http::response<http::string_body> Server::Handle(const http::request<http::strin
   };
   std::string target(request.target());
   const std::string path = target.substr(0, target.find('?'));
-  if (request.method() == http::verb::get) {
-    if (const Asset* asset = FindAsset(path == "/" ? "/index.html" : path)) {
-      return respond(http::status::ok, asset->content_type, std::string(asset->text));
-    }
-    if (path == "/api/snapshot") {
-      return respond(http::status::ok, "application/json", *CurrentSnapshot());
-    }
-    if (path == "/reports" || path == "/reports.json") {
-      if (!reports_) return respond(http::status::not_found, "text/plain", "no reports here\n");
-      const bool json = path == "/reports.json";
-      auto body = reports_(json ? "json" : "html");
-      if (!body.ok()) {
-        return respond(http::status::service_unavailable, "text/plain", body.message() + "\n");
+  // The handler's top level: what throws (a snapshot that cannot be written, a report that
+  // fails) is this request's error, never the terminal's end.
+  try {
+    if (request.method() == http::verb::get) {
+      if (const Asset* asset = FindAsset(path == "/" ? "/index.html" : path)) {
+        return respond(http::status::ok, asset->content_type, std::string(asset->text));
       }
-      return respond(http::status::ok, json ? "application/json" : "text/html; charset=utf-8",
-                     std::move(body).value());
+      if (path == "/api/snapshot") {
+        return respond(http::status::ok, "application/json", *CurrentSnapshot());
+      }
+      if (path == "/reports" || path == "/reports.json") {
+        if (!reports_) return respond(http::status::not_found, "text/plain", "no reports here\n");
+        const bool json = path == "/reports.json";
+        auto body = reports_(json ? "json" : "html");
+        if (!body.ok()) {
+          return respond(http::status::service_unavailable, "text/plain", body.message() + "\n");
+        }
+        return respond(http::status::ok, json ? "application/json" : "text/html; charset=utf-8",
+                       std::move(body).value());
+      }
+    } else if (request.method() == http::verb::post && path == "/api/command") {
+      const nlohmann::json reply =
+          RunCommand(client_, grant.operator_id, request.body(), !grant.answers);
+      return respond(reply.value("ok", false) ? http::status::ok : http::status::conflict,
+                     "application/json", JsonText(reply));
     }
-  } else if (request.method() == http::verb::post && path == "/api/command") {
-    std::string name = QueryValue(target, "operator");
-    if (name.empty()) name = "cli";
-    const nlohmann::json reply = RunCommand(client_, name, request.body());
-    return respond(reply.value("ok", false) ? http::status::ok : http::status::conflict,
-                   "application/json", JsonText(reply));
+  } catch (const std::exception& e) {
+    spdlog::error("terminal: {} {} failed: {}", std::string(request.method_string()), path,
+                  e.what());
+    return respond(http::status::internal_server_error, "text/plain",
+                   "this request failed; the terminal goes on\n");
   }
   return respond(http::status::not_found, "text/plain", "no such page: " + path + "\n");
 }
 
 }  // namespace
+
+std::string AccessUrl(const TerminalServer& server, const std::string& token) {
+  return server.url() + "?token=" + token;
+}
 
 core::Result<std::unique_ptr<TerminalServer>> TerminalServer::Start(
     const TerminalOptions& options, orchestrator::OperatorClient& client,

@@ -2,27 +2,44 @@
 // orchestrator. It serves the page and its assets (compiled in: no internet needed), the snapshot
 // (GET /api/snapshot), the command protocol (POST /api/command, and over the WebSocket at /ws), and
 // pushes a fresh snapshot to every page when the queue changes (at once) or the fleet moves (at
-// most 10 times a second). The operator of a page is named by /ws?operator=NAME, or "web-N"; a page
-// that only watches (/ws?watch=1, or any unnamed page while the synthetic operator answers) is
-// told so in its hello and claims nothing.
+// most 10 times a second).
+//
+// Nothing is done for a request that terminal/access.h does not admit: it needs one of the
+// server's access tokens (which names its operator; a page may also ask to watch, /ws?watch=1),
+// a Host that names this server and, from a browser, this server's own Origin. Limits: a command
+// or request body is at most kMaxCommandBytes and nests at most kMaxCommandDepth; a request's head
+// must arrive within 15 s; at most `max_connections` connections are open (one more is answered
+// 503 and closed); each page, and each operator over HTTP, sends at most CommandRate's rate.
+// Beyond loopback the server speaks TLS only (certificate and key files) or does not start. Every
+// refusal is counted by kind (stats()) and logged (the first 20 of a kind, then every 100th).
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <core/status.h>
 #include <orchestrator/fleet_view.h>
 #include <orchestrator/operator_client.h>
+#include <terminal/access.h>
 
 namespace gf::terminal {
 
 struct TerminalOptions {
   std::string bind = "127.0.0.1";
   uint16_t port = 8080;  // 0: any free port
-  // A program answers (the synthetic operator): pages watch unless they name an operator.
-  bool pages_watch = false;
+  // Who may come in: each access token and the operator it names (at least one).
+  std::vector<std::pair<std::string, Grant>> tokens;
+  std::vector<std::string> allow_hosts;    // names besides loopback and `bind` allowed in Host
+  std::vector<std::string> allow_origins;  // origins besides the server's own
+  // TLS (PEM files); required when `bind` is not a loopback address.
+  std::string tls_cert_file;
+  std::string tls_key_file;
+  int max_connections = 64;
   // The reports (/reports: "html", /reports.json: "json"), built on each request; none if unset.
   std::function<core::Result<std::string>(const std::string& format)> reports;
 };
@@ -35,8 +52,14 @@ class TerminalServer {
                                                              orchestrator::FleetView& view);
   virtual ~TerminalServer() = default;
   virtual uint16_t port() const = 0;
-  // "http://BIND:PORT/".
+  // "http://BIND:PORT/" (https with TLS).
   virtual std::string url() const = 0;
+  // What was refused so far, by kind: "host", "origin", "token", "content_type", "too_large",
+  // "malformed", "rate", "connections". Thread-safe.
+  virtual std::map<std::string, uint64_t> refusals() const = 0;
 };
+
+// The address that opens the terminal with `token`: url + "?token=" + token.
+std::string AccessUrl(const TerminalServer& server, const std::string& token);
 
 }  // namespace gf::terminal

@@ -15,12 +15,9 @@ const HANDS = {
 const NUDGE_M = 0.01;
 
 const params = new URLSearchParams(location.search);
-// A name from the address makes this page an operator; otherwise it keeps a name of its own (so a
-// reload keeps its claims) and, while the synthetic operator answers, only watches.
-const namedInAddress = params.has("operator");
-const operatorName = params.get("operator") || localStorage.getItem("gf-operator") ||
-  ("op-" + Math.random().toString(36).slice(2, 6));
-if (!namedInAddress) localStorage.setItem("gf-operator", operatorName);
+// Who this page answers as is the server's to say: the access token it was opened with (kept in
+// an HttpOnly cookie) grants an operator's name, told in the hello (docs/terminal.md).
+let operatorName = "";
 
 const state = {
   socket: null,
@@ -62,13 +59,13 @@ function fmt(x, digits = 2) { return Number(x).toFixed(digits); }
 
 function connect() {
   const url = (location.protocol === "https:" ? "wss://" : "ws://") + location.host +
-    "/ws?operator=" + encodeURIComponent(operatorName) + (namedInAddress ? "" : "&auto=1") +
-    (params.get("watch") === "1" ? "&watch=1" : "");
+    "/ws" + (params.get("watch") === "1" ? "?watch=1" : "");
   const socket = new WebSocket(url);
   state.socket = socket;
   socket.onopen = () => { $("connection").textContent = "connected"; $("connection").className = ""; };
   socket.onclose = () => {
-    $("connection").textContent = "disconnected, retrying…";
+    $("connection").textContent =
+      "disconnected, retrying… (if guidefleet restarted, open the new address it printed)";
     $("connection").className = "bad";
     setTimeout(connect, 1000);
   };
@@ -81,6 +78,7 @@ function connect() {
 }
 
 function onHello(hello) {
+  operatorName = hello.operator;
   state.watch = hello.watch;
   document.body.classList.toggle("watching", state.watch);
   $("operator").textContent = state.watch ? "watching (the synthetic operator answers)"
@@ -426,7 +424,7 @@ function renderScene() {
 }
 
 function describeAction() {
-  if (state.watch) return "Watching: the synthetic operator answers. Open ?operator=NAME to answer.";
+  if (state.watch) return "Watching: the synthetic operator answers; this page's token does not answer.";
   if (basis() === "suggestion") {
     const s = state.staged;
     const what = s.reach ? "reach for the goal"

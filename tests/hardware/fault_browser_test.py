@@ -7,22 +7,20 @@ motion-capture system freezes (the twin stopped with SIGSTOP), the robot's tile 
 
 usage: fault_browser_test.py GUIDEFLEET_BINARY SOURCE_DIR SCREENSHOT_DIR
 """
-import json
 import os
 import signal
 import subprocess
 import sys
 import tempfile
 import unittest
-import urllib.request
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from chromium import Browser, free_port  # noqa: E402
 from dds_domain import exclusive_domain  # noqa: E402
 from waiting import wait_for  # noqa: E402
+from terminal_access import get_json, page_address, tokens  # noqa: E402
 
 BINARY = SOURCE = SHOTS = None
-DIRECT = urllib.request.build_opener(urllib.request.ProxyHandler({}))  # loopback, never a proxy
 
 
 
@@ -47,8 +45,10 @@ class RobotFaultInTheBrowser(unittest.TestCase):
         start("worker", "--robot-id", "r1", "--backend", "ros2", "--namespace", "f1",
               "--domain", domain)
         # A human operator nobody plays: the robot waits at its first request, its job open.
+        token_file = os.path.join(tmp.name, "tokens.json")
         start("serve", "--robots", "1", "--workers", "external", "--operator", "human",
-              "--port", str(port), "--domain", domain, "--db", db)
+              "--port", str(port), "--domain", domain, "--db", db, "--token-file", token_file)
+        self.token = tokens(token_file)["operator"]
         wait_for("the robot to join", lambda: len((self.snapshot() or {}).get("robots", [])) == 1)
         subprocess.run([BINARY, "submit", "--db", db, scene], check=True,
                        stdout=subprocess.DEVNULL)
@@ -56,7 +56,7 @@ class RobotFaultInTheBrowser(unittest.TestCase):
         browser = Browser()
         self.addCleanup(browser.quit)
         self.page = browser.driver
-        self.page.get(self.url)
+        self.page.get(page_address(self.url, self.token))
 
     @staticmethod
     def stop(process):
@@ -72,11 +72,7 @@ class RobotFaultInTheBrowser(unittest.TestCase):
                 process.kill()
 
     def snapshot(self):
-        try:
-            with DIRECT.open(self.url + "api/snapshot", timeout=2) as r:
-                return json.load(r)
-        except OSError:
-            return None
+        return get_json(self.url + "api/snapshot", self.token, timeout=2)
 
     # The tiles are redrawn as the fleet moves (up to 10 Hz): read them in one script each time,
     # never through element handles that a redraw makes stale.

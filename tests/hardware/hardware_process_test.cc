@@ -138,13 +138,18 @@ TEST_F(HardwareProcessTest, StaleMotionCaptureAndTheEmergencyStopShowInTheTermin
                    "--domain", domain_});
   Start("serve", {"serve", "--robots", "1", "--workers", "external", "--operator", "synthetic",
                   "--db", db_, "--domain", domain_, "--port", "0"});
-  // The terminal's port, from what serve printed.
+  // The terminal's port and access token, from the address serve printed.
   uint16_t port = 0;
+  std::string token;
   for (int k = 0; k < 200 && port == 0; ++k) {
     std::smatch m;
     const std::string err = Output("serve.err");
-    if (std::regex_search(err, m, std::regex("operator terminal: http://127.0.0.1:([0-9]+)/")))
+    if (std::regex_search(err, m,
+                          std::regex("operator terminal for [a-z]+(?: \\(watches\\))?: "
+                                     "http://127.0.0.1:([0-9]+)/\\?token=([0-9a-f]+)"))) {
       port = static_cast<uint16_t>(std::stoi(m[1]));
+      token = m[2];
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   ASSERT_NE(port, 0) << Output("serve.err");
@@ -155,7 +160,8 @@ TEST_F(HardwareProcessTest, StaleMotionCaptureAndTheEmergencyStopShowInTheTermin
     json robot;
     const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
     while (Clock::now() < deadline) {
-      auto reply = terminal::HttpCall("127.0.0.1", port, "GET", "/api/snapshot");
+      auto reply = terminal::HttpCall("127.0.0.1", port, "GET", "/api/snapshot", "", 10.0,
+                                      terminal::BearerToken(token));
       if (reply.ok() && reply->status == 200) {
         const json snapshot = json::parse(reply->body);
         if (!snapshot["robots"].empty()) {

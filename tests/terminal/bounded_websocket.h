@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <utility>  // before Boost.Asio 1.74, whose awaitable.hpp uses std::exchange unincluded
+#include <vector>
 
 #include <boost/asio.hpp>
 #include <boost/beast.hpp>
@@ -18,18 +19,25 @@ namespace gf::terminal {
 
 class BoundedWebSocket {
  public:
-  // Connects to 127.0.0.1:`port` and upgrades at `target`; false on failure or timeout.
-  bool Connect(uint16_t port, const std::string& target, double timeout_s = 10.0) {
+  // Connects to 127.0.0.1:`port` and upgrades at `target` with `headers` added to the upgrade
+  // (Authorization, Origin, Cookie, ...); false on failure, refusal or timeout.
+  bool Connect(uint16_t port, const std::string& target, double timeout_s = 10.0,
+               std::vector<std::pair<std::string, std::string>> headers = {}) {
     namespace net = boost::asio;
+    ws_.set_option(boost::beast::websocket::stream_base::decorator(
+        [headers](boost::beast::websocket::request_type& request) {
+          for (const auto& [name, value] : headers) request.set(name, value);
+        }));
+    const std::string host = "127.0.0.1:" + std::to_string(port);
     net::ip::tcp::resolver resolver(ioc_);
     boost::beast::error_code ec;
     const auto endpoints = resolver.resolve("127.0.0.1", std::to_string(port), ec);
     if (ec) return false;
     return Run(timeout_s, [&](auto done) {
       boost::beast::get_lowest_layer(ws_).async_connect(
-          endpoints, [this, target, done](boost::beast::error_code connected, const auto&) {
+          endpoints, [this, host, target, done](boost::beast::error_code connected, const auto&) {
             if (connected) return done(connected);
-            ws_.async_handshake("127.0.0.1", target, done);
+            ws_.async_handshake(host, target, done);
           });
     });
   }

@@ -8,8 +8,9 @@ Checks, in order: the page shows four robot tiles; a request appears and is focu
 target shows the reason and sends nothing (and the orchestrator refuses it if sent anyway); a
 click on an object, a click on a target and Enter deliver the action and the worker executes it
 (the tile's objects move); a reload keeps the queue; two operator pages never answer the same
-request; the text client lists and answers; the reports are served live. Saves screenshots into
-SCREENSHOT_DIR.
+request; the text client lists and answers; the reports are served live; a foreign page in the
+operator's own browser can neither read nor drive the terminal, and a page without the token is
+told how to come in. Saves screenshots into SCREENSHOT_DIR.
 """
 import json
 import sqlite3
@@ -20,19 +21,20 @@ import sys
 import tempfile
 import time
 import unittest
-import urllib.request
+import http.server
+import threading
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from chromium import Browser, free_port  # noqa: E402
 from dds_domain import exclusive_domain  # noqa: E402
 from waiting import wait_for  # noqa: E402
+from terminal_access import get_json, page_address, tokens  # noqa: E402
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
 BINARY = None
 SHOTS = None
-DIRECT = urllib.request.build_opener(urllib.request.ProxyHandler({}))  # loopback, never a proxy
 
 
 
@@ -55,11 +57,14 @@ class TerminalInTheBrowser(unittest.TestCase):
         cls.port = free_port()
         cls.url = f"http://127.0.0.1:{cls.port}/"
         cls.log = open(os.path.join(cls.tmp.name, "serve.log"), "w")
+        cls.token_file = os.path.join(cls.tmp.name, "tokens.json")
         cls.serve = subprocess.Popen(
             [BINARY, "serve", "--robots", "4", "--operator", "human", "--suggest", "--port", str(cls.port),
+             "--operator-names", "first,second,cli", "--token-file", cls.token_file,
              "--domain", str(exclusive_domain()), "--db", cls.db],
             stdout=cls.log, stderr=subprocess.STDOUT)
         cls.addClassCleanup(cls.stop_serve)  # runs even when the rest of setUpClass fails
+        cls.tokens = tokens(cls.token_file)
         wait_for("the terminal to listen", lambda: cls.fetch_snapshot() is not None, 60)
         wait_for("four workers", lambda: len(cls.fetch_snapshot()["robots"]) == 4, 60)
         subprocess.run([BINARY, "submit", "--db", cls.db] +
@@ -67,7 +72,7 @@ class TerminalInTheBrowser(unittest.TestCase):
                        stdout=subprocess.DEVNULL)
         cls.page = browser()
         cls.addClassCleanup(quit_browser, cls.page)
-        cls.page.get(cls.url + "?operator=first")
+        cls.page.get(page_address(cls.url, cls.tokens["first"]))
         cls.second = None
         cls.ready = True
 
@@ -96,11 +101,7 @@ class TerminalInTheBrowser(unittest.TestCase):
 
     @classmethod
     def fetch_snapshot(cls):
-        try:
-            with DIRECT.open(cls.url + "api/snapshot", timeout=5) as r:
-                return json.load(r)
-        except OSError:
-            return None
+        return get_json(cls.url + "api/snapshot", cls.tokens["cli"])
 
     def shot(self, page, name):
         os.makedirs(SHOTS, exist_ok=True)
@@ -305,7 +306,7 @@ class TerminalInTheBrowser(unittest.TestCase):
         wait_for("two requests waiting", lambda: len(self.fetch_snapshot()["requests"]) >= 2, 150, 0.5)
         type(self).second = browser()
         type(self).addClassCleanup(quit_browser, self.second)
-        self.second.get(self.url + "?operator=second")
+        self.second.get(page_address(self.url, self.tokens["second"]))
         first = wait_for("the first page's focus", lambda: self.focused_id(self.page), 20)
         second = wait_for("the second page's focus", lambda: self.focused_id(self.second), 20)
         wait_for("both claims", lambda: sum(
@@ -328,32 +329,35 @@ class TerminalInTheBrowser(unittest.TestCase):
     def test_7_the_text_client_lists_and_answers(self):
         wait_for("a pending request", lambda: [r for r in self.fetch_snapshot()["requests"]
                                                if r["state"] != "claimed"], 150, 0.5)
-        listed = subprocess.run([BINARY, "queue", "--json", "--port", str(self.port)],
+        listed = subprocess.run([BINARY, "queue", "--json", "--port", str(self.port),
+                                 "--token-file", self.token_file, "--operator", "cli"],
                                 capture_output=True, text=True, check=True)
         requests = json.loads(listed.stdout)
         free = [r for r in requests if r["state"] != "claimed"]
         self.assertTrue(free)
         goal = next(o["name"] for o in free[0]["observation"]["scene"]["objects"] if o["goal"])
         refused = subprocess.run([BINARY, "answer", free[0]["request_id"], "--object", goal,
-                                  "--target", "1.5,0.0", "--port", str(self.port)],
+                                  "--target", "1.5,0.0", "--port", str(self.port),
+                                  "--token-file", self.token_file, "--operator", "cli"],
                                  capture_output=True, text=True)
         self.assertEqual(refused.returncode, 1)
         self.assertIn("is the goal", refused.stderr)
         held = [r for r in requests if r["state"] == "claimed"]
         if held:
             taken = subprocess.run([BINARY, "answer", held[0]["request_id"], "--reach",
-                                    "--port", str(self.port)], capture_output=True, text=True)
+                                    "--port", str(self.port), "--token", self.tokens["cli"]],
+                                   capture_output=True, text=True)
             self.assertEqual(taken.returncode, 1)
             self.assertIn("being answered by", taken.stderr)
         answered = subprocess.run([BINARY, "answer", free[0]["request_id"], "--reach",
-                                   "--port", str(self.port)], capture_output=True, text=True)
+                                   "--port", str(self.port), "--token-file", self.token_file,
+                                   "--operator", "cli"], capture_output=True, text=True)
         self.assertEqual(answered.returncode, 0, answered.stderr)
         self.assertIn("reach the goal", answered.stdout)
 
     def test_8_the_reports_are_served_live(self):
         def report():
-            with DIRECT.open(self.url + "reports.json", timeout=30) as r:
-                return json.load(r)
+            return get_json(self.url + "reports.json", self.tokens["cli"], timeout=30)
         # The recorder writes in batches: give the answers above a moment to land.
         live = wait_for("the answers in the live report", lambda: (lambda r: (
             sum(o["answered"] for o in r["operators"]) >= 3 and r))(report()), 10, 0.5)
@@ -364,6 +368,56 @@ class TerminalInTheBrowser(unittest.TestCase):
         self.assertEqual(self.page.title, "guidefleet report")
         self.assertTrue(self.page.find_elements(By.CSS_SELECTOR, "svg.chart"))
         self.shot(self.page, "reports-live")
+
+    def test_9_a_foreign_page_in_the_operators_browser_cannot_drive_the_robots(self):
+        # A page of another origin (127.0.0.1 on another port: the same site, so the browser even
+        # sends the terminal's cookie) tries what an attacker's page would: a WebSocket to the
+        # terminal, a cross-site text/plain command, a read of the snapshot.
+        attack = f"""<!doctype html><title>evil</title><script>
+          window.outcome = {{ws: "pending", post: "pending", read: "pending"}};
+          const ws = new WebSocket("ws://127.0.0.1:{self.port}/ws");
+          ws.onopen = () => {{ ws.send('{{"op":"policy","name":"robot-order"}}'); window.outcome.ws = "open"; }};
+          ws.onerror = () => {{ window.outcome.ws = "refused"; }};
+          fetch("http://127.0.0.1:{self.port}/api/command", {{method: "POST", mode: "no-cors",
+                credentials: "include", headers: {{"Content-Type": "text/plain"}},
+                body: '{{"op":"policy","name":"robot-order"}}'}})
+            .then(() => {{ window.outcome.post = "sent"; }}, () => {{ window.outcome.post = "failed"; }});
+          fetch("http://127.0.0.1:{self.port}/api/snapshot", {{credentials: "include"}})
+            .then((r) => r.text()).then((t) => {{ window.outcome.read = t; }},
+                                        () => {{ window.outcome.read = "blocked"; }});
+        </script>""".encode()
+
+        class Evil(http.server.BaseHTTPRequestHandler):
+            def do_GET(self):
+                self.send_response(200)
+                self.send_header("Content-Type", "text/html")
+                self.end_headers()
+                self.wfile.write(attack)
+
+            def log_message(self, *args):
+                pass
+
+        evil = http.server.HTTPServer(("127.0.0.1", free_port()), Evil)
+        threading.Thread(target=evil.serve_forever, daemon=True).start()
+        self.addCleanup(evil.shutdown)
+        before = self.fetch_snapshot()["policy"]
+        attacker = browser()
+        self.addCleanup(quit_browser, attacker)
+        # The operator's own browser: it holds the terminal's cookie.
+        attacker.get(page_address(self.url, self.tokens["cli"]))
+        attacker.get(f"http://127.0.0.1:{evil.server_port}/")
+        outcome = wait_for("the attack to play out", lambda: (lambda o: o if all(
+            v != "pending" for v in o.values()) else None)(
+                attacker.execute_script("return window.outcome")), 20, 0.2)
+        self.assertEqual(outcome["ws"], "refused")
+        self.assertNotIn("requests", outcome["read"])  # the browser shows the page nothing
+        time.sleep(1)
+        self.assertEqual(self.fetch_snapshot()["policy"], before)
+        # And a page without the token is told how to come in, and shown nothing else.
+        stranger = browser()
+        self.addCleanup(quit_browser, stranger)
+        stranger.get(self.url)
+        self.assertIn("needs its access token", stranger.find_element(By.TAG_NAME, "body").text)
 
 
 if __name__ == "__main__":

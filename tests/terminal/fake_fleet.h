@@ -37,6 +37,11 @@ class FakeFleet : public orchestrator::OperatorClient, public orchestrator::Flee
     std::lock_guard<std::mutex> lock(mutex_);
     return answers_;
   }
+  // Who gave each of answers().
+  std::vector<std::string> answered_by() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return answered_by_;
+  }
 
   std::optional<operator_queue::Request> NextRequest(const std::string&, double) override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -71,7 +76,10 @@ class FakeFleet : public orchestrator::OperatorClient, public orchestrator::Flee
     if (!a.reach && a.object == "goal") return core::Status::Error("'goal' is the goal");
     (void)queue_.Claim(id, op, now_ns);
     auto r = queue_.Answer(id, op, now_ns);
-    if (r.ok()) answers_.push_back(a);
+    if (r.ok()) {
+      answers_.push_back(a);
+      answered_by_.push_back(op);
+    }
     Bump();
     return r.status();
   }
@@ -85,8 +93,14 @@ class FakeFleet : public orchestrator::OperatorClient, public orchestrator::Flee
     if (!p) return core::Status::Error("unknown queue policy '" + name + "'");
     std::lock_guard<std::mutex> lock(mutex_);
     queue_.SetPolicy(*p);
+    ++policy_changes_;
     Bump();
     return core::Status::Ok();
+  }
+  // How many times SetPolicy was carried out.
+  int policy_changes() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return policy_changes_;
   }
   std::string policy() override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -115,6 +129,8 @@ class FakeFleet : public orchestrator::OperatorClient, public orchestrator::Flee
   std::vector<orchestrator::RobotView> robots_;
   std::vector<std::string> drawn_;
   std::vector<orchestrator::OperatorAnswer> answers_;
+  std::vector<std::string> answered_by_;
+  int policy_changes_ = 0;
   orchestrator::FleetVersion version_;
 };
 

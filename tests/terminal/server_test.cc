@@ -16,12 +16,20 @@ namespace {
 using nlohmann::json;
 using ::testing::HasSubstr;
 
+constexpr char kAlice[] = "0123456789abcdef0123456789abcdef";
+
+// A server on 127.0.0.1 (or `bind`) whose one token, kAlice, names operator alice.
 TerminalOptions OnPort(uint16_t port, const std::string& bind = "127.0.0.1") {
   TerminalOptions o;
   o.bind = bind;
   o.port = port;
+  o.tokens = {{kAlice, {"alice", true}}};
   return o;
 }
+
+const HttpHeaders kAsAlice = BearerToken(kAlice);
+const std::vector<std::pair<std::string, std::string>> kAliceUpgrade = {
+    {"Authorization", std::string("Bearer ") + kAlice}};
 
 class TerminalServerTest : public ::testing::Test {
  protected:
@@ -37,7 +45,7 @@ class TerminalServerTest : public ::testing::Test {
     server = std::move(started).value();
   }
   HttpReply Get(const std::string& target) {
-    auto r = HttpCall("127.0.0.1", server->port(), "GET", target);
+    auto r = HttpCall("127.0.0.1", server->port(), "GET", target, "", 10.0, kAsAlice);
     EXPECT_TRUE(r.ok()) << r.message();
     return r.ok() ? *r : HttpReply{};
   }
@@ -71,23 +79,26 @@ TEST_F(TerminalServerTest, ServesTheReportsOrSaysWhyNot) {
   EXPECT_THAT(busy.body, HasSubstr("the database is busy"));
   auto bare = TerminalServer::Start(OnPort(0), fleet, fleet);
   ASSERT_TRUE(bare.ok());
-  auto none = HttpCall("127.0.0.1", (*bare)->port(), "GET", "/reports");
+  auto none = HttpCall("127.0.0.1", (*bare)->port(), "GET", "/reports", "", 10.0, kAsAlice);
   ASSERT_TRUE(none.ok());
   EXPECT_EQ(none->status, 404);
 }
 
 TEST_F(TerminalServerTest, CommandsOverHttpAnswerOrSayWhyNot) {
-  auto refused = HttpCall("127.0.0.1", server->port(), "POST", "/api/command?operator=cli",
-                          R"({"op": "answer", "request_id": "zzz", "reach": true})");
+  auto refused =
+      HttpCall("127.0.0.1", server->port(), "POST", "/api/command",
+               R"({"op": "answer", "request_id": "zzz", "reach": true})", 10.0, kAsAlice);
   ASSERT_TRUE(refused.ok()) << refused.message();
   EXPECT_EQ(refused->status, 409);
   EXPECT_THAT(refused->body, HasSubstr("no request zzz"));
-  auto answered = HttpCall("127.0.0.1", server->port(), "POST", "/api/command?operator=cli",
-                           R"({"op": "answer", "request_id": "a", "reach": true})");
+  auto answered = HttpCall("127.0.0.1", server->port(), "POST", "/api/command?operator=mallory",
+                           R"({"op": "answer", "request_id": "a", "reach": true})", 10.0, kAsAlice);
   ASSERT_TRUE(answered.ok());
   EXPECT_EQ(answered->status, 200) << answered->body;
   ASSERT_EQ(fleet.answers().size(), 1u);
   EXPECT_TRUE(fleet.answers()[0].reach);
+  // The token names the operator; a name in the address counts for nothing.
+  EXPECT_EQ(fleet.answered_by(), std::vector<std::string>{"alice"});
 }
 
 TEST_F(TerminalServerTest, APortInUseIsAClearError) {
@@ -111,7 +122,7 @@ TEST_F(TerminalServerTest, NobodyListeningIsAClearErrorForTheClient) {
 // commands.
 TEST_F(TerminalServerTest, PagesGetSnapshotsPushedAndRepliesToCommands) {
   BoundedWebSocket ws;
-  ASSERT_TRUE(ws.Connect(server->port(), "/ws?operator=alice"));
+  ASSERT_TRUE(ws.Connect(server->port(), "/ws?operator=mallory", 10.0, kAliceUpgrade));
   // Reads until a message satisfies `want`, at most 50 messages and 10 s each.
   auto read_until = [&](auto want) -> std::optional<json> {
     for (int i = 0; i < 50; ++i) {
@@ -157,7 +168,7 @@ TEST_F(TerminalServerTest, AChangeRightAfterThePageConnectsIsPushed) {
     auto started = TerminalServer::Start(OnPort(0), fresh, fresh);
     ASSERT_TRUE(started.ok()) << started.message();
     BoundedWebSocket ws;
-    ASSERT_TRUE(ws.Connect((*started)->port(), "/ws?operator=alice"));
+    ASSERT_TRUE(ws.Connect((*started)->port(), "/ws", 10.0, kAliceUpgrade));
     ASSERT_TRUE(ws.Read().has_value());  // hello
     ASSERT_TRUE(ws.Read().has_value());  // the first snapshot
     fresh.AddRequest(MakeRequest("b", "r2", 2));
