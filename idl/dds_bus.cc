@@ -366,7 +366,7 @@ struct DdsBus::Impl {
   dds_entity_t guard = 0;
   std::thread thread;
   std::atomic<bool> stopping{false};
-  std::atomic<uint64_t> delivered{0}, stale{0}, malformed{0}, handler_errors{0};
+  std::atomic<uint64_t> delivered{0}, stale{0}, malformed{0}, handler_errors{0}, ahead{0};
 
   template <typename T>
   dds_entity_t TopicFor() {
@@ -406,7 +406,7 @@ struct DdsBus::Impl {
   }
 
   void Log(const char* what, const char* topic, const std::string& robot) {
-    const uint64_t n = malformed + stale;
+    const uint64_t n = malformed + stale + ahead;
     if (n <= 20 || n % 100 == 0)
       spdlog::warn("dropped a {} sample on {} from '{}'", what, topic, robot);
   }
@@ -442,10 +442,19 @@ class TypedReader : public ReaderBase {
       bus_.Log("malformed", Traits<T>::kName, m.header.robot_id);
       return;
     }
-    if (!sequence_.Accept(m.header.robot_id, m.header.seq)) {
-      ++bus_.stale;
-      bus_.Log("stale or duplicate", Traits<T>::kName, m.header.robot_id);
-      return;
+    switch (sequence_.Check(m.header.robot_id, m.header.seq, MicrosSinceEpoch())) {
+      case SequenceCheck::kAccepted:
+        break;
+      case SequenceCheck::kStale:
+        ++bus_.stale;
+        bus_.Log("stale or duplicate", Traits<T>::kName, m.header.robot_id);
+        return;
+      case SequenceCheck::kTooFarAhead:
+      case SequenceCheck::kTooManySenders:
+        ++bus_.ahead;
+        bus_.Log("implausible (sequence number far ahead, or too many senders)", Traits<T>::kName,
+                 m.header.robot_id);
+        return;
     }
     if (Call([&] { handler_(m); })) ++bus_.delivered;
   }
@@ -576,7 +585,7 @@ bool DdsBus::WaitForReaders(Topic topic, int count, double timeout_s) const {
 
 BusStats DdsBus::stats() const {
   return {impl_->delivered.load(), impl_->stale.load(), impl_->malformed.load(),
-          impl_->handler_errors.load()};
+          impl_->handler_errors.load(), impl_->ahead.load()};
 }
 
 }  // namespace gf::idl

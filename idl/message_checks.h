@@ -6,7 +6,7 @@
 //   that give it meaning are set (a job's time limits positive, an answer's object for a push,
 //   pose pairs). Enums carried by name are checked by the bus that decodes them.
 // - SequenceFilter: per sender, a sample whose sequence number is not above the last accepted one
-//   is stale or a duplicate.
+//   is stale or a duplicate; one implausibly far ahead is refused without being remembered.
 #pragma once
 
 #include <cstddef>
@@ -35,15 +35,39 @@ bool WellFormed(const ActionReport& m);
 bool WellFormed(const JobResult& m);
 bool WellFormed(const PoseSample& m);
 
+// What SequenceFilter made of a sample's sequence number.
+enum class SequenceCheck {
+  kAccepted,
+  kStale,        // not above the last accepted from its sender: stale or a duplicate
+  kTooFarAhead,  // implausibly far ahead: forged (UINT64_MAX), or clocks far apart
+  kTooManySenders,
+};
+
+// Sequence numbers are their sender's start time in microseconds since the epoch plus its count
+// of samples (DdsBus), so no honest one runs ahead of the receiver's clock by more than the two
+// clocks are apart. One more than kMaxSequenceLeadUs ahead is refused and not remembered: a
+// forged UINT64_MAX cannot make every later sample of its robot look stale.
+inline constexpr uint64_t kMaxSequenceLeadUs = 10ull * 60 * 1'000'000;  // clocks 10 minutes apart
+// Senders remembered at most; samples from further ones are refused (a flood of made-up ids
+// cannot grow the filter without bound).
+inline constexpr size_t kMaxSenders = 4096;
+
 // One per topic and receiver. Not thread-safe.
 class SequenceFilter {
  public:
-  // True (and remembered) when `seq` is above the last accepted from `robot_id`.
-  bool Accept(const std::string& robot_id, uint64_t seq) {
-    uint64_t& last = last_seq_[robot_id];
-    if (seq <= last) return false;
-    last = seq;
-    return true;
+  // Accepted (and remembered) when `seq` is above the last accepted from `robot_id` and at most
+  // kMaxSequenceLeadUs ahead of `now_us` (the receiver's clock, microseconds since the epoch).
+  SequenceCheck Check(const std::string& robot_id, uint64_t seq, uint64_t now_us) {
+    if (seq > now_us + kMaxSequenceLeadUs) return SequenceCheck::kTooFarAhead;
+    auto it = last_seq_.find(robot_id);
+    if (it == last_seq_.end()) {
+      if (last_seq_.size() >= kMaxSenders) return SequenceCheck::kTooManySenders;
+      last_seq_.emplace(robot_id, seq);
+      return SequenceCheck::kAccepted;
+    }
+    if (seq <= it->second) return SequenceCheck::kStale;
+    it->second = seq;
+    return SequenceCheck::kAccepted;
   }
 
  private:

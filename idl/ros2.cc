@@ -80,11 +80,12 @@ struct Traits<String> {
 
 dds_qos_t* MakeQos(Qos profile) {
   dds_qos_t* qos = dds_create_qos();
-  const bool reliable = profile == Qos::kDefault;
+  const bool reliable = profile != Qos::kSensorData;
+  const bool latched = profile == Qos::kLatched;
   dds_qset_reliability(qos, reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
                        DDS_MSECS(100));
-  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, reliable ? 10 : 5);
+  dds_qset_durability(qos, latched ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, latched ? 1 : reliable ? 10 : 5);
   // ROS 2 (rmw_cyclonedds) writes and reads plain CDR: never let Cyclone pick XCDR2.
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(qos, 1, &xcdr1);

@@ -53,9 +53,13 @@ Time TimeFromUnixNs(int64_t ns);
 int64_t UnixNsFromTime(const Time& t);
 
 // ROS 2's QoS presets: kDefault is rclcpp's default (reliable, volatile, keep last 10); kSensorData
-// is rmw_qos_profile_sensor_data (best effort, volatile, keep last 5). A best-effort reader
-// matches writers of either kind; a reliable reader only reliable writers.
-enum class Qos { kDefault, kSensorData };
+// is rmw_qos_profile_sensor_data (best effort, volatile, keep last 5); kLatched is a latched
+// topic's (reliable, transient local, keep last 1: `ros2 topic pub --qos-durability
+// transient_local`), whose last sample reaches readers that join later. A best-effort reader
+// matches writers of either kind; a reliable reader only reliable writers; a transient-local
+// reader only transient-local writers (so a topic that must hear every writer and the latched
+// state subscribes twice, kDefault or kSensorData and kLatched).
+enum class Qos { kDefault, kSensorData, kLatched };
 
 // "/r1/cmd_vel" or "r1/cmd_vel" -> "rt/r1/cmd_vel".
 std::string DdsTopicName(std::string_view ros_topic);

@@ -102,7 +102,7 @@ void Fleet::OnStatus(const idl::RobotStatus& m) {
   const std::optional<StatusChange> change =
       workers_.Report(robot, m.state, m.phase, m.used_s, m.budget_s, m.actions, m.fault);
   if (!change) {
-    spdlog::warn("status from unknown robot '{}' ignored", robot);
+    refused_.Count("unknown_robot", "status from unknown robot '" + robot + "'");
     return;
   }
   if (change->fault) {
@@ -123,7 +123,13 @@ void Fleet::OnStatus(const idl::RobotStatus& m) {
 void Fleet::OnRequest(const idl::GuidanceRequest& m) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!workers_.IsAlive(m.header.robot_id)) {
-    spdlog::warn("request {} from unknown robot '{}' ignored", m.request_id, m.header.robot_id);
+    refused_.Count("unknown_robot",
+                   "request " + m.request_id + " from unknown robot '" + m.header.robot_id + "'");
+    return;
+  }
+  if (!jobs_.RunBy(m.job_id, m.header.robot_id)) {
+    refused_.Count("not_its_job", "request " + m.request_id + " for job '" + m.job_id +
+                                      "', which " + m.header.robot_id + " is not running");
     return;
   }
   operator_queue::Request r;
@@ -151,30 +157,38 @@ void Fleet::OnWithdrawal(const idl::RequestWithdrawal& m) {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::optional<operator_queue::Request> request = router_.Find(m.request_id);
   if (!request || request->robot_id != m.header.robot_id) {
-    spdlog::warn("withdrawal of request '{}' by '{}', which did not ask it, ignored", m.request_id,
-                 m.header.robot_id);
+    refused_.Count("not_its_request", "withdrawal of request '" + m.request_id + "' by '" +
+                                          m.header.robot_id + "', which did not ask it");
     return;
   }
   if (router_.Withdraw(m.request_id, m.reason, clock_.NowNs())) QueueChanged();
 }
 
 void Fleet::OnAction(const idl::ActionReport& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!jobs_.RunsOrRan(m.job_id, m.header.robot_id)) {
+    refused_.Count("not_its_job", "action report for job '" + m.job_id + "' from '" +
+                                      m.header.robot_id + "', which did not run it");
+    return;
+  }
   const nlohmann::json action = nlohmann::json::parse(m.action_json, nullptr, false);
   const std::string outcome =
       action.is_object() && action.contains("outcome") && action["outcome"].is_string()
           ? action["outcome"].get<std::string>()
           : "";
-  const double planning = action.is_object() ? action.value("planning_time_s", 0.0) : 0.0;
+  const nlohmann::json planning_field = action.is_object() && action.contains("planning_time_s")
+                                            ? action["planning_time_s"]
+                                            : nlohmann::json();
+  const double planning = planning_field.is_number() ? planning_field.get<double>() : 0.0;
   log_.Action({m.job_id, m.header.robot_id, m.request_id, m.action_json, outcome, planning,
                m.header.stamp_ns});
-  std::lock_guard<std::mutex> lock(mutex_);
   view_.SetLastAction(m.header.robot_id, m.action_json);
   FleetChanged();
 }
 
 void Fleet::OnPose(const idl::PoseSample& m) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!jobs_.RunBy(m.job_id, m.header.robot_id)) return;  // stale
+  if (!jobs_.RunBy(m.job_id, m.header.robot_id)) return;  // stale (or forged): dropped quietly
   view_.SetPoses(m.header.robot_id, m.robot_x, m.robot_y, m.robot_yaw, m.objects_xy,
                  m.header.stamp_ns);
   FleetChanged();
@@ -182,10 +196,11 @@ void Fleet::OnPose(const idl::PoseSample& m) {
 
 void Fleet::OnResult(const idl::JobResult& m) {
   std::lock_guard<std::mutex> lock(mutex_);
-  workers_.ClearJob(m.header.robot_id);
+  // Only the result of the job the robot runs frees it: a forged or stale one leaves it busy.
+  if (workers_.JobOf(m.header.robot_id) == m.job_id) workers_.ClearJob(m.header.robot_id);
   if (!jobs_.RunBy(m.job_id, m.header.robot_id)) {
-    spdlog::warn("result for job '{}' from '{}', which was not running it, ignored", m.job_id,
-                 m.header.robot_id);
+    refused_.Count("not_its_job", "result for job '" + m.job_id + "' from '" + m.header.robot_id +
+                                      "', which was not running it");
     return;
   }
   const double operator_time_s = jobs_.Finish(m.job_id);
@@ -195,6 +210,11 @@ void Fleet::OnResult(const idl::JobResult& m) {
   events_.push_back(JobFinished{m.job_id, m.header.robot_id, m.result_json, operator_time_s});
   QueueChanged();
   FleetChanged();
+}
+
+std::map<std::string, uint64_t> Fleet::refusals() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return refused_.counts();
 }
 
 std::vector<WorkerInfo> Fleet::Workers() {

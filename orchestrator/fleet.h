@@ -17,6 +17,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <deque>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -31,6 +32,7 @@
 #include <orchestrator/job_order.h>
 #include <orchestrator/live_view.h>
 #include <orchestrator/operator_client.h>
+#include <orchestrator/refusals.h>
 #include <orchestrator/request_router.h>
 #include <orchestrator/running_jobs.h>
 #include <orchestrator/worker_registry.h>
@@ -94,6 +96,8 @@ class Fleet : public OperatorClient, public FleetView {
   FleetVersion WaitForChange(const FleetVersion& seen, double timeout_s) override;
 
   idl::BusStats bus_stats() const { return bus_->stats(); }
+  // What was refused from the wire so far, by kind (orchestrator/refusals.h).
+  std::map<std::string, uint64_t> refusals();
 
  private:
   Fleet(analytics::FleetLog& log, const core::Clock& clock,
@@ -124,6 +128,7 @@ class Fleet : public OperatorClient, public FleetView {
   RequestRouter router_;
   RunningJobs jobs_;
   LiveView view_;
+  Refusals refused_;
   std::deque<FleetEvent> events_;
   int64_t experiment_id_ = 0;
   bool shutting_down_ = false;

@@ -1,4 +1,5 @@
 // What a received wire message must satisfy before any handler sees it (idl/message_checks.h).
+#include <cstdint>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -54,11 +55,33 @@ TEST(MessageChecksTest, IdsAndTextsMustBeValidUtf8AndIdsBounded) {
 
 TEST(MessageChecksTest, SequenceNumbersMustGrowPerSender) {
   SequenceFilter filter;
-  EXPECT_TRUE(filter.Accept("r1", 5));
-  EXPECT_FALSE(filter.Accept("r1", 5));
-  EXPECT_FALSE(filter.Accept("r1", 4));
-  EXPECT_TRUE(filter.Accept("r2", 1));
-  EXPECT_TRUE(filter.Accept("r1", 6));
+  const uint64_t now = 1'800'000'000'000'000;  // microseconds since the epoch
+  EXPECT_EQ(filter.Check("r1", 5, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("r1", 5, now), SequenceCheck::kStale);
+  EXPECT_EQ(filter.Check("r1", 4, now), SequenceCheck::kStale);
+  EXPECT_EQ(filter.Check("r2", 1, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("r1", 6, now), SequenceCheck::kAccepted);
+}
+
+// A forged UINT64_MAX once made every later sample of its robot stale.
+TEST(MessageChecksTest, ASequenceNumberFarAheadIsRefusedAndDoesNotPoisonTheSender) {
+  SequenceFilter filter;
+  const uint64_t now = 1'800'000'000'000'000;
+  EXPECT_EQ(filter.Check("r1", now, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("r1", UINT64_MAX, now), SequenceCheck::kTooFarAhead);
+  EXPECT_EQ(filter.Check("r1", now + kMaxSequenceLeadUs + 1, now), SequenceCheck::kTooFarAhead);
+  EXPECT_EQ(filter.Check("r1", now + 1, now), SequenceCheck::kAccepted);
+  // A sender whose clock is a few minutes ahead is still heard.
+  EXPECT_EQ(filter.Check("r9", now + 5 * 60 * 1'000'000ull, now), SequenceCheck::kAccepted);
+}
+
+TEST(MessageChecksTest, MadeUpSendersCannotGrowTheFilterWithoutBound) {
+  SequenceFilter filter;
+  for (size_t i = 0; i < kMaxSenders; ++i) {
+    ASSERT_EQ(filter.Check("fake-" + std::to_string(i), 1, 1000), SequenceCheck::kAccepted);
+  }
+  EXPECT_EQ(filter.Check("one-more", 1, 1000), SequenceCheck::kTooManySenders);
+  EXPECT_EQ(filter.Check("fake-0", 2, 1000), SequenceCheck::kAccepted);  // known ones go on
 }
 
 }  // namespace

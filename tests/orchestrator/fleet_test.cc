@@ -205,6 +205,44 @@ TEST_F(FleetTest, ARobotWithdrawsOnlyItsOwnRequestAndTheAnswerCarriesTheOperator
   EXPECT_NEAR(delivered[0].decision_s, 2.5, 1e-9);
 }
 
+// What any participant on the domain could once send: reports for robots it is not, requests and
+// results for jobs nobody gave it. Each is refused, counted, and changes nothing.
+TEST_F(FleetTest, SamplesForJobsTheRobotDoesNotRunAreRefusedCountedAndChangeNothing) {
+  const auto robot = Robot("r1");
+  ASSERT_TRUE(JoinWithJob(*robot, "j1"));
+  const auto intruder = Robot("r2");  // never announced
+  idl::ActionReport action{};
+  action.job_id = "j1";
+  action.request_id = "r1/j1/1";
+  action.action_json = R"({"outcome": "succeeded", "planning_time_s": "a lot"})";
+  ASSERT_TRUE(intruder->Publish(action).ok());
+  ASSERT_TRUE(robot->Publish(Request("r1/j9/1", "j9")).ok());
+  idl::JobResult other{};
+  other.job_id = "j9";
+  other.result_json = R"({"success": true})";
+  ASSERT_TRUE(robot->Publish(other).ok());
+  idl::RobotStatus status{};
+  status.job_id = "j1";
+  status.state = core::RobotState::kPlanning;
+  ASSERT_TRUE(intruder->Publish(status).ok());
+  EXPECT_TRUE(log_.actions().empty());
+  EXPECT_FALSE(fleet_->NextRequest("op", 0.0).has_value());
+  EXPECT_TRUE(fleet_->IdleWorkers().empty()) << "a result for another job freed the robot";
+  const auto refused = fleet_->refusals();
+  EXPECT_EQ(refused.at("not_its_job"), 3u);  // the action, the request, the result
+  EXPECT_EQ(refused.at("unknown_robot"), 1u);
+  // r1's own report is recorded, even when it arrives after its job's result (the two topics are
+  // not ordered with each other); a planning time of the wrong type reads as none.
+  idl::JobResult done{};
+  done.job_id = "j1";
+  done.result_json = R"({"success": true})";
+  ASSERT_TRUE(robot->Publish(done).ok());
+  ASSERT_TRUE(robot->Publish(action).ok());
+  ASSERT_EQ(log_.actions().size(), 1u);
+  EXPECT_EQ(log_.actions()[0].planning_time_s, 0.0);
+  EXPECT_EQ(fleet_->IdleWorkers(), std::vector<std::string>{"r1"});
+}
+
 TEST_F(FleetTest, ALookAheadWaitsBehindWaitingRobotsUntilItsRobotComesToWaitForIt) {
   const auto robot = Robot("r1");
   ASSERT_TRUE(JoinWithJob(*robot, "j1"));

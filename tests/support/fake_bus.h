@@ -122,9 +122,16 @@ class FakeBus final : public idl::Bus {
       ++stats_.malformed;
       return;
     }
-    if (!s.sequence.Accept(m.header.robot_id, m.header.seq)) {
-      ++stats_.stale;
-      return;
+    const uint64_t now_us = static_cast<uint64_t>(wire_.clock_.NowNs() / 1000);
+    switch (s.sequence.Check(m.header.robot_id, m.header.seq, now_us)) {
+      case idl::SequenceCheck::kAccepted:
+        break;
+      case idl::SequenceCheck::kStale:
+        ++stats_.stale;
+        return;
+      default:
+        ++stats_.ahead;
+        return;
     }
     try {
       s.handler(m);

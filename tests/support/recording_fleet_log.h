@@ -59,7 +59,14 @@ class RecordingFleetLog final : public analytics::FleetLog {
     std::lock_guard<std::mutex> lock(mutex_);
     withdrawn_[id] = reason;
   }
-  void Action(const analytics::ActionRecord&) override {}
+  void Action(const analytics::ActionRecord& r) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    actions_.push_back(r);
+  }
+  std::vector<analytics::ActionRecord> actions() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return actions_;
+  }
   void Event(const analytics::EventRecord& r) override {
     std::lock_guard<std::mutex> lock(mutex_);
     events_.push_back(r);
@@ -67,6 +74,7 @@ class RecordingFleetLog final : public analytics::FleetLog {
 
  private:
   mutable std::mutex mutex_;
+  std::vector<analytics::ActionRecord> actions_;
   std::map<std::string, std::string> withdrawn_;
   std::map<std::string, std::string> answers_;
   std::vector<analytics::RequestCreatedRecord> created_;
