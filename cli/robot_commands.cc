@@ -1,8 +1,11 @@
-// guidefleet worker | twin: one robot on the fleet (simulated, or a real one over ROS 2 topics),
-// and the hardware twin that stands in for a real robot and its motion capture.
+// guidefleet worker | twin | estop: one robot on the fleet (simulated, or a real one over ROS 2
+// topics), the hardware twin that stands in for a real robot and its motion capture, and the
+// emergency stop of a real robot (latched: it reaches robots that join while it is pressed).
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include <fmt/format.h>
 #include <signal.h>
@@ -15,7 +18,9 @@
 #include <cli/positive.h>
 #include <cli/stop_signal.h>
 #include <hardware/ros2_link.h>
+#include <hardware/topics.h>
 #include <hardware/twin.h>
+#include <idl/ros2.h>
 #include <sim/builtin_scenes.h>
 #include <worker/node/worker_node.h>
 
@@ -144,6 +149,52 @@ int RunTwin(TwinArgs args) {
   return 0;
 }
 
+struct EstopArgs {
+  std::string ns;
+  bool release = false;
+  DdsArgs dds;
+  double hold_s = 0.0;  // 0: until Ctrl-C
+};
+
+// Presses (or releases) the stop on /NS/estop with a latched writer: its state reaches every
+// reader now and, for as long as this command runs, every robot link or twin that joins later.
+int RunEstop(const EstopArgs& args) {
+  CatchStopSignals();
+  auto node = idl::ros2::Node::Create(args.dds.Options());
+  if (!node.ok()) {
+    fmt::print(stderr, "guidefleet estop: {}\n", node.message());
+    return 1;
+  }
+  const hardware::RobotTopics topics{args.ns};
+  auto latched = (*node)->Advertise<idl::ros2::Bool>(topics.estop(), idl::ros2::Qos::kLatched);
+  if (!latched.ok()) {
+    fmt::print(stderr, "guidefleet estop: {}\n", latched.message());
+    return 1;
+  }
+  if (core::Status s = (*latched)->Publish({!args.release}); !s.ok()) {
+    fmt::print(stderr, "guidefleet estop: {}\n", s.message());
+    return 1;
+  }
+  // Readers that are up hear it within moments; say how many did.
+  (*latched)->WaitForSubscriptions(1, 2.0);
+  const int heard = (*latched)->MatchedSubscriptions();
+  fmt::print(stderr, "emergency stop on {} {} ({} readers now)\n", topics.estop(),
+             args.release ? "released" : "pressed", heard);
+  if (args.release) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let reliable delivery finish
+    return 0;
+  }
+  fmt::print(stderr,
+             "holding it for robots that join later; Ctrl-C ends the hold, robots stay halted "
+             "until `guidefleet estop --namespace {} --release`\n",
+             args.ns);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(args.hold_s);
+  while (!StopFlag() && (args.hold_s <= 0.0 || std::chrono::steady_clock::now() < end)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return 0;
+}
+
 }  // namespace
 
 void RegisterRobotCommands(CLI::App& root, int& exit_code) {
@@ -246,6 +297,16 @@ void RegisterRobotCommands(CLI::App& root, int& exit_code) {
     t->options.max_angular_rad_s = t->options.max_linear_m_s;
     exit_code = RunTwin(*t);
   });
+
+  auto e = std::make_shared<EstopArgs>();
+  CLI::App* estop = root.add_subcommand(
+      "estop", "Press (and hold, latched) or release a real robot's emergency stop on /NS/estop");
+  estop->add_option("--namespace", e->ns, "The robot's ROS 2 namespace NS")->required();
+  estop->add_flag("--release", e->release, "Release the stop instead of pressing it");
+  estop->add_option("--hold", e->hold_s, "Hold the latch this many seconds (default: until Ctrl-C)")
+      ->check(CLI::NonNegativeNumber);
+  e->dds.Register(*estop, "ROS 2 domain (ROS_DOMAIN_ID)");
+  estop->callback([e, &exit_code] { exit_code = RunEstop(*e); });
 }
 
 }  // namespace gf::cli

@@ -45,21 +45,23 @@ core::Result<std::unique_ptr<Ros2Link>> Ros2Link::Create(const Ros2Options& opti
   if (!setup.ok()) return setup.status();
   link->setup_ = std::move(setup).value();
   Ros2Link* self = link.get();
-  if (auto s = link->node_->Subscribe<idl::ros2::Bool>(
-          link->topics_.estop(), idl::ros2::Qos::kDefault,
-          [self](const idl::ros2::Bool& m) {
-            if (m.data == self->halted_) return;
-            if (m.data) {
-              self->halted_ = true;  // first: Command sends nothing from here on
-              self->Stop();
-              spdlog::warn("emergency stop on {}: robot halted", self->topics_.estop());
-            } else {
-              self->halted_ = false;
-              spdlog::info("emergency stop released on {}", self->topics_.estop());
-            }
-          });
-      !s.ok())
-    return s;
+  // Pressed or released, on any writer's word: a latched one (transient local) also reaches a
+  // link made while the stop is pressed, which then starts halted.
+  auto on_estop = [self](const idl::ros2::Bool& m) {
+    // Halted first (Command sends nothing from here on), once however many readers hear it.
+    if (self->halted_.exchange(m.data) == m.data) return;
+    if (m.data) {
+      self->Stop();
+      spdlog::warn("emergency stop on {}: robot halted", self->topics_.estop());
+    } else {
+      spdlog::info("emergency stop released on {}", self->topics_.estop());
+    }
+  };
+  for (idl::ros2::Qos qos : {idl::ros2::Qos::kDefault, idl::ros2::Qos::kLatched}) {
+    if (auto s = link->node_->Subscribe<idl::ros2::Bool>(link->topics_.estop(), qos, on_estop);
+        !s.ok())
+      return s;
+  }
   if (auto s = link->Track({std::string(kEndEffectorBody)}); !s.ok()) return s;
   return link;
 }

@@ -71,19 +71,19 @@ core::Result<std::unique_ptr<Twin>> Twin::Create(const TwinOptions& options) {
         self->command_s_ = core::WallSeconds();
         ++self->stats_.commands;
       });
-  if (s.ok()) {
-    s = twin->node_->Subscribe<idl::ros2::Bool>(
-        twin->topics_.estop(), Qos::kSensorData, [self](const idl::ros2::Bool& m) {
-          if (m.data == self->halted_) return;
-          self->halted_ = m.data;
-          if (m.data) {
-            const std::lock_guard<std::mutex> lock(self->mutex_);
-            ++self->stats_.estops;
-            spdlog::warn("emergency stop: halted");
-          } else {
-            spdlog::info("emergency stop released");
-          }
-        });
+  // Any writer's stop, and a latched one pressed before the twin started.
+  auto on_estop = [self](const idl::ros2::Bool& m) {
+    if (self->halted_.exchange(m.data) == m.data) return;  // once, whichever reader hears it
+    if (m.data) {
+      const std::lock_guard<std::mutex> lock(self->mutex_);
+      ++self->stats_.estops;
+      spdlog::warn("emergency stop: halted");
+    } else {
+      spdlog::info("emergency stop released");
+    }
+  };
+  for (Qos qos : {Qos::kSensorData, Qos::kLatched}) {
+    if (s.ok()) s = twin->node_->Subscribe<idl::ros2::Bool>(twin->topics_.estop(), qos, on_estop);
   }
   if (s.ok()) {
     s = twin->node_->Subscribe<idl::ros2::String>(

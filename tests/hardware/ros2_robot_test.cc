@@ -6,6 +6,7 @@
 #include <tests/hardware/twin_harness.h>
 
 #include <hardware/ros2_link.h>
+#include <hardware/topics.h>
 #include <sim/physics_settings.h>
 
 namespace gf::hardware {
@@ -125,6 +126,30 @@ TEST(Ros2RobotTest, ARobotThatCannotFollowThePlanIsStoppedForDeviating) {
   // 5 cm off after about 0.6 s (0.1 m/s asked, 0.02 m/s done): stopped long before the end.
   ASSERT_FALSE(e.robot_path.empty());
   EXPECT_LT(e.robot_path.back().x() - twin.options_.scene.robot.x, 0.03);
+}
+
+// A latched (transient-local) stop pressed before the robot's link exists reaches it when it
+// joins: the worker starts halted. A plain release from any writer frees it.
+TEST(Ros2RobotTest, ALinkMadeWhileALatchedEmergencyStopIsPressedStartsHalted) {
+  TwinHarness twin;
+  auto latched =
+      twin.node_->Advertise<idl::ros2::Bool>(RobotTopics{"t1"}.estop(), idl::ros2::Qos::kLatched);
+  ASSERT_TRUE(latched.ok()) << latched.message();
+  ASSERT_TRUE((*latched)->Publish({true}).ok());
+  for (int k = 0; k < 250 && !twin.twin_->halted(); ++k) SleepS(0.02);
+  EXPECT_TRUE(twin.twin_->halted());
+  Ros2Options o;
+  o.ns = "t1";
+  o.dds = twin.options_.dds;
+  auto link = Ros2Link::Create(o);
+  ASSERT_TRUE(link.ok()) << link.message();
+  for (int k = 0; k < 250 && !(*link)->halted(); ++k) SleepS(0.02);
+  EXPECT_TRUE((*link)->halted()) << "a link made while the stop was pressed never heard it";
+  EXPECT_TRUE((*link)->Health().halted);
+  ASSERT_TRUE(twin.estop_->Publish({false}).ok());
+  for (int k = 0; k < 250 && (*link)->halted(); ++k) SleepS(0.02);
+  EXPECT_FALSE((*link)->halted());
+  EXPECT_FALSE(twin.twin_->halted());
 }
 
 TEST(Ros2RobotTest, ActivationGivesUpWhenCancelled) {
