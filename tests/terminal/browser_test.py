@@ -360,7 +360,9 @@ class TerminalInTheBrowser(unittest.TestCase):
             return get_json(self.url + "reports.json", self.tokens["cli"], timeout=30)
         # The recorder writes in batches: give the answers above a moment to land.
         live = wait_for("the answers in the live report", lambda: (lambda r: (
-            sum(o["answered"] for o in r["operators"]) >= 3 and r))(report()), 10, 0.5)
+            sum(o["answered"] for o in r["operators"]) >= 3 and
+            {"first", "cli"} <= {o["operator_id"] for o in r["operators"]} and r))(report()),
+            10, 0.5)
         self.assertEqual(len(live["robots"]), 4)  # every robot has states recorded by now
         self.assertEqual({o["operator_id"] for o in live["operators"]} & {"first", "cli"},
                          {"first", "cli"})
