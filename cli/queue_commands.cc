@@ -25,6 +25,7 @@ struct Endpoint {
   std::string token;
   std::string token_file;  // empty: terminal::DefaultTokenFile(port)
   std::string operator_id;
+  std::string tls_ca;  // https, verified against this authority
   void Register(CLI::App& app) {
     app.add_option("--host", host, "Where the orchestrator's terminal listens")
         ->capture_default_str();
@@ -37,6 +38,10 @@ struct Endpoint {
                    "terminal-PORT.json)");
     app.add_option("--operator", operator_id,
                    "Whose token to use from the token file (default: its first operator)");
+    app.add_option("--tls-ca", tls_ca,
+                   "Speak https, trusting this authority's certificates (lab-ca.pem of "
+                   "`guidefleet security tls`)")
+        ->check(CLI::ExistingFile);
   }
   // The token to present; fails with the reason when there is none.
   core::Result<std::string> Token() const {
@@ -48,7 +53,13 @@ struct Endpoint {
                                          const std::string& body = "") const {
     auto t = Token();
     if (!t.ok()) return t.status();
-    return terminal::HttpCall(host, port, method, target, body, 10.0, terminal::BearerToken(*t));
+    auto reply = terminal::HttpCall(host, port, method, target, body, 10.0,
+                                    terminal::BearerToken(*t), {!tls_ca.empty(), tls_ca});
+    if (!reply.ok() && tls_ca.empty()) {
+      return core::Status::Error(reply.message() +
+                                 " (if the terminal speaks https, give --tls-ca FILE)");
+    }
+    return reply;
   }
 };
 

@@ -25,7 +25,7 @@ forbid() {
   fi
 }
 
-modules="core sim worker hardware idl operator_queue orchestrator analytics reports terminal cli bench"
+modules="core sim worker hardware idl operator_queue orchestrator analytics reports security terminal cli bench"
 others() { for m in $modules; do [ "$m" != "$1" ] && [ -d "$m" ] && echo "$m"; done; }
 
 forbid "only sim/ calls MuJoCo" 'mujoco/' $(others sim)
@@ -52,6 +52,9 @@ forbid "terminal sits on the orchestrator's interfaces only" '(sim|worker|hardwa
 forbid "the modules below the terminal never include it" 'terminal/' core sim worker hardware idl operator_queue orchestrator analytics reports
 forbid "reports read the database only" '(sim|worker|hardware|idl|operator_queue|orchestrator|terminal)/' reports
 forbid "the modules below the reports never include them" 'reports/' core sim worker hardware idl operator_queue orchestrator analytics terminal
+forbid "only security/ makes certificates (OpenSSL); terminal/ speaks TLS through Beast" 'openssl/' $(others security | grep -v '^terminal$')
+forbid "security depends on core only" '(sim|worker|hardware|idl|operator_queue|orchestrator|analytics|reports|terminal|cli)/' security
+forbid "the modules below the CLI never include security" 'security/' core sim worker hardware idl operator_queue orchestrator analytics reports terminal
 # No source file includes another .cc file.
 if grep -rnE --include='*.h' --include='*.cc' '^#include [<"].*\.cc[>"]' $modules tests 2>/dev/null; then
   echo "violation: a .cc file is included"

@@ -1,9 +1,9 @@
 gf_add_test(NAME terminal_tests LABELS unit
   SOURCES snapshot_and_commands_test.cc server_test.cc page_hands_test.cc access_test.cc
-          hostile_client_test.cc
-  LIBS gf_terminal)
+          hostile_client_test.cc tls_test.cc
+  LIBS gf_terminal gf_security)
 # As in terminal/: GCC 12 -O3 warns inside Boost.Asio 1.74's scheduler.
-set_source_files_properties(server_test.cc hostile_client_test.cc PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+set_source_files_properties(server_test.cc hostile_client_test.cc tls_test.cc PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 
 # The page in a real headless Chromium against a real `guidefleet serve` with four workers.
 add_test(NAME terminal.BrowserTest

@@ -401,6 +401,7 @@ class TerminalInTheBrowser(unittest.TestCase):
 
         evil = http.server.HTTPServer(("127.0.0.1", free_port()), Evil)
         threading.Thread(target=evil.serve_forever, daemon=True).start()
+        self.addCleanup(evil.server_close)
         self.addCleanup(evil.shutdown)
         before = self.fetch_snapshot()["policy"]
         attacker = browser()

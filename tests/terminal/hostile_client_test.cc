@@ -231,7 +231,7 @@ TEST_F(HostileClientTest, ARefusedStartIsClear) {
   ASSERT_FALSE(no_token.ok());
   EXPECT_THAT(no_token.message(), HasSubstr("no access token"));
   TerminalOptions wide;
-  wide.bind = "0.0.0.0";
+  wide.bind = "192.0.2.1";  // RFC 5737: refused before any bind
   wide.port = 0;
   wide.tokens = {{kAlice, {"alice", true}}};
   auto plain = TerminalServer::Start(wide, fleet, fleet);
