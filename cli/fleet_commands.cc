@@ -1,7 +1,5 @@
 // guidefleet run | serve | submit: the fleet over DDS.
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
@@ -26,6 +24,7 @@
 #include <operator_queue/policy.h>
 #include <orchestrator/automatic_operator.h>
 #include <orchestrator/experiment_runner.h>
+#include <orchestrator/jobs_file.h>
 #include <orchestrator/local_workers.h>
 #include <orchestrator/service.h>
 #include <reports/report_html.h>
@@ -350,65 +349,7 @@ struct SubmitArgs {
   std::string db = "guidefleet.db";
 };
 
-// One job to submit: a scene and what to run it with.
-struct Submission {
-  std::string scene;
-  orchestrator::JobSettings settings;
-  uint64_t seed = 1;
-};
-
-// A jobs file: [{"scene": "FILE or builtin:NAME", "guidance": "operator", "planner": "rrt",
-// "time_limit_s": 300, "push_time_limit_s": 10, "budget_clock": "wall", "physics": "fast",
-// "seed": 1}, ...]; fields
-// other than "scene" default to the command line's. Relative scenes resolve against the file.
-core::Result<std::vector<Submission>> ReadJobsFile(const std::string& path,
-                                                   const Submission& defaults) {
-  std::ifstream in(path);
-  if (!in) return core::Status::Error(path + ": cannot read the jobs file");
-  const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
-  if (!doc.is_array()) return core::Status::Error(path + ": expected a JSON list of jobs");
-  std::vector<Submission> out;
-  const std::filesystem::path base = std::filesystem::absolute(path).parent_path();
-  for (size_t i = 0; i < doc.size(); ++i) {
-    const nlohmann::json& j = doc[i];
-    const std::string at = path + ": [" + std::to_string(i) + "]";
-    if (!j.is_object() || !j.contains("scene") || !j["scene"].is_string()) {
-      return core::Status::Error(at + ": expected an object with \"scene\"");
-    }
-    Submission s = defaults;
-    s.scene = j["scene"].get<std::string>();
-    if (!s.scene.starts_with(sim::kBuiltinPrefix) && std::filesystem::path(s.scene).is_relative()) {
-      s.scene = (base / s.scene).string();
-    }
-    // An enum by name from the job's `key`, or the default; a bad name is refused with the list.
-    auto name = [&](const char* key, auto& field, const auto& names) -> core::Status {
-      if (!j.contains(key)) return core::Status::Ok();
-      const auto value = j[key].is_string() ? names.Parse(j[key].get<std::string>()) : std::nullopt;
-      if (!value) {
-        return core::Status::Error(at + ": " + key + ": " + j[key].dump() + " is not one of " +
-                                   names.List());
-      }
-      field = *value;
-      return core::Status::Ok();
-    };
-    for (const core::Status& st :
-         {name("guidance", s.settings.guidance, core::kJobGuidanceNames),
-          name("planner", s.settings.planner, core::kPlannerNames),
-          name("budget_clock", s.settings.budget_clock, core::kBudgetClockNames),
-          name("physics", s.settings.physics, core::kPhysicsNames)}) {
-      if (!st.ok()) return st;
-    }
-    try {
-      s.settings.time_limit_s = j.value("time_limit_s", s.settings.time_limit_s);
-      s.settings.push_time_limit_s = j.value("push_time_limit_s", s.settings.push_time_limit_s);
-      s.seed = j.value("seed", s.seed);
-    } catch (const nlohmann::json::exception& e) {
-      return core::Status::Error(at + ": " + e.what());
-    }
-    out.push_back(s);
-  }
-  return out;
-}
+using orchestrator::Submission;
 
 int RunSubmit(const SubmitArgs& args) {
   const Submission defaults{
@@ -424,7 +365,7 @@ int RunSubmit(const SubmitArgs& args) {
     submissions.push_back(s);
   }
   if (!args.jobs_file.empty()) {
-    auto more = ReadJobsFile(args.jobs_file, defaults);
+    auto more = orchestrator::ReadJobsFile(args.jobs_file, defaults);
     if (!more.ok()) {
       fmt::print(stderr, "{}\n", more.message());
       return 2;

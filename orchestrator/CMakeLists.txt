@@ -6,6 +6,7 @@ add_library(gf_orchestrator
   automatic_operator.cc
   dispatcher.cc
   experiment.cc
+  jobs_file.cc
   experiment_runner.cc
   answer_check.cc
   fleet.cc
