@@ -408,7 +408,7 @@ struct DdsBus::Impl {
   void Log(const char* what, const char* topic, const std::string& robot) {
     const uint64_t n = malformed + stale + ahead;
     if (n <= 20 || n % 100 == 0)
-      spdlog::warn("dropped a {} sample on {} from '{}'", what, topic, robot);
+      spdlog::warn("dropped a {} sample on {} from '{}'", what, topic, Printable(robot));
   }
 };
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 
@@ -20,13 +21,37 @@ bool Text(std::initializer_list<const std::string*> texts) {
   return true;
 }
 
+// Ids are names: besides valid UTF-8, no control characters (a newline or an escape sequence in
+// an id would forge lines in logs and terminals).
 bool IdOk(const std::string& id) {
-  return !id.empty() && id.size() <= kMaxIdLength && ValidUtf8(id);
+  const bool plain = std::none_of(id.begin(), id.end(), [](char c) {
+    const auto b = static_cast<unsigned char>(c);
+    return b < 0x20 || b == 0x7F;
+  });
+  return !id.empty() && id.size() <= kMaxIdLength && plain && ValidUtf8(id);
 }
 
 bool HeaderOk(const MessageHeader& h) { return IdOk(h.robot_id) && h.seq != 0; }
 
 }  // namespace
+
+std::string Printable(std::string_view text, size_t max_bytes) {
+  std::string out;
+  size_t i = 0;
+  for (; i < text.size() && out.size() < max_bytes; ++i) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    if (b >= 0x20 && b < 0x7F && b != '\\') {
+      out.push_back(static_cast<char>(b));
+    } else {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out.push_back(kHex[b >> 4]);
+      out.push_back(kHex[b & 0xF]);
+    }
+  }
+  if (i < text.size()) out += "...";
+  return out;
+}
 
 bool ValidUtf8(std::string_view text) {
   size_t i = 0;

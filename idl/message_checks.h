@@ -1,6 +1,7 @@
 // What makes a received wire message acceptable, shared by every Bus (idl/bus.h) so that the real
 // DDS bus and the tests' fake drop the same samples.
-// - WellFormed: the header has a robot id (non-empty, at most kMaxIdLength bytes) and a sequence
+// - WellFormed: the header has a robot id (non-empty, at most kMaxIdLength bytes, no control
+//   characters) and a sequence
 //   number; ids the message carries are present and bounded; every string is valid UTF-8 (what
 //   arrives is shown in pages and written as JSON); its numbers are finite; the fields
 //   that give it meaning are set (a job's time limits positive, an answer's object for a push,
@@ -23,6 +24,11 @@ inline constexpr size_t kMaxIdLength = 256;
 
 // Whether `text` is well-formed UTF-8 (no overlong forms, no surrogates, nothing above U+10FFFF).
 bool ValidUtf8(std::string_view text);
+
+// `text` for a log line, whatever it holds: printable ASCII as it is, every other byte (and the
+// backslash) as \xHH, at most about `max_bytes` long. For what a sample that failed the checks
+// said about itself.
+std::string Printable(std::string_view text, size_t max_bytes = 80);
 
 bool WellFormed(const WorkerAnnouncement& m);
 bool WellFormed(const JobAssignment& m);

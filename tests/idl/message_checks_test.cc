@@ -75,6 +75,21 @@ TEST(MessageChecksTest, ASequenceNumberFarAheadIsRefusedAndDoesNotPoisonTheSende
   EXPECT_EQ(filter.Check("r9", now + 5 * 60 * 1'000'000ull, now), SequenceCheck::kAccepted);
 }
 
+// A newline or an escape sequence in an id would forge lines in logs and terminals.
+TEST(MessageChecksTest, IdsHoldNoControlCharactersAndLogsShowWhatAnyTextHeld) {
+  RobotStatus status{};
+  status.header.seq = 1;
+  for (const char* bad : {"r1\n[info] worker r9 joined", "r1\x1b[2J", "r\x7f", "r\t1"}) {
+    status.header.robot_id = bad;
+    EXPECT_FALSE(WellFormed(status)) << Printable(bad);
+  }
+  status.header.robot_id = "r-1.b_2 \xc3\xa9";  // spaces and non-ASCII letters are fine
+  EXPECT_TRUE(WellFormed(status));
+  EXPECT_EQ(Printable("r\xff\n\\ok"), "r\\xff\\x0a\\x5cok");
+  EXPECT_EQ(Printable(std::string(100, 'a'), 10), std::string(10, 'a') + "...");
+  EXPECT_EQ(Printable("abc", 3), "abc");
+}
+
 TEST(MessageChecksTest, MadeUpSendersCannotGrowTheFilterWithoutBound) {
   SequenceFilter filter;
   for (size_t i = 0; i < kMaxSenders; ++i) {
