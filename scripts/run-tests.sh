@@ -5,3 +5,8 @@ cd "$(dirname "$0")/.."
 ./scripts/setup.sh --tests
 echo "==> ctest"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+# The fast tests again under AddressSanitizer + UndefinedBehaviorSanitizer, the fuzz targets for
+# a bounded time, and ThreadSanitizer on the fleet, queue and terminal tests (clang builds of
+# their own: build-sanitize/, build-tsan/).
+./scripts/run-sanitized-tests.sh address
+./scripts/run-sanitized-tests.sh thread

@@ -18,9 +18,11 @@ packages=(
   libgtest-dev libgmock-dev
 )
 # The browser tests of the operator terminal: headless Chromium driven through chromedriver; the
-# format and clang-tidy checks (tests/architecture/).
+# format and clang-tidy checks (tests/architecture/); clang and its sanitizer and libFuzzer
+# runtimes for the sanitized tests and the fuzz targets (scripts/run-sanitized-tests.sh).
 if [ "${1:-}" = "--tests" ]; then
-  packages+=(chromium chromium-driver python3 python3-selenium clang-format clang-tidy)
+  packages+=(chromium chromium-driver python3 python3-selenium clang-format clang-tidy
+             clang libclang-rt-14-dev)
 fi
 
 missing=()
