@@ -19,8 +19,16 @@ core::Status LocalWorkers::Spawn(std::vector<std::string> args) {
   std::vector<char*> argv = {exe_.data()};
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // The worker gets stdin, stdout and stderr and nothing else of ours: not the terminal's
+  // listening socket, not the orchestrator's DDS sockets, not the database (descriptors that
+  // lack close-on-exec would otherwise be inherited, and a worker would hold our ports).
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addclosefrom_np(&actions, 3);
   pid_t pid = 0;
-  if (posix_spawn(&pid, exe_.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+  const int spawned = posix_spawn(&pid, exe_.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0)
     return core::Status::Error("cannot start " + exe_ + " (" +
                                fmt::format("{}", fmt::join(args, " ")) + ")");
   pids_.push_back(pid);

@@ -50,6 +50,26 @@ def http(port, raw, timeout=5.0):
         return data.decode("utf-8", "replace")
 
 
+def holders_of_listening_port(port):
+    """The pids whose descriptors hold the TCP socket listening on 127.0.0.1:port (from /proc)."""
+    inodes = set()
+    with open("/proc/net/tcp") as f:
+        for line in f.readlines()[1:]:
+            fields = line.split()
+            if fields[1] == f"0100007F:{port:04X}" and fields[3] == "0A":
+                inodes.add(fields[9])
+    holders = set()
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            for fd in os.listdir(f"/proc/{pid}/fd"):
+                link = os.readlink(f"/proc/{pid}/fd/{fd}")
+                if link.startswith("socket:[") and link[8:-1] in inodes:
+                    holders.add(int(pid))
+        except OSError:
+            pass
+    return holders
+
+
 def status_of(reply):
     parts = reply.split(" ", 2)
     return int(parts[1]) if len(parts) > 1 and parts[1].isdigit() else 0
@@ -140,6 +160,8 @@ class HostileClients(unittest.TestCase):
         base = f"http://127.0.0.1:{port}/"
         snapshot = lambda: get_json(base + "api/snapshot", token)  # noqa: E731
         wait_for("the worker", lambda: len((snapshot() or {}).get("robots", [])) == 1, 60)
+        # The worker serve started inherits none of its descriptors: only serve holds its port.
+        self.assertEqual(holders_of_listening_port(port), {serve.pid})
         scene = os.path.join(SOURCE, "scenes", "quick", "quick-1.json")
         subprocess.run([BINARY, "submit", "--db", db, scene, "--time-limit", "120"], check=True,
                        stdout=subprocess.DEVNULL)
