@@ -1,4 +1,6 @@
 #include <chrono>
+#include <exception>
+#include <string>
 
 #include <spdlog/spdlog.h>
 
@@ -28,7 +30,14 @@ void AutomaticOperator::Loop() {
     if (!request) continue;
     if (core::Status claimed = client_.Claim(request->request_id, id_); !claimed.ok()) continue;
     const double started = core::WallSeconds();
-    core::Result<AutomaticDecision> decision = decide_(*request);
+    // The thread's top level: a decision that throws (on an observation from the wire, say) is
+    // that request's failure, answered as one that cannot be decided; the operator goes on.
+    core::Result<AutomaticDecision> decision = core::Status::Error("no decision");
+    try {
+      decision = decide_(*request);
+    } catch (const std::exception& e) {
+      decision = core::Status::Error(std::string("the decision failed: ") + e.what());
+    }
     if (!decision.ok()) {
       spdlog::error("operator {}: cannot decide on {}: {}; answering reach", id_,
                     request->request_id, decision.message());

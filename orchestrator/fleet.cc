@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -7,6 +9,11 @@
 #include <orchestrator/fleet.h>
 
 namespace gf::orchestrator {
+namespace {
+
+constexpr double kMaxTimeLeft_s = 365.0 * 24 * 3600;
+
+}  // namespace
 
 core::Result<std::unique_ptr<Fleet>> Fleet::Create(std::unique_ptr<idl::Bus> bus,
                                                    analytics::FleetLog& log,
@@ -144,7 +151,11 @@ void Fleet::OnRequest(const idl::GuidanceRequest& m) {
   r.created_ns = m.header.stamp_ns;
   const JobOrder* order = jobs_.Find(m.job_id);
   if (order != nullptr && order->settings.budget_clock == core::BudgetClock::kWall) {
-    r.deadline_ns = r.created_ns + static_cast<int64_t>(m.time_left_s * 1e9);
+    // Time left and stamp come from the wire: bounded (no budget is longer than a year) and
+    // added without overflow.
+    const double left_s = std::clamp(m.time_left_s, 0.0, kMaxTimeLeft_s);
+    if (__builtin_add_overflow(r.created_ns, static_cast<int64_t>(left_s * 1e9), &r.deadline_ns))
+      r.deadline_ns = std::numeric_limits<int64_t>::max();
   }
   if (core::Status s = router_.Add(r); !s.ok()) {
     spdlog::warn("{}", s.message());

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <fuzzer/FuzzedDataProvider.h>
+#include <spdlog/spdlog.h>
 
 #include <orchestrator/fleet.h>
 #include <sim/builtin_scenes.h>
@@ -46,6 +47,11 @@ double Number(FuzzedDataProvider& in) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static const bool quiet = [] {
+    spdlog::set_level(spdlog::level::off);  // the fleet logs what it refuses: millions of lines
+    return true;
+  }();
+  (void)quiet;
   static const core::Scene kScene = *sim::LoadSceneSpec("builtin:paper-s1");
   static const std::string kSceneJson = sim::WriteSceneJson(kScene);
   FuzzedDataProvider in(data, size);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -327,6 +328,38 @@ TEST_F(FleetTest, TwoOperatorsSharingTheQueueAnswerEachRequestOnce) {
   std::lock_guard<std::mutex> lock(mutex);
   EXPECT_EQ(answers.size(), 12u);
   for (const auto& [id, n] : answers) EXPECT_EQ(n, 1) << id;
+}
+
+// A decision that throws (on an observation from the wire, say) is answered as one that cannot
+// be decided; the operator's thread goes on to the next request instead of ending the process.
+TEST_F(FleetTest, AnAutomaticOperatorWhoseDecisionThrowsGoesOn) {
+  std::vector<idl::GuidanceAnswer> delivered;
+  std::mutex mutex;
+  auto robot = wire_.Join("r1");
+  robot->Subscribe([&](const idl::GuidanceAnswer& a) {
+    std::lock_guard<std::mutex> lock(mutex);
+    delivered.push_back(a);
+  });
+  ASSERT_TRUE(robot->Start().ok());
+  ASSERT_TRUE(JoinWithJob(*robot, "j1"));
+  auto throws = [](const operator_queue::Request& r) -> core::Result<AutomaticDecision> {
+    if (r.request_id == "r1/j1/1") throw std::runtime_error("a malformed observation");
+    return AutomaticDecision{OperatorAnswer{true, "", 0.0, 0.0}, 0.0};
+  };
+  {
+    AutomaticOperator op(*fleet_, "op", throws, 0.0);
+    ASSERT_TRUE(robot->Publish(Request("r1/j1/1", "j1")).ok());
+    ASSERT_TRUE(robot->Publish(Request("r1/j1/2", "j1")).ok());
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (op.answered() < 2 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_EQ(op.answered(), 2);
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_EQ(delivered.size(), 2u);
+  EXPECT_EQ(delivered[0].request_id, "r1/j1/1");
+  EXPECT_TRUE(delivered[0].reach);  // the one that could not be decided: reach, as on an error
 }
 
 }  // namespace
