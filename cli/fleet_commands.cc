@@ -152,6 +152,21 @@ struct Session {
     const std::lock_guard<std::mutex> lock(print);
     fmt::print(stderr, "{}\n", line);
   }
+
+  // What the wire refused during the session, said once at its end (nothing when nothing was).
+  ~Session() {
+    if (!fleet) return;
+    const idl::BusStats bus = fleet->bus_stats();
+    std::string parts;
+    auto add = [&](const std::string& kind, uint64_t n) {
+      if (n > 0) parts += (parts.empty() ? "" : ", ") + fmt::format("{} {}", kind, n);
+    };
+    add("malformed", bus.malformed);
+    add("stale", bus.stale);
+    add("implausible", bus.ahead);
+    for (const auto& [kind, n] : fleet->refusals()) add(kind, n);
+    if (!parts.empty()) fmt::print(stderr, "the wire: refused samples ({})\n", parts);
+  }
 };
 
 // Opens a session, or prints why not and returns the exit code in `exit_code`.

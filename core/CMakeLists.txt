@@ -9,6 +9,7 @@ add_library(gf_core
   high_level_action.cc
   pose2.cc
   random.cc
+  replace_file.cc
   robot_geometry.cc
   scene.cc
   statistics.cc

@@ -5,11 +5,11 @@
 #include <fstream>
 #include <sstream>
 
-#include <fcntl.h>
 #include <nlohmann/json.hpp>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <core/replace_file.h>
 #include <terminal/token_file.h>
 
 namespace gf::terminal {
@@ -58,20 +58,7 @@ core::Status WriteTokenFile(const std::string& path, const std::string& url,
     doc["tokens"].push_back(
         {{"operator", grant.operator_id}, {"answers", grant.answers}, {"token", token}});
   }
-  const std::string text = doc.dump(2) + "\n";
-  const std::string temp = path + ".new";
-  unlink(temp.c_str());
-  const int fd = open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
-  if (fd < 0) return core::Status::Error("cannot write " + temp + ": " + std::strerror(errno));
-  const bool written = fchmod(fd, 0600) == 0 &&
-                       write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-  const bool closed = close(fd) == 0;
-  if (!written || !closed || rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    unlink(temp.c_str());
-    return core::Status::Error("cannot write " + path + ": " + why);
-  }
-  return core::Status::Ok();
+  return core::ReplaceFile(path, doc.dump(2) + "\n", 0600);
 }
 
 core::Result<std::string> ReadTokenFile(const std::string& path, const std::string& operator_id) {

@@ -264,8 +264,10 @@ class HostileClients(unittest.TestCase):
         self.assertNotIn(b"\xff", out, "an invalid byte reached the log")
         out = out.decode()
         summary = [line for line in out.splitlines() if "refused" in line and "requests (" in line]
+        wire = [line for line in out.splitlines() if line.startswith("the wire: refused")]
+        self.assertTrue(wire and "malformed" in wire[-1], "the worker with a bad id went unseen")
         print(f"\n{len(tried)} attacks tried, {len(tried)} refused, 0 crashes; serve says: "
-              f"{summary[-1] if summary else '(no summary)'}")
+              f"{summary[-1] if summary else '(no summary)'}; {wire[-1]}")
         for name, got in tried.items():
             print(f"  {name}: {got}")
 
