@@ -92,8 +92,11 @@ core::Result<KeyAndCertificate> MakeCertificate(const CertificateRequest& reques
   bool ok = AddExtension(cert.get(), signer_cert, NID_subject_key_identifier, "hash") &&
             AddExtension(cert.get(), signer_cert, NID_authority_key_identifier, "keyid:always");
   if (request.authority) {
+    // digitalSignature too: a DDS permissions authority signs the governance and permissions
+    // documents itself (S/MIME), as DDS Security expects.
     ok = ok && AddExtension(cert.get(), signer_cert, NID_basic_constraints, "critical,CA:TRUE") &&
-         AddExtension(cert.get(), signer_cert, NID_key_usage, "critical,keyCertSign,cRLSign");
+         AddExtension(cert.get(), signer_cert, NID_key_usage,
+                      "critical,keyCertSign,cRLSign,digitalSignature");
   } else {
     ok = ok && AddExtension(cert.get(), signer_cert, NID_basic_constraints, "critical,CA:FALSE") &&
          AddExtension(cert.get(), signer_cert, NID_key_usage, "critical,digitalSignature") &&

@@ -1,0 +1,154 @@
+#include <ctime>
+#include <memory>
+
+#include <fmt/format.h>
+#include <openssl/bio.h>
+#include <openssl/err.h>
+#include <openssl/pem.h>
+#include <openssl/pkcs7.h>
+#include <openssl/x509.h>
+
+#include <security/dds_documents.h>
+
+namespace gf::security {
+namespace {
+
+template <typename T, void (*Free)(T*)>
+struct Deleter {
+  void operator()(T* p) const { Free(p); }
+};
+using Bio = std::unique_ptr<BIO, Deleter<BIO, BIO_free_all>>;
+using Cert = std::unique_ptr<X509, Deleter<X509, X509_free>>;
+using Key = std::unique_ptr<EVP_PKEY, Deleter<EVP_PKEY, EVP_PKEY_free>>;
+using Pkcs7 = std::unique_ptr<PKCS7, Deleter<PKCS7, PKCS7_free>>;
+
+constexpr const char* kDomains = "<domains><id_range><min>0</min><max>230</max></id_range></domains>";
+
+// XML text content: guidefleet's names are plain, but a subject may hold anything.
+std::string Escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      default:
+        out.push_back(c);
+    }
+  }
+  return out;
+}
+
+std::string Iso8601(std::chrono::system_clock::time_point t) {
+  const std::time_t s = std::chrono::system_clock::to_time_t(t);
+  std::tm utc{};
+  gmtime_r(&s, &utc);
+  char text[32] = {};
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &utc);
+  return text;
+}
+
+std::string Criteria(const char* kind, const std::vector<std::string>& topics,
+                     const std::vector<std::string>& partitions) {
+  if (topics.empty()) return "";
+  std::string out = fmt::format("        <{}>\n          <topics>\n", kind);
+  for (const std::string& t : topics) out += "            <topic>" + Escaped(t) + "</topic>\n";
+  out += "          </topics>\n          <partitions>\n";
+  for (const std::string& p : partitions)
+    out += "            <partition>" + Escaped(p) + "</partition>\n";
+  out += fmt::format("          </partitions>\n        </{}>\n", kind);
+  return out;
+}
+
+core::Status Failed(const std::string& what) {
+  char reason[256] = "no reason given";
+  if (const unsigned long e = ERR_get_error(); e != 0) ERR_error_string_n(e, reason, sizeof reason);
+  ERR_clear_error();
+  return core::Status::Error("S/MIME: cannot " + what + ": " + reason);
+}
+
+}  // namespace
+
+std::string GovernanceXml() {
+  return fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
+  <domain_access_rules>
+    <domain_rule>
+      {}
+      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
+      <enable_join_access_control>true</enable_join_access_control>
+      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
+      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
+      <rtps_protection_kind>NONE</rtps_protection_kind>
+      <topic_access_rules>
+        <topic_rule>
+          <topic_expression>*</topic_expression>
+          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <data_protection_kind>ENCRYPT</data_protection_kind>
+        </topic_rule>
+      </topic_access_rules>
+    </domain_rule>
+  </domain_access_rules>
+</dds>
+)",
+                     kDomains);
+}
+
+std::string PermissionsXml(const DdsGrant& grant, std::chrono::system_clock::time_point not_before,
+                           std::chrono::system_clock::time_point not_after) {
+  return fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
+  <permissions>
+    <grant name="{}">
+      <subject_name>{}</subject_name>
+      <validity>
+        <not_before>{}</not_before>
+        <not_after>{}</not_after>
+      </validity>
+      <allow_rule>
+        {}
+{}{}      </allow_rule>
+      <default>DENY</default>
+    </grant>
+  </permissions>
+</dds>
+)",
+                     Escaped(grant.name), Escaped(grant.subject), Iso8601(not_before),
+                     Iso8601(not_after), kDomains,
+                     Criteria("publish", grant.publish_topics, grant.publish_partitions),
+                     Criteria("subscribe", grant.subscribe_topics, grant.subscribe_partitions));
+}
+
+core::Result<std::string> SignSmime(const std::string& document, const KeyAndCertificate& signer) {
+  Bio cert_in(BIO_new_mem_buf(signer.certificate_pem.data(),
+                              static_cast<int>(signer.certificate_pem.size())));
+  Cert cert(PEM_read_bio_X509(cert_in.get(), nullptr, nullptr, nullptr));
+  if (!cert) return Failed("read the signer's certificate");
+  Bio key_in(BIO_new_mem_buf(signer.key_pem.data(), static_cast<int>(signer.key_pem.size())));
+  Key key(PEM_read_bio_PrivateKey(key_in.get(), nullptr, nullptr, nullptr));
+  if (!key) return Failed("read the signer's key");
+  constexpr int kFlags = PKCS7_DETACHED | PKCS7_TEXT | PKCS7_STREAM;
+  Bio content(BIO_new_mem_buf(document.data(), static_cast<int>(document.size())));
+  Pkcs7 p7(PKCS7_sign(cert.get(), key.get(), nullptr, content.get(), kFlags));
+  if (!p7) return Failed("sign");
+  Bio out(BIO_new(BIO_s_mem()));
+  if (!out || SMIME_write_PKCS7(out.get(), p7.get(), content.get(), kFlags) != 1)
+    return Failed("write the signed document");
+  char* data = nullptr;
+  const long n = BIO_get_mem_data(out.get(), &data);
+  return std::string(data, n > 0 ? static_cast<size_t>(n) : 0);
+}
+
+}  // namespace gf::security
