@@ -164,6 +164,7 @@ struct Session {
     add("malformed", bus.malformed);
     add("stale", bus.stale);
     add("implausible", bus.ahead);
+    add("not from the robot they name", bus.misattributed);
     for (const auto& [kind, n] : fleet->refusals()) add(kind, n);
     if (!parts.empty()) fmt::print(stderr, "the wire: refused samples ({})\n", parts);
   }
@@ -193,7 +194,13 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
   queue.policy = *operator_queue::ParsePolicy(op.policy);
   queue.claim_timeout_ns = static_cast<int64_t>(op.claim_timeout_s * 1e9);
   session->log = std::make_unique<analytics::SqliteFleetLog>(*session->recorder);
-  auto bus = idl::DdsBus::Create(dds.Options(), "orchestrator");
+  if (core::Status s = dds.CheckKeystore("orchestrator"); !s.ok()) return fail(s.message());
+  for (int i = 1; workers == "local" && i <= robots; ++i) {
+    if (core::Status s = dds.CheckKeystore("r" + std::to_string(i)); !s.ok())
+      return fail(s.message());
+  }
+  auto bus = idl::DdsBus::Create(dds.Options("orchestrator"), idl::WireRole::kOrchestrator,
+                                 "orchestrator");
   if (!bus.ok()) return fail(bus.message());
   auto fleet = orchestrator::Fleet::Create(std::move(bus).value(), *session->log,
                                            core::SystemClock(), queue);
@@ -220,7 +227,8 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
     fmt::print(stderr, "warning: {}; running without the terminal\n", terminal.message());
   }
   if (workers == "local") {
-    auto started = orchestrator::LocalWorkers::Start(robots, specs, dds.Options(), log_level, seed);
+    auto started = orchestrator::LocalWorkers::Start(robots, specs, dds.Options(), log_level,
+                                                     dds.keystore, seed);
     if (!started.ok()) return fail(started.message());
     session->local.emplace(std::move(started).value());
   }
@@ -451,7 +459,7 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
                 "Finish the newest unfinished run of this experiment in --db");
   run->add_option("--worker-log-level", run_args->log_level, "Log level of the local workers")
       ->capture_default_str();
-  run_args->dds.Register(*run);
+  run_args->dds.Register(*run, "DDS domain id", /*secured=*/true);
   run_args->op.Register(*run,
                         "Who answers the robots: synthetic, or human at the terminal (default: the "
                         "experiment's [operator] kind)");
@@ -492,7 +500,7 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
       ->add_option("--execution", serve_args->execution,
                    "How simulated robots execute: fast, or realtime")
       ->check(CLI::IsMember(core::kExecutionPaceNames.Names()));
-  serve_args->dds.Register(*serve);
+  serve_args->dds.Register(*serve, "DDS domain id", /*secured=*/true);
   serve_args->op.Register(*serve,
                           "Who answers the robots: human at the terminal (default) or synthetic");
   serve->callback([serve_args, &exit_code] { exit_code = RunServe(*serve_args); });

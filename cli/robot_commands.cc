@@ -76,7 +76,12 @@ int RunWorker(WorkerArgs args) {
     link = std::move(made).value();
     options.robot = link.get();
   }
-  auto bus = idl::DdsBus::Create(args.dds.Options(), args.robot_id);
+  if (core::Status s = args.dds.CheckKeystore(args.robot_id); !s.ok()) {
+    fmt::print(stderr, "guidefleet worker: {}\n", s.message());
+    return 1;
+  }
+  auto bus =
+      idl::DdsBus::Create(args.dds.Options(args.robot_id), idl::WireRole::kRobot, args.robot_id);
   if (!bus.ok()) {
     fmt::print(stderr, "guidefleet worker: {}\n", bus.message());
     return 1;
@@ -205,7 +210,7 @@ void RegisterRobotCommands(CLI::App& root, int& exit_code) {
   worker->add_option("--backend", w->backend, "Robot backend: sim, or ros2 (a real robot)")
       ->check(CLI::IsMember({"sim", "ros2"}))
       ->capture_default_str();
-  w->dds.Register(*worker, "DDS domain id of the fleet");
+  w->dds.Register(*worker, "DDS domain id of the fleet", /*secured=*/true);
   worker->add_flag(
       "--lookahead", w->lookahead,
       "Ask for the next action while planning this one, in every job (docs/planning.md)");

@@ -1,6 +1,7 @@
 // guidefleet security tls: certificates for the operator terminal beyond loopback, for a lab:
 // a lab certificate authority (made once, kept in DIR) and a server certificate it issues for the
-// names the terminal is reached by. docs/security.md.
+// names the terminal is reached by. guidefleet security init: the DDS Security keystore of a
+// fleet (security/keystore.h). docs/security.md.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -8,10 +9,13 @@
 
 #include <fmt/format.h>
 #include <security/certificates.h>
+#include <security/keystore.h>
 #include <security/pem_files.h>
 #include <unistd.h>
 
 #include <cli/commands.h>
+#include <idl/message_checks.h>
+#include <idl/wire_roles.h>
 
 namespace gf::cli {
 namespace {
@@ -96,6 +100,75 @@ int RunTls(TlsArgs args) {
   return 0;
 }
 
+struct InitArgs {
+  std::string dir;
+  std::vector<std::string> robots;  // ids, or one count N for r1..rN
+  int days = 365;
+};
+
+// The robots named: "4" means r1..r4, as `run --robots 4` starts them.
+std::vector<std::string> RobotIds(const std::vector<std::string>& given) {
+  if (given.size() == 1 && !given[0].empty() &&
+      given[0].find_first_not_of("0123456789") == std::string::npos && given[0].size() < 5) {
+    std::vector<std::string> ids;
+    for (int i = 1; i <= std::stoi(given[0]); ++i) ids.push_back("r" + std::to_string(i));
+    return ids;
+  }
+  return given;
+}
+
+security::DdsGrant GrantFor(idl::WireRole role, const std::string& name) {
+  const idl::WireAccess access = idl::AccessOf(role, name);
+  security::DdsGrant grant;
+  grant.name = name;
+  grant.publish_topics = access.publish_topics;
+  grant.publish_partitions = {access.publish_partition};
+  grant.subscribe_topics = access.subscribe_topics;
+  grant.subscribe_partitions = {access.subscribe_partition};
+  return grant;
+}
+
+int RunInit(const InitArgs& args) {
+  const std::vector<std::string> robots = RobotIds(args.robots);
+  security::KeystoreRequest request;
+  request.dir = args.dir;
+  request.valid_days = args.days;
+  request.participants.push_back(GrantFor(idl::WireRole::kOrchestrator, "orchestrator"));
+  for (const std::string& id : robots) {
+    if (id == "orchestrator" || !idl::RobotIdOk(id) || !security::ParticipantNameOk(id)) {
+      fmt::print(stderr,
+                 "guidefleet security init: '{}' cannot be a robot's participant: use 1-64 of "
+                 "A-Z a-z 0-9 _ . - (and not 'orchestrator')\n",
+                 idl::Printable(id));
+      return 2;
+    }
+    request.participants.push_back(GrantFor(idl::WireRole::kRobot, id));
+  }
+  auto made = security::MakeKeystore(request);
+  if (!made.ok()) {
+    fmt::print(stderr, "guidefleet security init: {}\n", made.message());
+    return 1;
+  }
+  fmt::print("{} the identity and permissions authorities in {}\n",
+             made->made_authorities ? "made" : "used", args.dir);
+  fmt::print(
+      "signed the governance: {}/governance.p7s (authenticated participants only; "
+      "discovery, liveliness and every topic encrypted)\n",
+      args.dir);
+  for (const std::string& name : made->participants) {
+    const bool orchestrator = name == "orchestrator";
+    fmt::print("  {}: {}/participants/{}/ (writes {}; valid {} days)\n", name, args.dir, name,
+               orchestrator ? "jobs, cancellations and answers, in partition fleet"
+                            : "its own samples only, in partition " + idl::RobotPartition(name),
+               args.days);
+  }
+  fmt::print(
+      "use it with: guidefleet run --security {0} ... (its local workers too), or "
+      "guidefleet serve --security {0} and guidefleet worker --robot-id ID --security {0}\n",
+      args.dir);
+  return 0;
+}
+
 }  // namespace
 
 void RegisterSecurityCommands(CLI::App& root, int& exit_code) {
@@ -114,6 +187,24 @@ void RegisterSecurityCommands(CLI::App& root, int& exit_code) {
       ->check(CLI::Range(1, 3650))
       ->capture_default_str();
   tls->callback([t, &exit_code] { exit_code = RunTls(*t); });
+
+  auto i = std::make_shared<InitArgs>();
+  CLI::App* init = security->add_subcommand(
+      "init",
+      "Make a DDS Security keystore: authorities, signed governance, and a certificate and signed "
+      "permissions for the orchestrator and each robot (docs/security.md)");
+  init->add_option("dir", i->dir,
+                   "Folder for the keystore (made if missing; existing "
+                   "authorities in it are kept, so robots can be added later)")
+      ->required();
+  init->add_option("--robots", i->robots,
+                   "The robots' ids, comma-separated (r1,r2,...), or a count N for r1..rN")
+      ->delimiter(',')
+      ->required();
+  init->add_option("--days", i->days, "Days the certificates and permissions are valid")
+      ->check(CLI::Range(1, 3650))
+      ->capture_default_str();
+  init->callback([i, &exit_code] { exit_code = RunInit(*i); });
 }
 
 }  // namespace gf::cli

@@ -13,6 +13,8 @@ target_link_libraries(gf_idl_types_c PUBLIC CycloneDDS::ddsc)
 
 add_library(gf_idl
   domain.cc
+  wire_roles.cc
+  writer_partitions.cc
   ros2.cc
   dds_bus.cc
   message_checks.cc
@@ -20,3 +22,18 @@ add_library(gf_idl
 target_link_libraries(gf_idl
   PUBLIC gf_core
   PRIVATE gf_warnings gf_idl_types_c CycloneDDS::ddsc spdlog::spdlog Threads::Threads)
+
+# Cyclone DDS's security plugins: Debian ships them in a folder of their own, outside the loader's
+# search path, so the participants name them by full path (idl/domain.cc).
+find_file(GUIDEFLEET_DDS_SECURITY_AUTH libdds_security_auth.so
+  PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}
+        /usr/local/lib /usr/lib
+  NO_DEFAULT_PATH)
+if(GUIDEFLEET_DDS_SECURITY_AUTH)
+  get_filename_component(GUIDEFLEET_DDS_SECURITY_PLUGINS "${GUIDEFLEET_DDS_SECURITY_AUTH}" DIRECTORY)
+else()
+  message(WARNING "Cyclone DDS security plugins not found: --security will refuse to start")
+  set(GUIDEFLEET_DDS_SECURITY_PLUGINS "")
+endif()
+set_property(SOURCE domain.cc APPEND PROPERTY COMPILE_DEFINITIONS
+  GUIDEFLEET_DDS_SECURITY_PLUGINS="${GUIDEFLEET_DDS_SECURITY_PLUGINS}")

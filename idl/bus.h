@@ -40,7 +40,8 @@ struct BusStats {
   uint64_t stale = 0;      // sequence number not above the last seen
   uint64_t malformed = 0;  // failed validation
   uint64_t handler_errors = 0;
-  uint64_t ahead = 0;  // sequence number implausibly far ahead, or one sender too many
+  uint64_t ahead = 0;          // sequence number implausibly far ahead, or one sender too many
+  uint64_t misattributed = 0;  // from a writer that does not speak for the robot it names
 };
 
 class Bus {

@@ -8,9 +8,11 @@
 //
 // Receiving: handlers run on the receive thread. Samples that are malformed (no robot id,
 // non-finite numbers), stale or duplicate (sequence number not above the last one seen from that
-// robot on that topic) are dropped, counted and logged, never handed on. A handler that throws is
-// logged and the sample dropped. "Worker lost" fires when a worker's announcement writer loses
-// liveliness (lease 1 s) or disappears. Time stamps are core::UnixTimeNs().
+// robot on that topic), or sent by a writer that does not speak for the robot the sample names
+// (not in its partition, idl/wire_roles.h) are dropped, counted and logged, never handed on. A
+// handler that throws is logged and the sample dropped. "Worker lost" fires when a worker's
+// announcement writer loses liveliness (lease 1 s) or disappears. Time stamps are
+// core::UnixTimeNs().
 #pragma once
 
 #include <cstdint>
@@ -19,12 +21,27 @@
 
 #include <core/status.h>
 #include <idl/bus.h>
+#include <idl/wire_roles.h>
 
 namespace gf::idl {
 
+// DDS Security (OMG DDS Security 1.1, Cyclone DDS's built-in plugins): the files of one
+// participant, all PEM or S/MIME, as `guidefleet security init` lays them out
+// (security/keystore.h). All empty: an unsecured participant.
+struct DdsSecurity {
+  std::string identity_ca;           // the authority that issued every participant's identity
+  std::string identity_certificate;  // this participant's
+  std::string private_key;           // its key (mode 0600)
+  std::string permissions_ca;        // the authority that signed governance and permissions
+  std::string governance;            // signed: what the domain protects, and how
+  std::string permissions;           // signed: what this participant may write and read
+  bool enabled() const { return !identity_certificate.empty(); }
+};
+
 struct DdsOptions {
   uint32_t domain_id = 0;
-  std::string config_file;  // empty: the built-in loopback-only configuration
+  std::string config_file;    // empty: the built-in loopback-only configuration
+  DdsSecurity security = {};  // off unless its files are given
 };
 
 // The built-in configuration: loopback interface, no multicast, unicast discovery to 127.0.0.1,
@@ -33,8 +50,10 @@ std::string LoopbackConfigXml();
 
 class DdsBus final : public Bus {
  public:
-  // A participant on `options`' domain speaking as `sender_id`, not yet started.
-  static core::Result<std::unique_ptr<Bus>> Create(const DdsOptions& options,
+  // A participant on `options`' domain speaking as `sender_id` in `role`, not yet started. It has
+  // writers for the topics its role writes (idl/wire_roles.h), in its role's partition; Publish on
+  // another topic is refused. A robot's sender id must be a robot id (RobotIdOk).
+  static core::Result<std::unique_ptr<Bus>> Create(const DdsOptions& options, WireRole role,
                                                    std::string sender_id);
   ~DdsBus() override;
   DdsBus(const DdsBus&) = delete;

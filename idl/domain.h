@@ -14,6 +14,9 @@
 
 namespace gf::idl {
 
+// With options.security enabled, the participant is secured (DDS Security's authentication,
+// access control and cryptography plugins, configured through its QoS) and creation fails, with
+// a readable reason, when a file is missing or the plugins refuse it.
 core::Result<dds_entity_t> CreateParticipant(const DdsOptions& options);
 // Deletes the participant (and its topics, readers, writers, conditions) and releases the domain.
 void DeleteParticipant(dds_entity_t participant, uint32_t domain_id);

@@ -31,9 +31,13 @@ bool IdOk(const std::string& id) {
   return !id.empty() && id.size() <= kMaxIdLength && plain && ValidUtf8(id);
 }
 
-bool HeaderOk(const MessageHeader& h) { return IdOk(h.robot_id) && h.seq != 0; }
+bool HeaderOk(const MessageHeader& h) { return RobotIdOk(h.robot_id) && h.seq != 0; }
 
 }  // namespace
+
+bool RobotIdOk(std::string_view id) {
+  return IdOk(std::string(id)) && id.find_first_of("*?[]\\") == std::string_view::npos;
+}
 
 std::string Printable(std::string_view text, size_t max_bytes) {
   std::string out;

@@ -1,8 +1,7 @@
 // What makes a received wire message acceptable, shared by every Bus (idl/bus.h) so that the real
 // DDS bus and the tests' fake drop the same samples.
-// - WellFormed: the header has a robot id (non-empty, at most kMaxIdLength bytes, no control
-//   characters) and a sequence
-//   number; ids the message carries are present and bounded; every string is valid UTF-8 (what
+// - WellFormed: the header has a robot id (RobotIdOk) and a sequence number; ids the message
+// carries are present and bounded; every string is valid UTF-8 (what
 //   arrives is shown in pages and written as JSON); its numbers are finite; the fields
 //   that give it meaning are set (a job's time limits positive, an answer's object for a push,
 //   pose pairs). Enums carried by name are checked by the bus that decodes them.
@@ -29,6 +28,11 @@ bool ValidUtf8(std::string_view text);
 // backslash) as \xHH, at most about `max_bytes` long. For what a sample that failed the checks
 // said about itself.
 std::string Printable(std::string_view text, size_t max_bytes = 80);
+
+// A robot id: non-empty, at most kMaxIdLength bytes of UTF-8, no control characters and none of
+// the characters that make a DDS partition name a pattern (* ? [ ] \), since a robot's writers
+// are in partition "robots/ID" (idl/wire_roles.h).
+bool RobotIdOk(std::string_view id);
 
 bool WellFormed(const WorkerAnnouncement& m);
 bool WellFormed(const JobAssignment& m);

@@ -37,7 +37,8 @@ core::Status LocalWorkers::Spawn(std::vector<std::string> args) {
 
 core::Result<LocalWorkers> LocalWorkers::Start(int count, const std::vector<RobotSpec>& specs,
                                                const idl::DdsOptions& dds,
-                                               const std::string& log_level, uint64_t seed) {
+                                               const std::string& log_level,
+                                               const std::string& keystore, uint64_t seed) {
   char exe[PATH_MAX] = {};
   const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
   if (n <= 0) return core::Status::Error("cannot find this program's path to start workers");
@@ -63,6 +64,7 @@ core::Result<LocalWorkers> LocalWorkers::Start(int count, const std::vector<Robo
       if (s.id == id) spec = s;
     }
     std::vector<std::string> worker = {"worker", "--robot-id", id};
+    if (!keystore.empty()) worker.insert(worker.end(), {"--security", keystore});
     if (spec.backend == "ros2") {
       worker.insert(worker.end(), {"--backend", "ros2", "--namespace", spec.ns});
       if (spec.twin) {

@@ -34,12 +34,12 @@ class OverlapFleetTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const idl::DdsOptions dds{gf::testing::ExclusiveDomain(), ""};
-    auto bus = idl::DdsBus::Create(dds, "orchestrator");
+    auto bus = idl::DdsBus::Create(dds, idl::WireRole::kOrchestrator, "orchestrator");
     ASSERT_TRUE(bus.ok()) << bus.message();
     auto fleet = orchestrator::Fleet::Create(std::move(bus).value(), log_, core::SystemClock());
     ASSERT_TRUE(fleet.ok()) << fleet.message();
     fleet_ = std::move(fleet).value();
-    auto worker_bus = idl::DdsBus::Create(dds, "r1");
+    auto worker_bus = idl::DdsBus::Create(dds, idl::WireRole::kRobot, "r1");
     ASSERT_TRUE(worker_bus.ok()) << worker_bus.message();
     auto node = worker::node::WorkerNode::Create({"r1", nullptr}, std::move(worker_bus).value(),
                                                  core::SystemClock());

@@ -8,6 +8,13 @@ gf_add_test(NAME idl_tests LABELS integration
 target_compile_definitions(idl_tests PRIVATE GUIDEFLEET_BUS_PEER="$<TARGET_FILE:bus_peer>")
 add_dependencies(idl_tests bus_peer)
 
+# DDS Security over loopback: a secured orchestrator, and robots and impostors in processes.
+gf_add_test(NAME idl_secure_wire_tests LABELS integration
+  SOURCES secure_wire_test.cc
+  LIBS gf_idl gf_security)
+target_compile_definitions(idl_secure_wire_tests PRIVATE GUIDEFLEET_BUS_PEER="$<TARGET_FILE:bus_peer>")
+add_dependencies(idl_secure_wire_tests bus_peer)
+
 # The ROS 2 wire format, byte for byte, against Cyclone DDS's raw serialized-data API.
 find_package(CycloneDDS REQUIRED)
 gf_add_test(NAME idl_ros2_tests LABELS integration

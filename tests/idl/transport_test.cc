@@ -53,7 +53,8 @@ class Inbox {
 std::unique_ptr<Bus> MakeBus(uint32_t domain, const std::string& id) {
   DdsOptions options;
   options.domain_id = domain;
-  auto bus = DdsBus::Create(options, id);
+  auto bus = DdsBus::Create(options,
+                            id == "orchestrator" ? WireRole::kOrchestrator : WireRole::kRobot, id);
   EXPECT_TRUE(bus.ok()) << bus.message();
   return std::move(bus).value();
 }
@@ -163,6 +164,44 @@ TEST(TransportTest, StaleAndDuplicateSamplesAreDropped) {
   while (reader->stats().stale < 1 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::yield();
   EXPECT_EQ(reader->stats().stale, 1u);
+}
+
+TEST(TransportTest, ASampleNamingAnotherRobotIsRefusedAndEachSideWritesOnlyItsTopics) {
+  const uint32_t domain = TestDomain();
+  auto orchestrator = MakeBus(domain, "orchestrator");
+  auto r2 = MakeBus(domain, "r2");
+  Inbox<ActionReport> reports;
+  orchestrator->Subscribe(reports.Handler());
+  ASSERT_TRUE(orchestrator->Start().ok());
+  ASSERT_TRUE(r2->Start().ok());
+  ASSERT_TRUE(r2->WaitForReaders(Topic::kActionReport, 1, 10.0));
+  ActionReport posing;  // r2's writer is in partition robots/r2: it does not speak for r1
+  posing.header.robot_id = "r1";
+  posing.job_id = "forged";
+  ASSERT_TRUE(r2->Publish(posing).ok());
+  ActionReport own;
+  own.job_id = "own";
+  ASSERT_TRUE(r2->Publish(own).ok());
+  ASSERT_TRUE(reports.WaitFor(1));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (orchestrator->stats().misattributed < 1 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(orchestrator->stats().misattributed, 1u);
+  ASSERT_EQ(reports.Items().size(), 1u);
+  EXPECT_EQ(reports.Items()[0].job_id, "own");
+  // Each role has writers for its own topics only.
+  EXPECT_FALSE(r2->Publish(GuidanceAnswer{}).ok());
+  EXPECT_FALSE(orchestrator->Publish(RobotStatus{}).ok());
+  EXPECT_EQ(orchestrator->MatchedReaders(Topic::kRobotStatus), 0);
+}
+
+TEST(TransportTest, ARobotIdThatIsAPartitionPatternCannotJoin) {
+  DdsOptions options;
+  options.domain_id = TestDomain();
+  for (const char* id : {"r*", "r?", "r[1]", "r\\1"}) {
+    auto bus = DdsBus::Create(options, WireRole::kRobot, id);
+    EXPECT_FALSE(bus.ok()) << id;
+  }
 }
 
 TEST(TransportTest, AKilledWorkerIsNoticedWithinTwoSeconds) {

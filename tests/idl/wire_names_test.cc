@@ -22,7 +22,7 @@ namespace {
 
 TEST(WireNamesTest, AJobWithAnUnknownPlannerIsMalformedAndTheNextGoodOneArrives) {
   const DdsOptions dds{gf::testing::ExclusiveDomain(), ""};
-  auto made = DdsBus::Create(dds, "orchestrator");
+  auto made = DdsBus::Create(dds, WireRole::kRobot, "r1");
   ASSERT_TRUE(made.ok()) << made.message();
   std::unique_ptr<Bus> bus = std::move(made).value();
   std::mutex mutex;
@@ -43,6 +43,8 @@ TEST(WireNamesTest, AJobWithAnUnknownPlannerIsMalformedAndTheNextGoodOneArrives)
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+  const char* partitions[] = {"fleet"};  // where the orchestrator writes (idl/wire_roles.h)
+  dds_qset_partition(qos, 1, partitions);
   const dds_entity_t writer = dds_create_writer(*participant, topic, qos, nullptr);
   dds_delete_qos(qos);
   ASSERT_GT(writer, 0);

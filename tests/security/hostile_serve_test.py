@@ -9,7 +9,8 @@ robot's request is still answered; at the end `serve` is still running, stops cl
 database passes PRAGMA integrity_check with every job accounted for. Prints what was tried and
 what was refused (docs/security.md).
 
-usage: hostile_serve_test.py GUIDEFLEET_BINARY SOURCE_DIR
+usage: hostile_serve_test.py GUIDEFLEET_BINARY SOURCE_DIR BUS_PEER
+(BUS_PEER: tests/idl/bus_peer, a bare participant that announces any robot id)
 """
 import base64
 import json
@@ -29,7 +30,7 @@ from dds_domain import exclusive_domain  # noqa: E402
 from terminal_access import get_json, tokens  # noqa: E402
 from waiting import wait_for  # noqa: E402
 
-BINARY = SOURCE = None
+BINARY = SOURCE = PEER = None
 
 
 def http(port, raw, timeout=5.0):
@@ -231,8 +232,14 @@ class HostileClients(unittest.TestCase):
                 refused_flood += 1
         attack("flood of 300 commands", {True}, refused_flood > 0)
         flood.close()
-        bad_worker = subprocess.Popen(
+        # guidefleet's own worker refuses such an id; a hostile participant sends it anyway.
+        own = subprocess.run(
             [BINARY.encode(), b"worker", b"--robot-id", b"r\xff", b"--domain", domain.encode()],
+            capture_output=True, timeout=30)
+        self.assertEqual(own.returncode, 1)
+        self.assertIn(b"cannot be a robot id", own.stderr)
+        bad_worker = subprocess.Popen(
+            [PEER.encode(), b"r9", domain.encode(), b"--claim", b"r\xff"],
             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         time.sleep(3)
         bad_worker.terminate()
@@ -273,7 +280,7 @@ class HostileClients(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    if len(sys.argv) != 4:
         sys.exit(__doc__)
-    BINARY, SOURCE = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    BINARY, SOURCE, PEER = (os.path.abspath(a) for a in sys.argv[1:4])
     unittest.main(argv=[sys.argv[0], "-v"])
