@@ -13,3 +13,7 @@ add_dependencies(bench_report guidefleet)
 add_executable(bench_estop estop_bench.cc)
 target_link_libraries(bench_estop PRIVATE gf_hardware gf_warnings spdlog::spdlog)
 set_target_properties(bench_estop PROPERTIES OUTPUT_NAME estop)
+
+add_executable(bench_wire wire_bench.cc)
+target_link_libraries(bench_wire PRIVATE gf_idl gf_security gf_warnings spdlog::spdlog)
+set_target_properties(bench_wire PROPERTIES OUTPUT_NAME wire)
