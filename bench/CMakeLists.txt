@@ -16,4 +16,6 @@ set_target_properties(bench_estop PROPERTIES OUTPUT_NAME estop)
 
 add_executable(bench_wire wire_bench.cc)
 target_link_libraries(bench_wire PRIVATE gf_idl gf_security gf_warnings spdlog::spdlog)
+target_compile_definitions(bench_wire PRIVATE GUIDEFLEET_BINARY="$<TARGET_FILE:guidefleet>")
 set_target_properties(bench_wire PROPERTIES OUTPUT_NAME wire)
+add_dependencies(bench_wire guidefleet)

@@ -1,10 +1,10 @@
 // What DDS Security costs the fleet's wire: the orchestrator's bus in this process and a robot's
 // in a child process (this program again, with --echo), over loopback, unsecured and secured
-// (a keystore made for the run: authentication, access control, every topic encrypted). Per mode:
-// the join - from starting the robot's process to the orchestrator's answer writer matching its
-// reader (process start, discovery and, secured, the authentication handshake) - and the round
-// trip of an answer to the robot and the action report it sends back, one at a time. The modes
-// alternate, twice each, so that both see the same machine.
+// (a keystore made for the run by `guidefleet security init`: authentication, access control, every
+// topic encrypted). Per mode: the join - from starting the robot's process to the orchestrator's
+// answer writer matching its reader (process start, discovery and, secured, the authentication
+// handshake) - and the round trip of an answer to the robot and the action report it sends back,
+// one at a time. The modes alternate, twice each, so that both see the same machine.
 //   build/bench/wire [--round-trips N]   (default 2000; DDS on loopback, domain 202)
 #include <algorithm>
 #include <chrono>
@@ -39,16 +39,6 @@ constexpr uint32_t kDomain = 202;  // outside the tests' domains (10-199)
 idl::DdsSecurity SecurityOf(const security::ParticipantFiles& f) {
   return {f.identity_ca,    f.identity_certificate, f.private_key,
           f.permissions_ca, f.governance,           f.permissions};
-}
-
-security::DdsGrant GrantOf(idl::WireRole role, const std::string& name) {
-  const idl::WireAccess a = idl::AccessOf(role, name);
-  return {name,
-          "",
-          a.publish_topics,
-          {a.publish_partition},
-          a.subscribe_topics,
-          {a.subscribe_partition}};
 }
 
 // The robot's side: every answer is echoed back as an action report with its request id.
@@ -165,12 +155,10 @@ int main(int argc, char** argv) {
 
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("gf-wire-bench-" + std::to_string(getpid()));
-  security::KeystoreRequest request;
-  request.dir = dir.string();
-  request.participants = {GrantOf(idl::WireRole::kOrchestrator, "orchestrator"),
-                          GrantOf(idl::WireRole::kRobot, "r1")};
-  if (auto made = security::MakeKeystore(request); !made.ok()) {
-    std::fprintf(stderr, "wire bench: %s\n", made.message().c_str());
+  const std::string init = std::string(GUIDEFLEET_BINARY) + " security init " + dir.string() +
+                           " --robots r1 > /dev/null";
+  if (std::system(init.c_str()) != 0) {
+    std::fprintf(stderr, "wire bench: %s failed\n", init.c_str());
     return 1;
   }
   std::printf("wire bench: %d round trips per run, answer out and action report back, loopback\n",

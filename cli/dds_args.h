@@ -19,8 +19,8 @@ struct DdsArgs {
   std::string config;
   std::string keystore;  // --security DIR; empty: unsecured
 
-  // `secured`: the command's participant is one of the fleet's (the orchestrator, a worker), so
-  // it takes --security.
+  // `secured`: the command's participant is one of the fleet's (the orchestrator, a worker, a
+  // twin, the stop button), so it takes --security.
   void Register(CLI::App& app, const std::string& domain_help = "DDS domain id",
                 bool secured = false) {
     app.add_option("--domain", domain, domain_help)
@@ -38,16 +38,19 @@ struct DdsArgs {
     }
   }
 
-  // Whether the keystore (if any) holds participant `participant`, with the command that adds it.
-  core::Status CheckKeystore(const std::string& participant) const {
+  // Whether the keystore (if any) holds participant `participant`, with the command that adds it
+  // (`security init DIR` and `init_option`: "--robots ID" by default).
+  core::Status CheckKeystore(const std::string& participant,
+                             const std::string& init_option = "") const {
     if (!keystore.empty() && !security::ParticipantNameOk(participant))
       return core::Status::Error("'" + participant + "' cannot name a participant of a keystore");
     if (keystore.empty() ||
         std::filesystem::exists(security::FilesOf(keystore, participant).identity_certificate))
       return core::Status::Ok();
-    return core::Status::Error("the DDS Security keystore " + keystore + " has no participant '" +
-                               participant + "': add it with `guidefleet security init " +
-                               keystore + " --robots " + participant + "`");
+    return core::Status::Error(
+        "the DDS Security keystore " + keystore + " has no participant '" + participant +
+        "': add it with `guidefleet security init " + keystore + " " +
+        (init_option.empty() ? "--robots " + participant : init_option) + "`");
   }
 
   // The options of participant `participant` ("orchestrator", or a robot id) of the keystore.

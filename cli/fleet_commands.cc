@@ -21,6 +21,7 @@
 #include <cli/stop_signal.h>
 #include <cli/terminal_launch.h>
 #include <core/statistics.h>
+#include <hardware/ros_access.h>
 #include <operator_queue/policy.h>
 #include <orchestrator/automatic_operator.h>
 #include <orchestrator/experiment_runner.h>
@@ -197,6 +198,13 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
   if (core::Status s = dds.CheckKeystore("orchestrator"); !s.ok()) return fail(s.message());
   for (int i = 1; workers == "local" && i <= robots; ++i) {
     if (core::Status s = dds.CheckKeystore("r" + std::to_string(i)); !s.ok())
+      return fail(s.message());
+  }
+  for (const orchestrator::RobotSpec& spec : specs) {
+    if (workers != "local" || spec.backend != "ros2" || !spec.twin) continue;
+    if (core::Status s = dds.CheckKeystore(hardware::RobotSideParticipant(spec.ns),
+                                           "--robots ... --ros-robots " + spec.id + ":" + spec.ns);
+        !s.ok())
       return fail(s.message());
   }
   auto bus = idl::DdsBus::Create(dds.Options("orchestrator"), idl::WireRole::kOrchestrator,

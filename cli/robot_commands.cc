@@ -18,6 +18,7 @@
 #include <cli/positive.h>
 #include <cli/stop_signal.h>
 #include <hardware/ros2_link.h>
+#include <hardware/ros_access.h>
 #include <hardware/topics.h>
 #include <hardware/twin.h>
 #include <idl/ros2.h>
@@ -67,10 +68,17 @@ int RunWorker(WorkerArgs args) {
   std::unique_ptr<hardware::Ros2Link> link;
   if (args.backend == "ros2") {
     args.ros2.ns = args.ns;
-    args.ros2.dds = {args.ros_domain.value_or(args.dds.domain), args.dds.config};
+    // Secured, the link speaks with the worker's identity (hardware/ros_access.h).
+    args.ros2.dds = args.dds.Options(args.robot_id);
+    args.ros2.dds.domain_id = args.ros_domain.value_or(args.dds.domain);
     auto made = hardware::Ros2Link::Create(args.ros2);
     if (!made.ok()) {
-      fmt::print(stderr, "guidefleet worker: {}\n", made.message());
+      fmt::print(stderr, "guidefleet worker: {}{}\n", made.message(),
+                 args.dds.keystore.empty()
+                     ? ""
+                     : fmt::format(" (were its permissions made with `guidefleet security init {} "
+                                   "--ros-robots {}:{}`?)",
+                                   args.dds.keystore, args.robot_id, args.ns));
       return 1;
     }
     link = std::move(made).value();
@@ -128,7 +136,14 @@ int RunTwin(TwinArgs args) {
     }
   }
   args.options.ns = args.ns;
-  args.options.dds = args.dds.Options();
+  const std::string participant = hardware::RobotSideParticipant(args.ns);
+  if (core::Status s =
+          args.dds.CheckKeystore(participant, "--robots ID --ros-robots ID:" + args.ns);
+      !s.ok()) {
+    fmt::print(stderr, "guidefleet twin: {}\n", s.message());
+    return 1;
+  }
+  args.options.dds = args.dds.Options(participant);
   args.options.scene = *scene;
   args.options.friction_scale = *friction;
   args.options.mass_scale = *mass;
@@ -165,7 +180,14 @@ struct EstopArgs {
 // reader now and, for as long as this command runs, every robot link or twin that joins later.
 int RunEstop(const EstopArgs& args) {
   CatchStopSignals();
-  auto node = idl::ros2::Node::Create(args.dds.Options());
+  const std::string participant = hardware::kEstopParticipant;
+  if (core::Status s =
+          args.dds.CheckKeystore(participant, "--robots ID --ros-robots ID:" + args.ns);
+      !s.ok()) {
+    fmt::print(stderr, "guidefleet estop: {}\n", s.message());
+    return 1;
+  }
+  auto node = idl::ros2::Node::Create(args.dds.Options(participant));
   if (!node.ok()) {
     fmt::print(stderr, "guidefleet estop: {}\n", node.message());
     return 1;
@@ -296,7 +318,7 @@ void RegisterRobotCommands(CLI::App& root, int& exit_code) {
                    "The robot's own velocity limit per component (m/s, rad/s)")
       ->check(kPositive)
       ->capture_default_str();
-  t->dds.Register(*twin, "ROS 2 domain (ROS_DOMAIN_ID)");
+  t->dds.Register(*twin, "ROS 2 domain (ROS_DOMAIN_ID)", /*secured=*/true);
   twin->add_option("--parent-pid", t->parent_pid, "Exit when this process exits")->group("");
   twin->callback([t, &exit_code] {
     t->options.max_angular_rad_s = t->options.max_linear_m_s;
@@ -310,7 +332,7 @@ void RegisterRobotCommands(CLI::App& root, int& exit_code) {
   estop->add_flag("--release", e->release, "Release the stop instead of pressing it");
   estop->add_option("--hold", e->hold_s, "Hold the latch this many seconds (default: until Ctrl-C)")
       ->check(CLI::NonNegativeNumber);
-  e->dds.Register(*estop, "ROS 2 domain (ROS_DOMAIN_ID)");
+  e->dds.Register(*estop, "ROS 2 domain (ROS_DOMAIN_ID)", /*secured=*/true);
   estop->callback([e, &exit_code] { exit_code = RunEstop(*e); });
 }
 

@@ -2,7 +2,9 @@
 // a lab certificate authority (made once, kept in DIR) and a server certificate it issues for the
 // names the terminal is reached by. guidefleet security init: the DDS Security keystore of a
 // fleet (security/keystore.h). docs/security.md.
+#include <algorithm>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +16,8 @@
 #include <unistd.h>
 
 #include <cli/commands.h>
+#include <hardware/ros_access.h>
+#include <hardware/topics.h>
 #include <idl/message_checks.h>
 #include <idl/wire_roles.h>
 
@@ -102,7 +106,8 @@ int RunTls(TlsArgs args) {
 
 struct InitArgs {
   std::string dir;
-  std::vector<std::string> robots;  // ids, or one count N for r1..rN
+  std::vector<std::string> robots;      // ids, or one count N for r1..rN
+  std::vector<std::string> ros_robots;  // ROS 2 namespaces of real robots (or twins)
   int days = 365;
 };
 
@@ -117,15 +122,27 @@ std::vector<std::string> RobotIds(const std::vector<std::string>& given) {
   return given;
 }
 
+// A participant of the fleet's wire: what idl/wire_roles.h says its role writes and reads.
 security::DdsGrant GrantFor(idl::WireRole role, const std::string& name) {
   const idl::WireAccess access = idl::AccessOf(role, name);
-  security::DdsGrant grant;
-  grant.name = name;
-  grant.publish_topics = access.publish_topics;
-  grant.publish_partitions = {access.publish_partition};
-  grant.subscribe_topics = access.subscribe_topics;
-  grant.subscribe_partitions = {access.subscribe_partition};
-  return grant;
+  return {name,
+          "",
+          {{access.publish_topics, {access.publish_partition}}},
+          {{access.subscribe_topics, {access.subscribe_partition}}}};
+}
+
+// What `side` of ROS 2 robot `ns` writes and reads (hardware/ros_access.h), default partition.
+void AddRosCriteria(security::DdsGrant& grant, hardware::RosSide side, const std::string& ns) {
+  const hardware::RosAccess access = hardware::RosAccessOf(side, ns);
+  grant.publish.push_back({access.publish, {}});
+  if (!access.subscribe.empty()) grant.subscribe.push_back({access.subscribe, {}});
+}
+
+// "r2:arm2" -> {"r2", "arm2"}; "r2" -> {"r2", "r2"}.
+std::pair<std::string, std::string> RosRobot(const std::string& given) {
+  const size_t colon = given.find(':');
+  if (colon == std::string::npos) return {given, given};
+  return {given.substr(0, colon), given.substr(colon + 1)};
 }
 
 int RunInit(const InitArgs& args) {
@@ -134,6 +151,20 @@ int RunInit(const InitArgs& args) {
   request.dir = args.dir;
   request.valid_days = args.days;
   request.participants.push_back(GrantFor(idl::WireRole::kOrchestrator, "orchestrator"));
+  std::map<std::string, std::string> ros;  // robot id -> its ROS 2 namespace
+  for (const std::string& given : args.ros_robots) {
+    const auto [id, ns] = RosRobot(given);
+    if (const std::string why = hardware::CheckNamespace(ns); !why.empty()) {
+      fmt::print(stderr, "guidefleet security init: {}\n", why);
+      return 2;
+    }
+    if (std::find(robots.begin(), robots.end(), id) == robots.end()) {
+      fmt::print(stderr, "guidefleet security init: --ros-robots names '{}', not one of --robots\n",
+                 idl::Printable(id));
+      return 2;
+    }
+    ros[id] = ns;
+  }
   for (const std::string& id : robots) {
     if (id == "orchestrator" || !idl::RobotIdOk(id) || !security::ParticipantNameOk(id)) {
       fmt::print(stderr,
@@ -142,7 +173,20 @@ int RunInit(const InitArgs& args) {
                  idl::Printable(id));
       return 2;
     }
-    request.participants.push_back(GrantFor(idl::WireRole::kRobot, id));
+    security::DdsGrant grant = GrantFor(idl::WireRole::kRobot, id);
+    if (auto it = ros.find(id); it != ros.end()) {
+      // The worker's link to its ROS 2 robot speaks with the worker's identity.
+      AddRosCriteria(grant, hardware::RosSide::kLink, it->second);
+      security::DdsGrant robot_side{hardware::RobotSideParticipant(it->second), "", {}, {}};
+      AddRosCriteria(robot_side, hardware::RosSide::kRobot, it->second);
+      request.participants.push_back(std::move(robot_side));
+    }
+    request.participants.push_back(std::move(grant));
+  }
+  if (!ros.empty()) {
+    security::DdsGrant estop{hardware::kEstopParticipant, "", {}, {}};
+    AddRosCriteria(estop, hardware::RosSide::kEstop, "");
+    request.participants.push_back(std::move(estop));
   }
   auto made = security::MakeKeystore(request);
   if (!made.ok()) {
@@ -156,10 +200,14 @@ int RunInit(const InitArgs& args) {
       "discovery, liveliness and every topic encrypted)\n",
       args.dir);
   for (const std::string& name : made->participants) {
-    const bool orchestrator = name == "orchestrator";
-    fmt::print("  {}: {}/participants/{}/ (writes {}; valid {} days)\n", name, args.dir, name,
-               orchestrator ? "jobs, cancellations and answers, in partition fleet"
-                            : "its own samples only, in partition " + idl::RobotPartition(name),
+    std::string what = "its own samples only, in partition " + idl::RobotPartition(name);
+    if (name == "orchestrator") what = "jobs, cancellations and answers, in partition fleet";
+    if (auto it = ros.find(name); it != ros.end())
+      what += ", and the velocities and setups of ROS 2 robot /" + it->second;
+    if (name.rfind("ros-", 0) == 0)
+      what = "the motion capture of ROS 2 robot /" + name.substr(4) + ": its driver or twin";
+    if (name == hardware::kEstopParticipant) what = "any ROS 2 robot's emergency stop";
+    fmt::print("  {}: {}/participants/{}/ (writes {}; valid {} days)\n", name, args.dir, name, what,
                args.days);
   }
   fmt::print(
@@ -201,6 +249,12 @@ void RegisterSecurityCommands(CLI::App& root, int& exit_code) {
                    "The robots' ids, comma-separated (r1,r2,...), or a count N for r1..rN")
       ->delimiter(',')
       ->required();
+  init->add_option("--ros-robots", i->ros_robots,
+                   "The robots that are ROS 2 robots, as ID:NAMESPACE (or ID, for namespace ID), "
+                   "comma-separated: robot ID's worker may drive /NAMESPACE, a participant "
+                   "ros-NAMESPACE is made for the robot side (its driver, or `twin --security`), "
+                   "and one named estop for `estop --security`")
+      ->delimiter(',');
   init->add_option("--days", i->days, "Days the certificates and permissions are valid")
       ->check(CLI::Range(1, 3650))
       ->capture_default_str();

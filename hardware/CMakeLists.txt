@@ -7,6 +7,7 @@ add_library(gf_hardware
   motion_capture.cc
   ros2_link.cc
   ros2_robot.cc
+  ros_access.cc
   twin.cc
 )
 target_link_libraries(gf_hardware

@@ -70,12 +70,25 @@ core::Result<LocalWorkers> LocalWorkers::Start(int count, const std::vector<Robo
       if (spec.twin) {
         // The twin starts on any scene: each job asks it (on /NS/setup) for its own.
         const auto range = [](double a, double b) { return fmt::format("{}:{}", a, b); };
-        core::Status s = workers.Spawn(
-            with({"twin", "--namespace", spec.ns, "--scene", "builtin:paper-s1", "--friction-scale",
-                  range(spec.friction_min, spec.friction_max), "--mass-scale",
-                  range(spec.mass_min, spec.mass_max), "--pose-noise",
-                  fmt::format("{}", spec.pose_noise_m), "--seed", std::to_string(seed + i),
-                  "--max-speed", fmt::format("{}", spec.max_speed > 0.0 ? spec.max_speed : 0.1)}));
+        std::vector<std::string> twin = {
+            "twin",
+            "--namespace",
+            spec.ns,
+            "--scene",
+            "builtin:paper-s1",
+            "--friction-scale",
+            range(spec.friction_min, spec.friction_max),
+            "--mass-scale",
+            range(spec.mass_min, spec.mass_max),
+            "--pose-noise",
+            fmt::format("{}", spec.pose_noise_m),
+            "--seed",
+            std::to_string(seed + i),
+            "--max-speed",
+            fmt::format("{}", spec.max_speed > 0.0 ? spec.max_speed : 0.1)};
+        // Secured, the twin is the robot's participant ("ros-NS") of the same keystore.
+        if (!keystore.empty()) twin.insert(twin.end(), {"--security", keystore});
+        core::Status s = workers.Spawn(with(twin));
         if (!s.ok()) {
           workers.Stop(0.0);
           return s;

@@ -19,8 +19,9 @@ class LocalWorkers {
  public:
   // Starts robots r1..rN on `dds`, each as its spec in `specs` says (simulated if none).
   // `log_level` is passed on; a non-empty `keystore` (a DDS Security keystore folder,
-  // security/keystore.h) is passed to each worker as --security, so that robot rK speaks as the
-  // participant rK of it; twin k is seeded with `seed` + k.
+  // security/keystore.h) is passed to each worker and twin as --security, so that robot rK speaks
+  // as the participant rK of it (its ROS 2 link as link-NS, its twin as ros-NS); twin k is seeded
+  // with `seed` + k.
   static core::Result<LocalWorkers> Start(int count, const std::vector<RobotSpec>& specs,
                                           const idl::DdsOptions& dds, const std::string& log_level,
                                           const std::string& keystore = "", uint64_t seed = 1);

@@ -54,15 +54,19 @@ std::string Iso8601(std::chrono::system_clock::time_point t) {
   return text;
 }
 
-std::string Criteria(const char* kind, const std::vector<std::string>& topics,
-                     const std::vector<std::string>& partitions) {
-  if (topics.empty()) return "";
-  std::string out = fmt::format("        <{}>\n          <topics>\n", kind);
-  for (const std::string& t : topics) out += "            <topic>" + Escaped(t) + "</topic>\n";
-  out += "          </topics>\n          <partitions>\n";
-  for (const std::string& p : partitions)
-    out += "            <partition>" + Escaped(p) + "</partition>\n";
-  out += fmt::format("          </partitions>\n        </{}>\n", kind);
+std::string Criteria(const char* kind, const std::vector<DdsCriteria>& all) {
+  std::string out;
+  for (const DdsCriteria& c : all) {
+    if (c.topics.empty()) continue;
+    out += fmt::format("        <{}>\n          <topics>\n", kind);
+    for (const std::string& t : c.topics) out += "            <topic>" + Escaped(t) + "</topic>\n";
+    out += "          </topics>\n          <partitions>\n";
+    // An empty <partition/> is the default partition, the one a writer without partitions is in.
+    if (c.partitions.empty()) out += "            <partition></partition>\n";
+    for (const std::string& p : c.partitions)
+      out += "            <partition>" + Escaped(p) + "</partition>\n";
+    out += fmt::format("          </partitions>\n        </{}>\n", kind);
+  }
   return out;
 }
 
@@ -127,8 +131,7 @@ std::string PermissionsXml(const DdsGrant& grant, std::chrono::system_clock::tim
 )",
                      Escaped(grant.name), Escaped(grant.subject), Iso8601(not_before),
                      Iso8601(not_after), kDomains,
-                     Criteria("publish", grant.publish_topics, grant.publish_partitions),
-                     Criteria("subscribe", grant.subscribe_topics, grant.subscribe_partitions));
+                     Criteria("publish", grant.publish), Criteria("subscribe", grant.subscribe));
 }
 
 core::Result<std::string> SignSmime(const std::string& document, const KeyAndCertificate& signer) {

@@ -19,15 +19,19 @@ namespace gf::security {
 // access control on and data and metadata encrypted.
 std::string GovernanceXml();
 
-// What one participant may do, in DDS terms: topics it may publish and subscribe, each side in
-// the given partitions (patterns as DDS Security matches them, fnmatch).
+// Topics in partitions (names or patterns, as DDS Security matches them: fnmatch). No
+// partitions: the default partition "" only.
+struct DdsCriteria {
+  std::vector<std::string> topics;
+  std::vector<std::string> partitions;
+};
+
+// What one participant may do, in DDS terms: what it may publish and subscribe.
 struct DdsGrant {
   std::string name;     // the grant's name: the participant's
   std::string subject;  // its identity certificate's subject, RFC 2253 ("CN=r1,O=guidefleet")
-  std::vector<std::string> publish_topics;
-  std::vector<std::string> publish_partitions;
-  std::vector<std::string> subscribe_topics;
-  std::vector<std::string> subscribe_partitions;
+  std::vector<DdsCriteria> publish;
+  std::vector<DdsCriteria> subscribe;
 };
 
 // A permissions document with `grant` alone, valid from `not_before` to `not_after` (UTC), on

@@ -1,8 +1,9 @@
-# Pure logic: motion-capture freshness and the execution monitor's rules.
+# Pure logic: motion-capture freshness, the execution monitor's rules, who may use which topic.
 gf_add_test(NAME hardware_tests LABELS unit
   SOURCES
     execution_monitor_test.cc
     motion_capture_test.cc
+    ros_access_test.cc
   LIBS gf_hardware)
 
 # The ros2 backend against the hardware twin over Cyclone DDS on loopback, in one process: real

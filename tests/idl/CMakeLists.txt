@@ -12,8 +12,9 @@ add_dependencies(idl_tests bus_peer)
 gf_add_test(NAME idl_secure_wire_tests LABELS integration
   SOURCES secure_wire_test.cc
   LIBS gf_idl gf_security)
-target_compile_definitions(idl_secure_wire_tests PRIVATE GUIDEFLEET_BUS_PEER="$<TARGET_FILE:bus_peer>")
-add_dependencies(idl_secure_wire_tests bus_peer)
+target_compile_definitions(idl_secure_wire_tests PRIVATE GUIDEFLEET_BUS_PEER="$<TARGET_FILE:bus_peer>"
+  GUIDEFLEET_BINARY="$<TARGET_FILE:guidefleet>")
+add_dependencies(idl_secure_wire_tests bus_peer guidefleet)
 
 # The ROS 2 wire format, byte for byte, against Cyclone DDS's raw serialized-data API.
 find_package(CycloneDDS REQUIRED)

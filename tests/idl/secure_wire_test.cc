@@ -1,12 +1,12 @@
-// DDS Security on the real wire, over loopback: a keystore made as `guidefleet security init`
-// makes it (security/keystore.h with the grants of idl/wire_roles.h), a secured orchestrator in
-// this process, and robots and impostors in processes of their own (bus_peer): the secured robot
-// is heard; a participant with no certificate, one using r2's certificate to speak as r1 (with
-// r2's permissions, or with permissions its own authority signed), and r2 naming r1 in its
-// samples are not, and nothing they send reaches a handler.
+// DDS Security on the real wire, over loopback: a keystore made by `guidefleet security init`, a
+// secured orchestrator in this process, and robots and impostors in processes of their own
+// (bus_peer): the secured robot is heard; a participant with no certificate, one using r2's
+// certificate to speak as r1 (with r2's permissions, or with permissions its own authority signed),
+// and r2 naming r1 in its samples are not, and nothing they send reaches a handler.
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <string>
@@ -31,16 +31,6 @@ namespace gf::idl {
 namespace {
 
 namespace fs = std::filesystem;
-
-security::DdsGrant GrantOf(WireRole role, const std::string& name) {
-  const WireAccess a = AccessOf(role, name);
-  return {name,
-          "",
-          a.publish_topics,
-          {a.publish_partition},
-          a.subscribe_topics,
-          {a.subscribe_partition}};
-}
 
 DdsSecurity SecurityOf(const security::ParticipantFiles& f) {
   return {f.identity_ca,    f.identity_certificate, f.private_key,
@@ -115,12 +105,9 @@ class SecureWireTest : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("gf-keystore-" + std::to_string(getpid()));
     fs::remove_all(dir_);
-    security::KeystoreRequest request;
-    request.dir = dir_.string();
-    request.participants = {GrantOf(WireRole::kOrchestrator, "orchestrator"),
-                            GrantOf(WireRole::kRobot, "r1"), GrantOf(WireRole::kRobot, "r2")};
-    auto made = security::MakeKeystore(request);
-    ASSERT_TRUE(made.ok()) << made.message();
+    const std::string init = std::string(GUIDEFLEET_BINARY) + " security init " + dir_.string() +
+                             " --robots r1,r2 > /dev/null";
+    ASSERT_EQ(std::system(init.c_str()), 0) << init;
     domain_ = testing::ExclusiveDomain();
 
     DdsOptions options{domain_, "", SecurityOf(security::FilesOf(dir_.string(), "orchestrator"))};
@@ -199,9 +186,11 @@ TEST_F(SecureWireTest, ACertificateForR2CannotSpeakAsR1) {
   ca_request.authority = true;
   auto impostor_ca = security::MakeCertificate(ca_request);
   ASSERT_TRUE(impostor_ca.ok());
-  security::DdsGrant everything = GrantOf(WireRole::kRobot, "r2");
-  everything.subject = "CN=r2,O=guidefleet";
-  everything.publish_partitions = {"*"};
+  const WireAccess r2_access = AccessOf(WireRole::kRobot, "r2");
+  const security::DdsGrant everything{"r2",
+                                      "CN=r2,O=guidefleet",
+                                      {{r2_access.publish_topics, {"*"}}},
+                                      {{r2_access.subscribe_topics, {"*"}}}};
   const auto now = std::chrono::system_clock::now();
   auto forged =
       security::SignSmime(security::PermissionsXml(everything, now - std::chrono::hours(1),

@@ -105,8 +105,10 @@ TEST(DdsDocumentsTest, TheGovernanceAuthenticatesEveryoneAndEncryptsEverything) 
 }
 
 TEST(DdsDocumentsTest, PermissionsAllowWhatTheGrantSaysAndDenyTheRest) {
-  DdsGrant grant{"r1",          "CN=r1,O=guidefleet",  {"gf_robot_status"},
-                 {"robots/r1"}, {"gf_job_assignment"}, {"fleet"}};
+  DdsGrant grant{"r1",
+                 "CN=r1,O=guidefleet",
+                 {{{"gf_robot_status"}, {"robots/r1"}}},
+                 {{{"gf_job_assignment"}, {"fleet"}}, {{"rt/r1/estop"}, {}}}};
   using std::chrono::system_clock;
   const auto t0 = system_clock::from_time_t(1'800'000'000);  // 2027-01-15T08:00:00Z
   const std::string p = PermissionsXml(grant, t0, t0 + std::chrono::hours(24));
@@ -119,6 +121,10 @@ TEST(DdsDocumentsTest, PermissionsAllowWhatTheGrantSaysAndDenyTheRest) {
   EXPECT_THAT(p, HasSubstr("<partition>robots/r1</partition>"));
   EXPECT_THAT(p,
               HasSubstr("<subscribe>\n          <topics>\n            <topic>gf_job_assignment"));
+  // No partitions: the default one, as an empty element.
+  EXPECT_THAT(p,
+              HasSubstr("<topic>rt/r1/estop</topic>\n          </topics>\n          <partitions>\n"
+                        "            <partition></partition>"));
   EXPECT_THAT(p, HasSubstr("<default>DENY</default>"));
   grant.subject = "CN=<r1>&co";
   EXPECT_THAT(PermissionsXml(grant, t0, t0), HasSubstr("CN=&lt;r1&gt;&amp;co"));
@@ -129,8 +135,8 @@ TEST(KeystoreTest, MakesTheLayoutKeepsKeysPrivateAndReusesItsAuthorities) {
   const std::filesystem::path dir = scratch.path() / "ks";
   KeystoreRequest request;
   request.dir = dir.string();
-  request.participants = {{"orchestrator", "", {"gf_job_assignment"}, {"fleet"}, {}, {}},
-                          {"r1", "", {"gf_robot_status"}, {"robots/r1"}, {}, {}}};
+  request.participants = {{"orchestrator", "", {{{"gf_job_assignment"}, {"fleet"}}}, {}},
+                          {"r1", "", {{{"gf_robot_status"}, {"robots/r1"}}}, {}}};
   auto first = MakeKeystore(request);
   ASSERT_TRUE(first.ok()) << first.message();
   EXPECT_TRUE(first->made_authorities);
@@ -155,7 +161,7 @@ TEST(KeystoreTest, MakesTheLayoutKeepsKeysPrivateAndReusesItsAuthorities) {
 
   // A robot added later: the authorities stay, so the others' files stay valid.
   const std::string identity_ca = FileText(r1.identity_ca);
-  request.participants = {{"r2", "", {"gf_robot_status"}, {"robots/r2"}, {}, {}}};
+  request.participants = {{"r2", "", {{{"gf_robot_status"}, {"robots/r2"}}}, {}}};
   auto second = MakeKeystore(request);
   ASSERT_TRUE(second.ok()) << second.message();
   EXPECT_FALSE(second->made_authorities);
@@ -175,7 +181,7 @@ TEST(KeystoreTest, NamesThatAreNotPlainAreRefused) {
   gf::testing::ScratchDir scratch("gf-keystore-bad");
   KeystoreRequest request;
   request.dir = (scratch.path() / "ks").string();
-  request.participants = {{"../escape", "", {}, {}, {}, {}}};
+  request.participants = {{"../escape", "", {}, {}}};
   auto made = MakeKeystore(request);
   ASSERT_FALSE(made.ok());
   EXPECT_THAT(made.message(), HasSubstr("cannot name a participant"));

@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """A secured fleet, end to end, over loopback: `guidefleet security init` makes a keystore for the
-orchestrator and two robots; `guidefleet run --security` runs a small experiment (two robots,
-guided by the synthetic operator) whose local workers join with their own certificates, and every
-job is done, with its requests answered. Meanwhile a packet socket on the loopback interface reads
-every UDP datagram to the run's DDS ports: not one of them carries the scene in the clear (topics
-are encrypted), while the same capture of an unsecured run does (the check can fail). The capture
-needs root (AF_PACKET); without it that part is skipped and says so.
+orchestrator and two robots, r2 a ROS 2 robot; `guidefleet run --security` runs a small
+experiment (r1 simulated, r2 driven over ROS 2 topics with a hardware twin standing in for it,
+guided by the synthetic operator) whose workers and twin join with their own certificates, and
+every job is done, with its requests answered. Meanwhile a packet socket on the loopback interface
+reads every UDP datagram to the run's DDS ports: not one of them carries the scene in the clear
+(the fleet's topics and the robot's ROS 2 set-up topic are encrypted), while the same capture of
+an unsecured run does (the check can fail). The capture needs root (AF_PACKET); without it that
+part is skipped and says so. And a secured twin obeys the secured emergency stop only.
 
 usage: secure_fleet_test.py GUIDEFLEET_BINARY SOURCE_DIR
 """
@@ -18,6 +20,7 @@ import subprocess
 import sys
 import tempfile
 import threading
+import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
@@ -80,8 +83,10 @@ class SecureFleetTest(unittest.TestCase):
     def tearDown(self):
         self.tmp.cleanup()
 
-    def experiment(self, robots, guidance, time_limit_s):
+    def experiment(self, robots, guidance, time_limit_s, ros_robot=None):
         path = os.path.join(self.dir, f"secured-{robots}.toml")
+        twin = (f'\n[[robot]]\nid = "{ros_robot}"\nbackend = "ros2"\nnamespace = "{ros_robot}"\n'
+                "twin = true\n") if ros_robot else ""
         with open(path, "w") as f:
             f.write(f"""name = "secured"
 seed = 3
@@ -100,7 +105,7 @@ name = "fleet"
 scenes = "{os.path.join(SOURCE, 'scenes', 'quick')}"
 robots = {robots}
 guidance = "{guidance}"
-""")
+{twin}""")
         return path
 
     def run_fleet(self, experiment, db, extra, capture):
@@ -116,10 +121,10 @@ guidance = "{guidance}"
 
     def test_a_secured_fleet_runs_its_jobs_and_its_topics_are_encrypted(self):
         keystore = os.path.join(self.dir, "keystore")
-        made = subprocess.run([BINARY, "security", "init", keystore, "--robots", "r1,r2"],
-                              capture_output=True, text=True, timeout=60)
+        made = subprocess.run([BINARY, "security", "init", keystore, "--robots", "r1,r2",
+                               "--ros-robots", "r2"], capture_output=True, text=True, timeout=60)
         self.assertEqual(made.returncode, 0, made.stderr)
-        for name in ("orchestrator", "r1", "r2"):
+        for name in ("orchestrator", "r1", "r2", "ros-r2", "estop"):
             own = os.path.join(keystore, "participants", name)
             for f in ("cert.pem", "key.pem", "permissions.p7s"):
                 self.assertTrue(os.path.exists(os.path.join(own, f)), f"{name}/{f}")
@@ -129,7 +134,7 @@ guidance = "{guidance}"
 
         capture = can_capture()
         db = os.path.join(self.dir, "secured.db")
-        done, datagrams = self.run_fleet(self.experiment(2, "operator", 15), db,
+        done, datagrams = self.run_fleet(self.experiment(2, "operator", 15, ros_robot="r2"), db,
                                          ["--security", keystore], capture)
         self.assertEqual(done.returncode, 0, done.stderr[-3000:])
         self.assertIn("2 of 2 jobs done", done.stdout + done.stderr)
@@ -152,9 +157,46 @@ guidance = "{guidance}"
                                            os.path.join(self.dir, "open.db"), [], True)
         open_plain = [d for d in open_datagrams if MARKER in d]
         self.assertGreater(len(open_plain), 0, "the capture cannot tell plain text from cipher")
-        print(f"\nsecured fleet: 2 of 2 jobs done, {answers} answers; {len(datagrams)} RTPS "
+        print(f"\nsecured fleet (r2 over ROS 2, a twin): 2 of 2 jobs done, {answers} answers; "
+              f"{len(datagrams)} RTPS "
               f"datagrams captured, 0 with the scene in the clear (unsecured control: "
               f"{len(open_plain)} of {len(open_datagrams)})")
+
+    def test_a_secured_twin_obeys_the_secured_stop_only(self):
+        keystore = os.path.join(self.dir, "keystore")
+        made = subprocess.run([BINARY, "security", "init", keystore, "--robots", "b1",
+                               "--ros-robots", "b1"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(made.returncode, 0, made.stderr)
+        domain = str(exclusive_domain())
+        log_path = os.path.join(self.dir, "twin.log")
+        with open(log_path, "w") as log:
+            twin = subprocess.Popen([BINARY, "twin", "--namespace", "b1", "--scene",
+                                     "builtin:paper-s1", "--domain", domain, "--security",
+                                     keystore], stdout=log, stderr=subprocess.STDOUT)
+        try:
+            def press(*extra):
+                return subprocess.run([BINARY, "estop", "--namespace", "b1", "--domain", domain,
+                                       "--hold", "2"] + list(extra),
+                                      capture_output=True, text=True, timeout=60)
+
+            def halted():
+                with open(log_path) as f:
+                    return "emergency stop: halted" in f.read()
+
+            unsecured = press()
+            self.assertEqual(unsecured.returncode, 0, unsecured.stderr)
+            self.assertIn("(0 readers now)", unsecured.stderr + unsecured.stdout)
+            self.assertFalse(halted(), "an unsecured stop reached the secured twin")
+            secured = press("--security", keystore)
+            self.assertEqual(secured.returncode, 0, secured.stderr)
+            deadline = time.time() + 10
+            while not halted() and time.time() < deadline:
+                time.sleep(0.1)
+            self.assertTrue(halted(), "the secured stop did not halt the secured twin")
+            print("\nsecured twin: an unsecured stop found 0 readers; the secured stop halted it")
+        finally:
+            twin.terminate()
+            twin.wait(30)
 
 
 if __name__ == "__main__":
