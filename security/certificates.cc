@@ -9,7 +9,6 @@
 #include <openssl/rand.h>
 #include <openssl/x509.h>
 #include <openssl/x509v3.h>
-
 #include <security/certificates.h>
 
 namespace gf::security {
@@ -62,16 +61,19 @@ core::Result<KeyAndCertificate> MakeCertificate(const CertificateRequest& reques
   if (RAND_bytes(serial, sizeof serial) != 1) return Failed("draw a serial number");
   serial[0] &= 0x7F;  // positive
   Big serial_bn(BN_bin2bn(serial, sizeof serial, nullptr));
-  if (!serial_bn || BN_to_ASN1_INTEGER(serial_bn.get(), X509_get_serialNumber(cert.get())) == nullptr)
+  if (!serial_bn ||
+      BN_to_ASN1_INTEGER(serial_bn.get(), X509_get_serialNumber(cert.get())) == nullptr)
     return Failed("set the serial number");
   X509_gmtime_adj(X509_getm_notBefore(cert.get()), -60 * 60);  // an hour of clock skew
   X509_gmtime_adj(X509_getm_notAfter(cert.get()), 60L * 60 * 24 * request.valid_days);
   X509_NAME* name = X509_get_subject_name(cert.get());
-  auto text = [](const std::string& s) { return reinterpret_cast<const unsigned char*>(s.c_str()); };
-  if (X509_NAME_add_entry_by_txt(name, "O", MBSTRING_UTF8, text(request.organization), -1, -1,
-                                 0) != 1 ||
-      X509_NAME_add_entry_by_txt(name, "CN", MBSTRING_UTF8, text(request.common_name), -1, -1,
-                                 0) != 1)
+  auto text = [](const std::string& s) {
+    return reinterpret_cast<const unsigned char*>(s.c_str());
+  };
+  if (X509_NAME_add_entry_by_txt(name, "O", MBSTRING_UTF8, text(request.organization), -1, -1, 0) !=
+          1 ||
+      X509_NAME_add_entry_by_txt(name, "CN", MBSTRING_UTF8, text(request.common_name), -1, -1, 0) !=
+          1)
     return Failed("name the subject");
   if (X509_set_pubkey(cert.get(), key.get()) != 1) return Failed("set the public key");
 

@@ -17,12 +17,12 @@ struct KeyAndCertificate {
 };
 
 struct CertificateRequest {
-  std::string common_name;               // CN of the subject
+  std::string common_name;  // CN of the subject
   std::string organization = "guidefleet";
   bool authority = false;  // a CA (basicConstraints CA:TRUE; keyCertSign, and digitalSignature
                            // for the documents a DDS permissions authority signs)
-  std::vector<std::string> dns_names;    // subjectAltName DNS entries (a server's names)
-  std::vector<std::string> ip_addresses; // subjectAltName IP entries
+  std::vector<std::string> dns_names;     // subjectAltName DNS entries (a server's names)
+  std::vector<std::string> ip_addresses;  // subjectAltName IP entries
   int valid_days = 365;
 };
 

@@ -7,8 +7,9 @@
 #include <openssl/pem.h>
 #include <openssl/pkcs7.h>
 #include <openssl/x509.h>
-
 #include <security/dds_documents.h>
+
+#include <core/format.h>
 
 namespace gf::security {
 namespace {
@@ -22,28 +23,8 @@ using Cert = std::unique_ptr<X509, Deleter<X509, X509_free>>;
 using Key = std::unique_ptr<EVP_PKEY, Deleter<EVP_PKEY, EVP_PKEY_free>>;
 using Pkcs7 = std::unique_ptr<PKCS7, Deleter<PKCS7, PKCS7_free>>;
 
-constexpr const char* kDomains = "<domains><id_range><min>0</min><max>230</max></id_range></domains>";
-
-// XML text content: guidefleet's names are plain, but a subject may hold anything.
-std::string Escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      default:
-        out.push_back(c);
-    }
-  }
-  return out;
-}
+constexpr const char* kDomains =
+    "<domains><id_range><min>0</min><max>230</max></id_range></domains>";
 
 std::string Iso8601(std::chrono::system_clock::time_point t) {
   const std::time_t s = std::chrono::system_clock::to_time_t(t);
@@ -59,12 +40,13 @@ std::string Criteria(const char* kind, const std::vector<DdsCriteria>& all) {
   for (const DdsCriteria& c : all) {
     if (c.topics.empty()) continue;
     out += fmt::format("        <{}>\n          <topics>\n", kind);
-    for (const std::string& t : c.topics) out += "            <topic>" + Escaped(t) + "</topic>\n";
+    for (const std::string& t : c.topics)
+      out += "            <topic>" + core::EscapeXml(t) + "</topic>\n";
     out += "          </topics>\n          <partitions>\n";
     // An empty <partition/> is the default partition, the one a writer without partitions is in.
     if (c.partitions.empty()) out += "            <partition></partition>\n";
     for (const std::string& p : c.partitions)
-      out += "            <partition>" + Escaped(p) + "</partition>\n";
+      out += "            <partition>" + core::EscapeXml(p) + "</partition>\n";
     out += fmt::format("          </partitions>\n        </{}>\n", kind);
   }
   return out;
@@ -129,8 +111,8 @@ std::string PermissionsXml(const DdsGrant& grant, std::chrono::system_clock::tim
   </permissions>
 </dds>
 )",
-                     Escaped(grant.name), Escaped(grant.subject), Iso8601(not_before),
-                     Iso8601(not_after), kDomains,
+                     core::EscapeXml(grant.name), core::EscapeXml(grant.subject),
+                     Iso8601(not_before), Iso8601(not_after), kDomains,
                      Criteria("publish", grant.publish), Criteria("subscribe", grant.subscribe));
 }
 

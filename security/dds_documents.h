@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include <core/status.h>
 #include <security/certificates.h>
+
+#include <core/status.h>
 
 namespace gf::security {
 

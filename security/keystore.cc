@@ -49,7 +49,7 @@ core::Status MakeDirectory(const std::string& dir) {
 
 ParticipantFiles FilesOf(const std::string& dir, const std::string& name) {
   const std::string own = dir + "/participants/" + name;
-  return {dir + "/identity_ca.pem",  own + "/cert.pem",         own + "/key.pem",
+  return {dir + "/identity_ca.pem",    own + "/cert.pem",       own + "/key.pem",
           dir + "/permissions_ca.pem", dir + "/governance.p7s", own + "/permissions.p7s"};
 }
 
@@ -71,8 +71,8 @@ core::Result<KeystoreReport> MakeKeystore(const KeystoreRequest& request) {
   }
   if (core::Status s = MakeDirectory(request.dir); !s.ok()) return s;
   KeystoreReport report;
-  auto identity_ca =
-      Authority(request.dir, "identity_ca", "guidefleet identity authority", report.made_authorities);
+  auto identity_ca = Authority(request.dir, "identity_ca", "guidefleet identity authority",
+                               report.made_authorities);
   if (!identity_ca.ok()) return identity_ca.status();
   auto permissions_ca = Authority(request.dir, "permissions_ca", "guidefleet permissions authority",
                                   report.made_authorities);
@@ -103,7 +103,8 @@ core::Result<KeystoreReport> MakeKeystore(const KeystoreRequest& request) {
     auto permissions = SignSmime(PermissionsXml(grant, not_before, not_after), *permissions_ca);
     if (!permissions.ok()) return permissions.status();
     if (core::Status s = WriteKeyFile(files.private_key, identity->key_pem); !s.ok()) return s;
-    if (core::Status s = WriteCertificateFile(files.identity_certificate, identity->certificate_pem);
+    if (core::Status s =
+            WriteCertificateFile(files.identity_certificate, identity->certificate_pem);
         !s.ok())
       return s;
     if (core::Status s = core::ReplaceFile(files.permissions, *permissions, 0644); !s.ok())

@@ -13,8 +13,9 @@
 #include <string>
 #include <vector>
 
-#include <core/status.h>
 #include <security/dds_documents.h>
+
+#include <core/status.h>
 
 namespace gf::security {
 
