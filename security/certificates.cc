@@ -11,25 +11,12 @@
 #include <openssl/x509v3.h>
 #include <security/certificates.h>
 
+#include "openssl_handles.h"
+
 namespace gf::security {
 namespace {
 
-template <typename T, void (*Free)(T*)>
-struct Deleter {
-  void operator()(T* p) const { Free(p); }
-};
-using Key = std::unique_ptr<EVP_PKEY, Deleter<EVP_PKEY, EVP_PKEY_free>>;
-using Cert = std::unique_ptr<X509, Deleter<X509, X509_free>>;
-using Bio = std::unique_ptr<BIO, Deleter<BIO, BIO_free_all>>;
-using Ext = std::unique_ptr<X509_EXTENSION, Deleter<X509_EXTENSION, X509_EXTENSION_free>>;
-using Big = std::unique_ptr<BIGNUM, Deleter<BIGNUM, BN_free>>;
-
-core::Status Failed(const std::string& what) {
-  char reason[256] = "no reason given";
-  if (const unsigned long e = ERR_get_error(); e != 0) ERR_error_string_n(e, reason, sizeof reason);
-  ERR_clear_error();
-  return core::Status::Error("certificate: cannot " + what + ": " + reason);
-}
+core::Status Failed(const std::string& what) { return OpenSslFailure("certificate", what); }
 
 std::string BioText(BIO* bio) {
   char* data = nullptr;

@@ -11,17 +11,10 @@
 
 #include <core/format.h>
 
+#include "openssl_handles.h"
+
 namespace gf::security {
 namespace {
-
-template <typename T, void (*Free)(T*)>
-struct Deleter {
-  void operator()(T* p) const { Free(p); }
-};
-using Bio = std::unique_ptr<BIO, Deleter<BIO, BIO_free_all>>;
-using Cert = std::unique_ptr<X509, Deleter<X509, X509_free>>;
-using Key = std::unique_ptr<EVP_PKEY, Deleter<EVP_PKEY, EVP_PKEY_free>>;
-using Pkcs7 = std::unique_ptr<PKCS7, Deleter<PKCS7, PKCS7_free>>;
 
 constexpr const char* kDomains =
     "<domains><id_range><min>0</min><max>230</max></id_range></domains>";
@@ -52,12 +45,7 @@ std::string Criteria(const char* kind, const std::vector<DdsCriteria>& all) {
   return out;
 }
 
-core::Status Failed(const std::string& what) {
-  char reason[256] = "no reason given";
-  if (const unsigned long e = ERR_get_error(); e != 0) ERR_error_string_n(e, reason, sizeof reason);
-  ERR_clear_error();
-  return core::Status::Error("S/MIME: cannot " + what + ": " + reason);
-}
+core::Status Failed(const std::string& what) { return OpenSslFailure("S/MIME", what); }
 
 }  // namespace
 
