@@ -16,6 +16,7 @@
 #include <spdlog/spdlog.h>
 
 #include <core/clock.h>
+#include <core/refusal_counts.h>
 #include <terminal/assets.h>
 #include <terminal/command_rate.h>
 #include <terminal/json_text.h>
@@ -132,10 +133,7 @@ class Server final : public TerminalServer {
     return std::string(tls_ ? "https://" : "http://") + (v6 ? "[" + bind_ + "]" : bind_) + ":" +
            std::to_string(port_) + "/";
   }
-  std::map<std::string, uint64_t> refusals() const override {
-    const std::lock_guard<std::mutex> lock(refusals_mutex_);
-    return refusals_;
-  }
+  std::map<std::string, uint64_t> refusals() const override { return refusals_.counts(); }
 
   const AccessRules& rules() const { return rules_; }
   orchestrator::OperatorClient& client() { return client_; }
@@ -187,8 +185,7 @@ class Server final : public TerminalServer {
   std::function<core::Result<std::string>(const std::string&)> reports_;
   std::set<std::shared_ptr<PageSession>> sessions_;
   std::map<std::string, CommandRate> http_rates_;
-  mutable std::mutex refusals_mutex_;
-  std::map<std::string, uint64_t> refusals_;
+  core::RefusalCounts refusals_;
   std::atomic<bool> stop_{false};
   std::thread io_thread_;
   std::thread broadcaster_;
@@ -585,12 +582,9 @@ void Server::RefuseConnection(tcp::socket socket) {
 }
 
 void Server::Refused(const std::string& kind, const std::string& detail) {
-  uint64_t n = 0;
-  {
-    const std::lock_guard<std::mutex> lock(refusals_mutex_);
-    n = ++refusals_[kind];
-  }
-  if (n <= 20 || n % 100 == 0) spdlog::warn("terminal: refused ({}, {}): {}", kind, n, detail);
+  const uint64_t n = refusals_.Count(kind);
+  if (core::RefusalCounts::WorthLogging(n))
+    spdlog::warn("terminal: refused ({}, {}): {}", kind, n, detail);
 }
 
 std::shared_ptr<const std::string> Server::CurrentSnapshot() {
