@@ -35,6 +35,29 @@ bool HeaderOk(const MessageHeader& h) { return RobotIdOk(h.robot_id) && h.seq !=
 
 }  // namespace
 
+bool JsonShapeOk(std::string_view text) {
+  if (text.size() > kMaxJsonBytes) return false;
+  int depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;  // whatever is escaped, it is not the string's end
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) return false;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return true;
+}
+
 bool RobotIdOk(std::string_view id) {
   return IdOk(std::string(id)) && id.find_first_of("*?[]\\") == std::string_view::npos;
 }
@@ -101,6 +124,7 @@ bool WellFormed(const WorkerAnnouncement& m) {
 
 bool WellFormed(const JobAssignment& m) {
   return HeaderOk(m.header) && IdOk(m.job_id) && Text({&m.scene_json}) &&
+         JsonShapeOk(m.scene_json) &&
          Finite({m.time_limit_s, m.push_time_limit_s, m.fallback_after_s}) &&
          m.time_limit_s > 0.0 && m.push_time_limit_s > 0.0 && m.fallback_after_s >= 0.0;
 }
@@ -116,7 +140,8 @@ bool WellFormed(const RobotStatus& m) {
 
 bool WellFormed(const GuidanceRequest& m) {
   return HeaderOk(m.header) && IdOk(m.request_id) &&
-         Text({&m.job_id, &m.observation_json, &m.last_outcome}) && Finite({m.time_left_s});
+         Text({&m.job_id, &m.observation_json, &m.last_outcome}) &&
+         JsonShapeOk(m.observation_json) && Finite({m.time_left_s});
 }
 
 bool WellFormed(const GuidanceAnswer& m) {
@@ -132,11 +157,13 @@ bool WellFormed(const RequestWithdrawal& m) {
 }
 
 bool WellFormed(const ActionReport& m) {
-  return HeaderOk(m.header) && IdOk(m.job_id) && Text({&m.request_id, &m.action_json});
+  return HeaderOk(m.header) && IdOk(m.job_id) && Text({&m.request_id, &m.action_json}) &&
+         JsonShapeOk(m.action_json);
 }
 
 bool WellFormed(const JobResult& m) {
-  return HeaderOk(m.header) && IdOk(m.job_id) && !m.result_json.empty() && Text({&m.result_json});
+  return HeaderOk(m.header) && IdOk(m.job_id) && !m.result_json.empty() && Text({&m.result_json}) &&
+         JsonShapeOk(m.result_json);
 }
 
 bool WellFormed(const PoseSample& m) {

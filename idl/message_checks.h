@@ -1,6 +1,8 @@
 // What makes a received wire message acceptable, shared by every Bus (idl/bus.h) so that the real
 // DDS bus and the tests' fake drop the same samples.
-// - WellFormed: the header has a robot id (RobotIdOk) and a sequence number; ids the message
+// - WellFormed: the header has a robot id (RobotIdOk) and a sequence number; the JSON documents it
+//   carries (a scene, an observation, an action, a result) are within JsonShapeOk's bounds; ids the
+//   message
 // carries are present and bounded; every string is valid UTF-8 (what
 //   arrives is shown in pages and written as JSON); its numbers are finite; the fields
 //   that give it meaning are set (a job's time limits positive, an answer's object for a push,
@@ -28,6 +30,15 @@ bool ValidUtf8(std::string_view text);
 // backslash) as \xHH, at most about `max_bytes` long. For what a sample that failed the checks
 // said about itself.
 std::string Printable(std::string_view text, size_t max_bytes = 80);
+
+// The bounds of a JSON document carried in a wire message (scene, observation, action, result):
+// at most kMaxJsonBytes long and nested at most kMaxJsonDepth deep (arrays and objects, counted
+// outside strings; the text is not otherwise parsed here). What the receivers do with such
+// documents - parse, copy, dump into the terminal's snapshots - recurses per level: a sample 200 KB
+// deep would exhaust a thread's stack.
+inline constexpr size_t kMaxJsonBytes = 4u << 20;  // 4 MiB: a result record is tens of KB
+inline constexpr int kMaxJsonDepth = 64;
+bool JsonShapeOk(std::string_view text);
 
 // A robot id: non-empty, at most kMaxIdLength bytes of UTF-8, no control characters and none of
 // the characters that make a DDS partition name a pattern (* ? [ ] \), since a robot's writers

@@ -90,6 +90,37 @@ TEST(MessageChecksTest, IdsHoldNoControlCharactersAndLogsShowWhatAnyTextHeld) {
   EXPECT_EQ(Printable("abc", 3), "abc");
 }
 
+TEST(MessageChecksTest, JsonDocumentsAreBoundedInDepthAndSize) {
+  EXPECT_TRUE(JsonShapeOk(""));
+  EXPECT_TRUE(JsonShapeOk(R"({"objects": [{"name": "o1", "x": [1, 2]}]})"));
+  const std::string deep_ok = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
+  EXPECT_TRUE(JsonShapeOk(deep_ok));
+  EXPECT_FALSE(JsonShapeOk("[" + deep_ok + "]"));
+  EXPECT_FALSE(JsonShapeOk(std::string(200'000, '[')));  // once a crash of the snapshot's dump
+  // Brackets inside strings, escaped quotes included, do not count.
+  const std::string in_string = "{\"a\": \"" + std::string(100, '[') + "\\\" " + "\"}";
+  EXPECT_TRUE(JsonShapeOk(in_string));
+  EXPECT_FALSE(JsonShapeOk(std::string(kMaxJsonBytes + 1, ' ')));
+
+  ActionReport report;
+  report.header = {"r1", 1, 1};
+  report.job_id = "job-1";
+  report.action_json = std::string(1000, '[');
+  EXPECT_FALSE(WellFormed(report));
+  report.action_json = "{}";
+  EXPECT_TRUE(WellFormed(report));
+  GuidanceRequest request;
+  request.header = {"r1", 1, 1};
+  request.request_id = "r1-1";
+  request.observation_json = std::string(1000, '{');
+  EXPECT_FALSE(WellFormed(request));
+  JobResult result;
+  result.header = {"r1", 1, 1};
+  result.job_id = "job-1";
+  result.result_json = "{\"a\":" + std::string(100, '[') + "}";
+  EXPECT_FALSE(WellFormed(result));
+}
+
 TEST(MessageChecksTest, MadeUpSendersCannotGrowTheFilterWithoutBound) {
   SequenceFilter filter;
   for (size_t i = 0; i < kMaxSenders; ++i) {
