@@ -107,7 +107,7 @@ int RunTls(TlsArgs args) {
 struct InitArgs {
   std::string dir;
   std::vector<std::string> robots;      // ids, or one count N for r1..rN
-  std::vector<std::string> ros_robots;  // ROS 2 namespaces of real robots (or twins)
+  std::vector<std::string> ros_robots;  // ID:NS (or ID): robot ID is a ROS 2 robot on /NS
   int days = 365;
 };
 
@@ -166,10 +166,13 @@ int RunInit(const InitArgs& args) {
     ros[id] = ns;
   }
   for (const std::string& id : robots) {
-    if (id == "orchestrator" || !idl::RobotIdOk(id) || !security::ParticipantNameOk(id)) {
+    // The other participants' names are reserved: orchestrator, estop, ros-NS.
+    const bool reserved =
+        id == "orchestrator" || id == hardware::kEstopParticipant || id.rfind("ros-", 0) == 0;
+    if (reserved || !idl::RobotIdOk(id) || !security::ParticipantNameOk(id)) {
       fmt::print(stderr,
                  "guidefleet security init: '{}' cannot be a robot's participant: use 1-64 of "
-                 "A-Z a-z 0-9 _ . - (and not 'orchestrator')\n",
+                 "A-Z a-z 0-9 _ . - (not 'orchestrator' or 'estop', not starting with 'ros-')\n",
                  idl::Printable(id));
       return 2;
     }

@@ -95,6 +95,27 @@ TEST_F(CliTest, BadUsageExitsTwoWithAReason) {
   EXPECT_THAT(bad_count.err, HasSubstr("--objects"));
 }
 
+TEST_F(CliTest, SecurityInitMakesTheParticipantsAndRefusesNamesItCannotUse) {
+  const Outcome made = Guidefleet("security init ks --robots r1,r2 --ros-robots r2:arm2");
+  ASSERT_EQ(made.code, 0) << made.err;
+  for (const char* name : {"orchestrator", "r1", "r2", "ros-arm2", "estop"}) {
+    EXPECT_THAT(made.out, HasSubstr(std::string("  ") + name + ": ")) << name;
+    EXPECT_TRUE(fs::exists(dir_ / "ks" / "participants" / name / "permissions.p7s")) << name;
+  }
+  EXPECT_THAT(made.out, HasSubstr("made the identity and permissions authorities"));
+  EXPECT_THAT(Guidefleet("security init ks --robots r3").out, HasSubstr("used the identity"));
+  for (const char* bad :
+       {"--robots estop", "--robots ros-x", "--robots orchestrator", "--robots '../r1'",
+        "--robots 'r*'", "--robots r1 --ros-robots r9", "--robots r1 --ros-robots 'r1:/bad'"}) {
+    const Outcome refused = Guidefleet(std::string("security init ks2 ") + bad);
+    EXPECT_EQ(refused.code, 2) << bad;
+    EXPECT_THAT(refused.err, HasSubstr("guidefleet security init: ")) << bad;
+  }
+  const Outcome missing = Guidefleet("worker --robot-id r9 --security ks --domain 200");
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_THAT(missing.err, HasSubstr("has no participant 'r9': add it with"));
+}
+
 TEST_F(CliTest, SceneCheckAcceptsThePaperScenes) {
   std::string files;
   for (int i = 1; i <= 10; ++i) files += " '" + Paper(i) + "'";

@@ -104,8 +104,12 @@ class FakeBus final : public idl::Bus {
     slot<T>().handler = std::move(h);
   }
 
+  // Thread-safe, as the Bus contract says: the sequence number is drawn and the sample delivered
+  // under the wire's lock, so two threads publishing at once (two automatic operators) neither
+  // race on it nor deliver a lower number after a higher one (which would be dropped as stale).
   template <typename T>
   core::Status Send(T m) {
+    std::lock_guard<std::recursive_mutex> lock(wire_.mutex_);
     if (m.header.robot_id.empty()) m.header.robot_id = sender_;
     m.header.seq = ++next_seq_;
     m.header.stamp_ns = wire_.clock_.NowNs();
