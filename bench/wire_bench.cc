@@ -36,15 +36,10 @@ using Clock = std::chrono::steady_clock;
 
 constexpr uint32_t kDomain = 202;  // outside the tests' domains (10-199)
 
-idl::DdsSecurity SecurityOf(const security::ParticipantFiles& f) {
-  return {f.identity_ca,    f.identity_certificate, f.private_key,
-          f.permissions_ca, f.governance,           f.permissions};
-}
-
 // The robot's side: every answer is echoed back as an action report with its request id.
 int Echo(const std::string& keystore) {
   idl::DdsOptions options{kDomain, "", {}};
-  if (!keystore.empty()) options.security = SecurityOf(security::FilesOf(keystore, "r1"));
+  if (!keystore.empty()) options.security = security::FilesOf(keystore, "r1");
   auto made = idl::DdsBus::Create(options, idl::WireRole::kRobot, "r1");
   if (!made.ok()) {
     std::fprintf(stderr, "wire bench (robot): %s\n", made.message().c_str());
@@ -74,7 +69,7 @@ double Quantile(std::vector<double> v, double q) {
 
 bool Measure(const std::string& keystore, int round_trips, Figures& out) {
   idl::DdsOptions options{kDomain, "", {}};
-  if (!keystore.empty()) options.security = SecurityOf(security::FilesOf(keystore, "orchestrator"));
+  if (!keystore.empty()) options.security = security::FilesOf(keystore, "orchestrator");
   auto made = idl::DdsBus::Create(options, idl::WireRole::kOrchestrator, "orchestrator");
   if (!made.ok()) {
     std::fprintf(stderr, "wire bench: %s\n", made.message().c_str());

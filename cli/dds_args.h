@@ -57,10 +57,8 @@ struct DdsArgs {
   idl::DdsOptions Options(const std::string& participant = "") const {
     idl::DdsOptions options{domain, config, {}};
     if (!keystore.empty()) {
-      const security::ParticipantFiles f =
+      options.security =
           security::FilesOf(std::filesystem::absolute(keystore).string(), participant);
-      options.security = {f.identity_ca,    f.identity_certificate, f.private_key,
-                          f.permissions_ca, f.governance,           f.permissions};
     }
     return options;
   }

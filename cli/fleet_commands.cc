@@ -197,7 +197,7 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
   session->log = std::make_unique<analytics::SqliteFleetLog>(*session->recorder);
   if (core::Status s = dds.CheckKeystore("orchestrator"); !s.ok()) return fail(s.message());
   for (int i = 1; workers == "local" && i <= robots; ++i) {
-    if (core::Status s = dds.CheckKeystore("r" + std::to_string(i)); !s.ok())
+    if (core::Status s = dds.CheckKeystore(orchestrator::LocalRobotId(i)); !s.ok())
       return fail(s.message());
   }
   for (const orchestrator::RobotSpec& spec : specs) {

@@ -20,6 +20,7 @@
 #include <hardware/topics.h>
 #include <idl/message_checks.h>
 #include <idl/wire_roles.h>
+#include <orchestrator/robot_spec.h>
 
 namespace gf::cli {
 namespace {
@@ -116,7 +117,7 @@ std::vector<std::string> RobotIds(const std::vector<std::string>& given) {
   if (given.size() == 1 && !given[0].empty() &&
       given[0].find_first_not_of("0123456789") == std::string::npos && given[0].size() < 5) {
     std::vector<std::string> ids;
-    for (int i = 1; i <= std::stoi(given[0]); ++i) ids.push_back("r" + std::to_string(i));
+    for (int i = 1; i <= std::stoi(given[0]); ++i) ids.push_back(orchestrator::LocalRobotId(i));
     return ids;
   }
   return given;
@@ -150,7 +151,9 @@ int RunInit(const InitArgs& args) {
   security::KeystoreRequest request;
   request.dir = args.dir;
   request.valid_days = args.days;
+  std::map<std::string, std::string> writes;  // participant -> what it writes, said when made
   request.participants.push_back(GrantFor(idl::WireRole::kOrchestrator, "orchestrator"));
+  writes["orchestrator"] = "jobs, cancellations and answers, in partition fleet";
   std::map<std::string, std::string> ros;  // robot id -> its ROS 2 namespace
   for (const std::string& given : args.ros_robots) {
     const auto [id, ns] = RosRobot(given);
@@ -177,11 +180,15 @@ int RunInit(const InitArgs& args) {
       return 2;
     }
     security::DdsGrant grant = GrantFor(idl::WireRole::kRobot, id);
+    writes[id] = "its own samples only, in partition " + idl::RobotPartition(id);
     if (auto it = ros.find(id); it != ros.end()) {
       // The worker's link to its ROS 2 robot speaks with the worker's identity.
       AddRosCriteria(grant, hardware::RosSide::kLink, it->second);
+      writes[id] += ", and the velocities and setups of ROS 2 robot /" + it->second;
       security::DdsGrant robot_side{hardware::RobotSideParticipant(it->second), "", {}, {}};
       AddRosCriteria(robot_side, hardware::RosSide::kRobot, it->second);
+      writes[robot_side.name] =
+          "the motion capture of ROS 2 robot /" + it->second + ": its driver or twin";
       request.participants.push_back(std::move(robot_side));
     }
     request.participants.push_back(std::move(grant));
@@ -189,6 +196,7 @@ int RunInit(const InitArgs& args) {
   if (!ros.empty()) {
     security::DdsGrant estop{hardware::kEstopParticipant, "", {}, {}};
     AddRosCriteria(estop, hardware::RosSide::kEstop, "");
+    writes[estop.name] = "any ROS 2 robot's emergency stop";
     request.participants.push_back(std::move(estop));
   }
   auto made = security::MakeKeystore(request);
@@ -203,15 +211,8 @@ int RunInit(const InitArgs& args) {
       "discovery, liveliness and every topic encrypted)\n",
       args.dir);
   for (const std::string& name : made->participants) {
-    std::string what = "its own samples only, in partition " + idl::RobotPartition(name);
-    if (name == "orchestrator") what = "jobs, cancellations and answers, in partition fleet";
-    if (auto it = ros.find(name); it != ros.end())
-      what += ", and the velocities and setups of ROS 2 robot /" + it->second;
-    if (name.rfind("ros-", 0) == 0)
-      what = "the motion capture of ROS 2 robot /" + name.substr(4) + ": its driver or twin";
-    if (name == hardware::kEstopParticipant) what = "any ROS 2 robot's emergency stop";
-    fmt::print("  {}: {}/participants/{}/ (writes {}; valid {} days)\n", name, args.dir, name, what,
-               args.days);
+    fmt::print("  {}: {}/participants/{}/ (writes {}; valid {} days)\n", name, args.dir, name,
+               writes[name], args.days);
   }
   fmt::print(
       "use it with: guidefleet run --security {0} ... (its local workers too), or "

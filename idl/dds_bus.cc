@@ -404,6 +404,15 @@ struct DdsBus::Impl {
     return core::Status::Ok();
   }
 
+  // A writer for each of `Ts` that this bus's role writes (WriterOf); the first failure, if any.
+  template <typename... Ts>
+  core::Status CreateWritersOfRole() {
+    core::Status status = core::Status::Ok();
+    ((status = status.ok() && WriterOf(Traits<Ts>::kTopic) == role ? CreateWriter<Ts>() : status),
+     ...);
+    return status;
+  }
+
   template <typename T>
   core::Status Publish(T m) {
     if (WriterOf(Traits<T>::kTopic) != role) {
@@ -542,18 +551,11 @@ core::Result<std::unique_ptr<Bus>> DdsBus::Create(const DdsOptions& options, Wir
   impl->participant = *participant;
   std::unique_ptr<DdsBus> bus(new DdsBus(std::move(impl)));
   Impl& i = *bus->impl_;
-  const std::vector<core::Status> made =
-      role == WireRole::kOrchestrator
-          ? std::vector<core::Status>{i.CreateWriter<JobAssignment>(), i.CreateWriter<JobCancel>(),
-                                      i.CreateWriter<GuidanceAnswer>()}
-          : std::vector<core::Status>{
-                i.CreateWriter<WorkerAnnouncement>(), i.CreateWriter<RobotStatus>(),
-                i.CreateWriter<GuidanceRequest>(),    i.CreateWriter<RequestWithdrawal>(),
-                i.CreateWriter<ActionReport>(),       i.CreateWriter<JobResult>(),
-                i.CreateWriter<PoseSample>()};
-  for (const core::Status& s : made) {
-    if (!s.ok()) return s;
-  }
+  const core::Status made =
+      i.CreateWritersOfRole<WorkerAnnouncement, JobAssignment, JobCancel, RobotStatus,
+                            GuidanceRequest, GuidanceAnswer, RequestWithdrawal, ActionReport,
+                            JobResult, PoseSample>();
+  if (!made.ok()) return made;
   return std::unique_ptr<Bus>(std::move(bus));
 }
 

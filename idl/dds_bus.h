@@ -19,24 +19,16 @@
 #include <memory>
 #include <string>
 
+#include <core/dds_security_files.h>
 #include <core/status.h>
 #include <idl/bus.h>
 #include <idl/wire_roles.h>
 
 namespace gf::idl {
 
-// DDS Security (OMG DDS Security 1.1, Cyclone DDS's built-in plugins): the files of one
-// participant, all PEM or S/MIME, as `guidefleet security init` lays them out
-// (security/keystore.h). All empty: an unsecured participant.
-struct DdsSecurity {
-  std::string identity_ca;           // the authority that issued every participant's identity
-  std::string identity_certificate;  // this participant's
-  std::string private_key;           // its key (mode 0600)
-  std::string permissions_ca;        // the authority that signed governance and permissions
-  std::string governance;            // signed: what the domain protects, and how
-  std::string permissions;           // signed: what this participant may write and read
-  bool enabled() const { return !identity_certificate.empty(); }
-};
+// DDS Security (Cyclone DDS's built-in plugins): the files of one participant, as `guidefleet
+// security init` lays them out (security/keystore.h). All empty: an unsecured participant.
+using DdsSecurity = core::DdsSecurityFiles;
 
 struct DdsOptions {
   uint32_t domain_id = 0;

@@ -1,12 +1,11 @@
 // What makes a received wire message acceptable, shared by every Bus (idl/bus.h) so that the real
 // DDS bus and the tests' fake drop the same samples.
-// - WellFormed: the header has a robot id (RobotIdOk) and a sequence number; the JSON documents it
-//   carries (a scene, an observation, an action, a result) are within JsonShapeOk's bounds; ids the
-//   message
-// carries are present and bounded; every string is valid UTF-8 (what
-//   arrives is shown in pages and written as JSON); its numbers are finite; the fields
-//   that give it meaning are set (a job's time limits positive, an answer's object for a push,
-//   pose pairs). Enums carried by name are checked by the bus that decodes them.
+// - WellFormed: the header has a robot id (RobotIdOk) and a sequence number; the JSON documents
+//   it carries (a scene, an observation, an action, a result) are within JsonShapeOk's bounds;
+//   ids the message carries are present and bounded; every string is valid UTF-8 (what arrives is
+//   shown in pages and written as JSON); its numbers are finite; the fields that give it meaning
+//   are set (a job's time limits positive, an answer's object for a push, pose pairs). Enums
+//   carried by name are checked by the bus that decodes them.
 // - SequenceFilter: per sender, a sample whose sequence number is not above the last accepted one
 //   is stale or a duplicate; one implausibly far ahead is refused without being remembered.
 #pragma once

@@ -210,7 +210,7 @@ void ReadRobots(const toml::table& root, Experiment& x, Problems& problems) {
     RobotSpec r;
     Read(*t, "id", prefix, r.id, problems, "a robot id, r1 ... rN");
     bool known = false;
-    for (int k = 1; k <= most; ++k) known = known || r.id == "r" + std::to_string(k);
+    for (int k = 1; k <= most; ++k) known = known || r.id == LocalRobotId(k);
     if (!known) {
       problems.Add(t->contains("id") ? t->get("id") : t, prefix + "id",
                    "'" + r.id + "': expected one of r1 ... r" + std::to_string(most) +

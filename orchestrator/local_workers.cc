@@ -57,7 +57,7 @@ core::Result<LocalWorkers> LocalWorkers::Start(int count, const std::vector<Robo
     return args;
   };
   for (int i = 1; i <= count; ++i) {
-    const std::string id = "r" + std::to_string(i);
+    const std::string id = LocalRobotId(i);
     RobotSpec spec;
     spec.id = id;
     for (const RobotSpec& s : specs) {

@@ -7,6 +7,9 @@
 
 namespace gf::orchestrator {
 
+// The id of the k-th robot (k from 1) an orchestrator starts on its own machine: "r1", "r2", ...
+inline std::string LocalRobotId(int k) { return "r" + std::to_string(k); }
+
 struct RobotSpec {
   std::string id;               // "r2": one of r1..rN, N the most robots a condition runs
   std::string backend = "sim";  // sim | ros2

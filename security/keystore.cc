@@ -47,7 +47,7 @@ core::Status MakeDirectory(const std::string& dir) {
 
 }  // namespace
 
-ParticipantFiles FilesOf(const std::string& dir, const std::string& name) {
+core::DdsSecurityFiles FilesOf(const std::string& dir, const std::string& name) {
   const std::string own = dir + "/participants/" + name;
   return {dir + "/identity_ca.pem",    own + "/cert.pem",       own + "/key.pem",
           dir + "/permissions_ca.pem", dir + "/governance.p7s", own + "/permissions.p7s"};
@@ -88,7 +88,7 @@ core::Result<KeystoreReport> MakeKeystore(const KeystoreRequest& request) {
   const auto not_before = now - std::chrono::hours(1);  // clocks of a lab's machines differ
   const auto not_after = now + std::chrono::hours(24) * request.valid_days;
   for (DdsGrant grant : request.participants) {
-    const ParticipantFiles files = FilesOf(request.dir, grant.name);
+    const core::DdsSecurityFiles files = FilesOf(request.dir, grant.name);
     if (core::Status s = MakeDirectory(request.dir + "/participants/" + grant.name); !s.ok())
       return s;
     CertificateRequest r;

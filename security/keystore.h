@@ -15,23 +15,14 @@
 
 #include <security/dds_documents.h>
 
+#include <core/dds_security_files.h>
 #include <core/status.h>
 
 namespace gf::security {
 
-// The files one participant needs, as paths under the keystore.
-struct ParticipantFiles {
-  std::string identity_ca;
-  std::string identity_certificate;
-  std::string private_key;
-  std::string permissions_ca;
-  std::string governance;
-  std::string permissions;
-};
-
-// The paths of participant `name` in keystore `dir` (absolute if `dir` is), whether or not they
-// exist.
-ParticipantFiles FilesOf(const std::string& dir, const std::string& name);
+// The paths of participant `name`'s files in keystore `dir` (absolute if `dir` is), whether or
+// not they exist: what idl::DdsOptions::security takes.
+core::DdsSecurityFiles FilesOf(const std::string& dir, const std::string& name);
 
 // Whether `name` may name a participant: 1-64 of [A-Za-z0-9_.-], not starting with '.' (it
 // becomes a folder, a certificate's CN and a DDS partition).

@@ -32,11 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-DdsSecurity SecurityOf(const security::ParticipantFiles& f) {
-  return {f.identity_ca,    f.identity_certificate, f.private_key,
-          f.permissions_ca, f.governance,           f.permissions};
-}
-
 std::string Joined(const DdsSecurity& s) {
   return s.identity_ca + "," + s.identity_certificate + "," + s.private_key + "," +
          s.permissions_ca + "," + s.governance + "," + s.permissions;
@@ -110,7 +105,7 @@ class SecureWireTest : public ::testing::Test {
     ASSERT_EQ(std::system(init.c_str()), 0) << init;
     domain_ = testing::ExclusiveDomain();
 
-    DdsOptions options{domain_, "", SecurityOf(security::FilesOf(dir_.string(), "orchestrator"))};
+    DdsOptions options{domain_, "", security::FilesOf(dir_.string(), "orchestrator")};
     auto bus = DdsBus::Create(options, WireRole::kOrchestrator, "orchestrator");
     ASSERT_TRUE(bus.ok()) << bus.message();
     orchestrator_ = std::move(bus).value();
@@ -161,7 +156,7 @@ class SecureWireTest : public ::testing::Test {
 constexpr double kGraceS = 3.0;
 
 TEST_F(SecureWireTest, TheSecuredRobotIsHeardAndOneWithoutACertificateIsNot) {
-  Peer robot(PeerArgs("r1", SecurityOf(security::FilesOf(dir_.string(), "r1"))));
+  Peer robot(PeerArgs("r1", security::FilesOf(dir_.string(), "r1")));
   Peer stranger(PeerArgs("r1", DdsSecurity{}));
   ASSERT_TRUE(robot.Ready()) << robot.output();
   ASSERT_TRUE(stranger.Ready()) << stranger.output();
@@ -172,9 +167,9 @@ TEST_F(SecureWireTest, TheSecuredRobotIsHeardAndOneWithoutACertificateIsNot) {
 }
 
 TEST_F(SecureWireTest, ACertificateForR2CannotSpeakAsR1) {
-  const security::ParticipantFiles r2 = security::FilesOf(dir_.string(), "r2");
+  const DdsSecurity r2 = security::FilesOf(dir_.string(), "r2");
   // r2's own permissions do not let it write in r1's partition: its bus cannot even be made.
-  Peer honest_permissions(PeerArgs("r1", SecurityOf(r2)));
+  Peer honest_permissions(PeerArgs("r1", r2));
   EXPECT_FALSE(honest_permissions.Ready());
   EXPECT_NE(honest_permissions.output().find("permissions do not allow"), std::string::npos)
       << honest_permissions.output();
@@ -205,15 +200,15 @@ TEST_F(SecureWireTest, ACertificateForR2CannotSpeakAsR1) {
   const std::string forged_permissions = (dir_ / "impostor_permissions.p7s").string();
   ASSERT_TRUE(security::WriteCertificateFile(forged_ca, impostor_ca->certificate_pem).ok());
   ASSERT_TRUE(security::WriteCertificateFile(forged_permissions, *forged).ok());
-  DdsSecurity impostor = SecurityOf(r2);
+  DdsSecurity impostor = r2;
   impostor.permissions_ca = forged_ca;
   impostor.permissions = forged_permissions;
   impostor.governance = forged_governance_file;
   Peer self_granted(PeerArgs("r1", impostor));
 
   // r2 with its own files, in its own partition, naming r1 in the sample.
-  Peer claimant(PeerArgs("r2", SecurityOf(r2), "r1"));
-  Peer robot(PeerArgs("r1", SecurityOf(security::FilesOf(dir_.string(), "r1"))));
+  Peer claimant(PeerArgs("r2", r2, "r1"));
+  Peer robot(PeerArgs("r1", security::FilesOf(dir_.string(), "r1")));
   ASSERT_TRUE(self_granted.Ready()) << self_granted.output();
   ASSERT_TRUE(claimant.Ready()) << claimant.output();
   ASSERT_TRUE(robot.Ready()) << robot.output();

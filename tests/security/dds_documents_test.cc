@@ -141,7 +141,7 @@ TEST(KeystoreTest, MakesTheLayoutKeepsKeysPrivateAndReusesItsAuthorities) {
   ASSERT_TRUE(first.ok()) << first.message();
   EXPECT_TRUE(first->made_authorities);
   EXPECT_EQ(first->participants, (std::vector<std::string>{"orchestrator", "r1"}));
-  const ParticipantFiles r1 = FilesOf(dir.string(), "r1");
+  const core::DdsSecurityFiles r1 = FilesOf(dir.string(), "r1");
   for (const std::string& f : {r1.identity_ca, r1.identity_certificate, r1.private_key,
                                r1.permissions_ca, r1.governance, r1.permissions}) {
     EXPECT_TRUE(std::filesystem::exists(f)) << f;
