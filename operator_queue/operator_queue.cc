@@ -21,7 +21,8 @@ core::Status OperatorQueue::Add(Request request) {
   }
   request.state = RequestState::kPending;
   const std::string id = request.request_id;
-  requests_.emplace(id, std::move(request));
+  auto [it, inserted] = requests_.emplace(id, std::move(request));
+  open_.emplace(id, &it->second);
   return core::Status::Ok();
 }
 
@@ -29,6 +30,8 @@ void OperatorQueue::Close(Request& r, RequestState state, std::string reason, in
   r.state = state;
   r.end_reason = std::move(reason);
   r.ended_ns = now_ns;
+  open_.erase(r.request_id);
+  closed_by_end_.emplace(now_ns, r.request_id);
 }
 
 void OperatorQueue::Release(Request& r) {
@@ -37,18 +40,23 @@ void OperatorQueue::Release(Request& r) {
 }
 
 void OperatorQueue::Advance(int64_t now_ns) {
-  std::erase_if(requests_, [&](const auto& kv) {
-    return !kv.second.open() && now_ns - kv.second.ended_ns > kKeepClosed_ns;
-  });
-  for (auto& [id, r] : requests_) {
-    if (!r.open()) continue;
+  while (!closed_by_end_.empty() && now_ns - closed_by_end_.begin()->first > kKeepClosed_ns) {
+    requests_.erase(closed_by_end_.begin()->second);
+    closed_by_end_.erase(closed_by_end_.begin());
+  }
+  std::vector<Request*> expiring;
+  for (const auto& [id, open] : open_) {
+    Request& r = *open;
     if (r.deadline_ns != 0 && now_ns >= r.deadline_ns) {
-      Close(r, RequestState::kExpired, "the robot's time ran out", now_ns);
-      expired_.push_back(id);
+      expiring.push_back(&r);
     } else if (r.state == RequestState::kClaimed &&
                now_ns - r.renewed_ns >= options_.claim_timeout_ns) {
       Release(r);
     }
+  }
+  for (Request* r : expiring) {
+    Close(*r, RequestState::kExpired, "the robot's time ran out", now_ns);
+    expired_.push_back(r->request_id);
   }
 }
 
@@ -56,35 +64,52 @@ PolicyContext OperatorQueue::Context(int64_t now_ns) const {
   PolicyContext c;
   c.now_ns = now_ns;
   c.last_served_robot = last_served_robot_;
-  std::deque<double> all;
-  for (const auto& [robot, times] : service_s_) {
-    c.expected_service_s[robot] = Mean(times);
-    all.insert(all.end(), times.begin(), times.end());
-  }
-  c.default_service_s = all.empty() ? options_.prior_service_s : Mean(all);
+  c.expected_service_s = &expected_service_s_;
+  c.default_service_s = remembered_service_ == 0
+                            ? options_.prior_service_s
+                            : remembered_service_s_ / static_cast<double>(remembered_service_);
   return c;
 }
 
-std::vector<Request> OperatorQueue::Open(int64_t now_ns) {
+std::vector<const Request*> OperatorQueue::OrderedOpen(int64_t now_ns) {
   Advance(now_ns);
-  std::vector<Request> open;
-  for (const auto& [id, r] : requests_) {
-    if (r.open()) open.push_back(r);
-  }
+  std::vector<const Request*> open;
+  open.reserve(open_.size());
+  for (const auto& [id, r] : open_) open.push_back(r);
   Order(options_.policy, Context(now_ns), open);
   return open;
 }
 
-std::vector<Request> OperatorQueue::Claimable(int64_t now_ns) {
-  std::vector<Request> open = Open(now_ns);
-  std::erase_if(open, [](const Request& r) { return !r.claimable(); });
+std::vector<Request> OperatorQueue::Open(int64_t now_ns) {
+  std::vector<Request> open;
+  for (const Request* r : OrderedOpen(now_ns)) open.push_back(*r);
   return open;
 }
 
+std::vector<Request> OperatorQueue::Claimable(int64_t now_ns) {
+  std::vector<Request> claimable;
+  for (const Request* r : OrderedOpen(now_ns)) {
+    if (r->claimable()) claimable.push_back(*r);
+  }
+  return claimable;
+}
+
 std::optional<Request> OperatorQueue::Head(int64_t now_ns) {
-  std::vector<Request> claimable = Claimable(now_ns);
-  if (claimable.empty()) return std::nullopt;
-  return claimable.front();
+  if (options_.policy == Policy::kRobotRoundRobin) {
+    // A round counts the robot's claimed requests too: order them all, then skip those.
+    for (const Request* r : OrderedOpen(now_ns)) {
+      if (r->claimable()) return *r;
+    }
+    return std::nullopt;
+  }
+  Advance(now_ns);
+  std::vector<const Request*> claimable;
+  for (const auto& [id, r] : open_) {
+    if (r->claimable()) claimable.push_back(r);
+  }
+  const Request* first = First(options_.policy, Context(now_ns), claimable);
+  if (first == nullptr) return std::nullopt;
+  return *first;
 }
 
 bool OperatorQueue::MarkShown(const std::string& request_id, int64_t now_ns) {
@@ -155,7 +180,14 @@ core::Result<Request> OperatorQueue::Answer(const std::string& request_id,
   Close(r, RequestState::kAnswered, "answered by " + operator_id, now_ns);
   std::deque<double>& times = service_s_[r.robot_id];
   times.push_back(static_cast<double>(now_ns - r.claimed_ns) * 1e-9);
-  if (times.size() > kServiceMemory) times.pop_front();
+  remembered_service_s_ += times.back();
+  ++remembered_service_;
+  if (times.size() > kServiceMemory) {
+    remembered_service_s_ -= times.front();
+    --remembered_service_;
+    times.pop_front();
+  }
+  expected_service_s_[r.robot_id] = Mean(times);
   last_served_robot_ = r.robot_id;
   return r;
 }
@@ -170,9 +202,9 @@ bool OperatorQueue::Withdraw(const std::string& request_id, const std::string& r
 
 int OperatorQueue::Needed(const std::string& robot_id) {
   int changed = 0;
-  for (auto& [id, r] : requests_) {
-    if (r.robot_id == robot_id && r.open() && r.ahead) {
-      r.ahead = false;
+  for (const auto& [id, r] : open_) {
+    if (r->robot_id == robot_id && r->ahead) {
+      r->ahead = false;
       ++changed;
     }
   }
@@ -182,9 +214,10 @@ int OperatorQueue::Needed(const std::string& robot_id) {
 std::vector<std::string> OperatorQueue::WithdrawRobot(const std::string& robot_id,
                                                       const std::string& reason, int64_t now_ns) {
   std::vector<std::string> ids;
-  for (auto& [id, r] : requests_) {
-    if (r.robot_id == robot_id && Withdraw(id, reason, now_ns)) ids.push_back(id);
+  for (const auto& [id, r] : open_) {
+    if (r->robot_id == robot_id) ids.push_back(id);
   }
+  for (const std::string& id : ids) Withdraw(id, reason, now_ns);
   return ids;
 }
 
@@ -197,8 +230,9 @@ std::vector<std::string> OperatorQueue::TakeExpired() {
 std::vector<Request> OperatorQueue::RecentlyClosed(int64_t now_ns, int64_t window_ns) {
   Advance(now_ns);
   std::vector<Request> closed;
-  for (const auto& [id, r] : requests_) {
-    if (!r.open() && now_ns - r.ended_ns <= window_ns) closed.push_back(r);
+  for (auto it = closed_by_end_.rbegin();
+       it != closed_by_end_.rend() && now_ns - it->first <= window_ns; ++it) {
+    closed.push_back(requests_.at(it->second));
   }
   std::sort(closed.begin(), closed.end(), [](const Request& a, const Request& b) {
     return a.ended_ns != b.ended_ns ? a.ended_ns > b.ended_ns : a.request_id < b.request_id;
@@ -212,9 +246,6 @@ std::optional<Request> OperatorQueue::Find(const std::string& request_id) const 
   return it->second;
 }
 
-size_t OperatorQueue::open() const {
-  return static_cast<size_t>(std::count_if(requests_.begin(), requests_.end(),
-                                           [](const auto& kv) { return kv.second.open(); }));
-}
+size_t OperatorQueue::open() const { return open_.size(); }
 
 }  // namespace gf::operator_queue

@@ -82,6 +82,8 @@ class OperatorQueue {
 
  private:
   void Advance(int64_t now_ns);
+  // The open requests in the policy's order, after applying the time.
+  std::vector<const Request*> OrderedOpen(int64_t now_ns);
   void Close(Request& r, RequestState state, std::string reason, int64_t now_ns);
   // Back to the queue, unclaimed (pending, or shown if it was ever drawn).
   static void Release(Request& r);
@@ -90,9 +92,18 @@ class OperatorQueue {
 
   QueueOptions options_;
   std::map<std::string, Request> requests_;
+  // Indexes into requests_, so that no call walks the closed requests kept for kKeepClosed_ns (at a
+  // thousand robots, tens of thousands): the open ones (pointing into requests_, whose nodes stay
+  // put), and the closed ones by when they ended.
+  std::map<std::string, Request*> open_;
+  std::multimap<int64_t, std::string> closed_by_end_;
   std::vector<std::string> expired_;
-  // Claim-to-answer times (s), per robot, the last few.
+  // Claim-to-answer times (s), per robot, the last few; their mean per robot, and their sum and
+  // count over all robots (what shortest-service expects of a robot not served yet).
   std::map<std::string, std::deque<double>> service_s_;
+  std::map<std::string, double> expected_service_s_;
+  double remembered_service_s_ = 0.0;
+  size_t remembered_service_ = 0;
   std::string last_served_robot_;
 };
 

@@ -32,12 +32,19 @@ std::string PolicyNames();
 // What the policies know beyond the requests themselves.
 struct PolicyContext {
   int64_t now_ns = 0;
-  std::map<std::string, double> expected_service_s;  // per robot
-  double default_service_s = 0.0;                    // for robots not in the map
-  std::string last_served_robot;                     // for robot-rr
+  // Per robot; not owned (the queue's own, kept up to date); null: none known.
+  const std::map<std::string, double>* expected_service_s = nullptr;
+  double default_service_s = 0.0;  // for robots not in the map
+  std::string last_served_robot;   // for robot-rr
 };
 
-// Sorts `requests` into `policy`'s service order.
+// Sorts `requests` into `policy`'s service order: the requests themselves, or pointers to them
+// (the same order, without copying a request).
 void Order(Policy policy, const PolicyContext& context, std::vector<Request>& requests);
+void Order(Policy policy, const PolicyContext& context, std::vector<const Request*>& requests);
+// The first of `requests` in `policy`'s order (null for none): without sorting them all, except
+// for round robin, whose order is not one request's alone.
+const Request* First(Policy policy, const PolicyContext& context,
+                     const std::vector<const Request*>& requests);
 
 }  // namespace gf::operator_queue

@@ -57,7 +57,8 @@ TEST(PolicyTest, LeastSlackServesTheRobotWithLeastTimeLeftNow) {
 
 TEST(PolicyTest, ShortestServiceUsesEachRobotsExpectedTimeAndTheDefaultForNewRobots) {
   PolicyContext c;
-  c.expected_service_s = {{"r1", 9.0}, {"r2", 3.0}};
+  const std::map<std::string, double> expected{{"r1", 9.0}, {"r2", 3.0}};
+  c.expected_service_s = &expected;
   c.default_service_s = 5.0;
   EXPECT_EQ(Ordered(Policy::kShortestService, c,
                     {Make("a", "r1", 0, 100), Make("b", "r2", 1, 100), Make("c", "r3", 2, 100),
@@ -113,6 +114,32 @@ TEST(PolicyTest, OrdersAreTheSameWhateverTheInputOrder) {
     std::vector<Request> reversed(requests.rbegin(), requests.rend());
     EXPECT_EQ(Ordered(p, PolicyContext{}, reversed), first) << PolicyName(p);
   }
+}
+
+TEST(PolicyTest, FirstIsTheHeadOfTheOrderWithoutSortingEverything) {
+  std::vector<Request> requests;
+  for (int i = 0; i < 40; ++i) {
+    Request r = Make("q" + std::to_string(i), "r" + std::to_string(i % 7), (i * 13) % 17,
+                     5.0 + (i * 7) % 11);
+    r.deferred = i % 9 == 4;
+    r.ahead = i % 5 == 1;
+    requests.push_back(r);
+  }
+  const std::map<std::string, double> expected{{"r1", 9.0}, {"r2", 3.0}, {"r5", 1.0}};
+  PolicyContext c;
+  c.now_ns = 3 * kSecond;
+  c.expected_service_s = &expected;
+  c.default_service_s = 5.0;
+  c.last_served_robot = "r3";
+  for (Policy p :
+       {Policy::kFifo, Policy::kLeastSlack, Policy::kShortestService, Policy::kRobotRoundRobin}) {
+    std::vector<const Request*> pointers;
+    for (const Request& r : requests) pointers.push_back(&r);
+    const Request* first = First(p, c, pointers);
+    ASSERT_NE(first, nullptr);
+    EXPECT_EQ(first->request_id, Ordered(p, c, requests).front()) << PolicyName(p);
+  }
+  EXPECT_EQ(First(Policy::kFifo, c, {}), nullptr);
 }
 
 }  // namespace
