@@ -4,6 +4,7 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/cli/version.h @ONLY)
 add_executable(guidefleet
   bench_commands.cc
+  capacity_command.cc
   fleet_commands.cc
   main.cc
   plan_command.cc
@@ -18,6 +19,6 @@ add_executable(guidefleet
   terminal_launch.cc
 )
 target_include_directories(guidefleet PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(guidefleet PRIVATE gf_terminal gf_security gf_reports gf_orchestrator gf_hardware gf_worker gf_analytics gf_idl gf_sim gf_core gf_warnings CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+target_link_libraries(guidefleet PRIVATE gf_terminal gf_security gf_capacity gf_reports gf_orchestrator gf_hardware gf_worker gf_analytics gf_idl gf_sim gf_core gf_warnings CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
 # The quick-start scripts and the tests expect build/guidefleet.
 set_target_properties(guidefleet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -15,6 +15,7 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code);
 void RegisterRobotCommands(CLI::App& root, int& exit_code);
 void RegisterQueueCommands(CLI::App& root, int& exit_code);
 void RegisterReportCommand(CLI::App& root, int& exit_code);
+void RegisterCapacityCommand(CLI::App& root, int& exit_code);
 void RegisterSecurityCommands(CLI::App& root, int& exit_code);
 
 }  // namespace gf::cli

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   gf::cli::RegisterRobotCommands(app, exit_code);
   gf::cli::RegisterQueueCommands(app, exit_code);
   gf::cli::RegisterReportCommand(app, exit_code);
+  gf::cli::RegisterCapacityCommand(app, exit_code);
   gf::cli::RegisterSecurityCommands(app, exit_code);
 
   app.parse_complete_callback([&] {

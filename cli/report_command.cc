@@ -1,9 +1,9 @@
 // guidefleet report: the reports over a database (docs/metrics.md), as text, CSV, JSON or HTML.
 #include <filesystem>
-#include <fstream>
 
 #include <fmt/format.h>
 
+#include <cli/command_output.h>
 #include <cli/commands.h>
 #include <cli/report_source.h>
 #include <reports/report_html.h>
@@ -63,18 +63,7 @@ int RunReport(const ReportArgs& args) {
   } else {
     text = reports::ReportText(*report);
   }
-  if (args.out.empty()) {
-    fmt::print("{}", text);
-    return 0;
-  }
-  std::ofstream f(args.out, std::ios::binary);
-  f << text;
-  if (!f) {
-    fmt::print(stderr, "guidefleet report: {}: cannot write\n", args.out);
-    return 1;
-  }
-  fmt::print(stderr, "wrote {}\n", args.out);
-  return 0;
+  return PrintOrWrite("report", text, args.out);
 }
 
 }  // namespace

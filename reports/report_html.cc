@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <core/axis_step.h>
 #include <core/format.h>
 #include <reports/report_html.h>
 #include <reports/report_tables.h>
@@ -21,17 +22,6 @@ constexpr const char* kStateColour[][2] = {{"planning", "#60a5fa"},
                                            {"speculating", "#a78bfa"}};
 
 const char* Colour(size_t i) { return kPalette[i % (sizeof kPalette / sizeof *kPalette)]; }
-
-// A round step for an axis from 0 to `max` with about `ticks` ticks.
-double NiceStep(double max, int ticks) {
-  if (max <= 0.0) return 1.0;
-  const double raw = max / ticks;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-    if (raw <= m * p) return m * p;
-  }
-  return 10.0 * p;
-}
 
 std::string Num(double v) { return fmt::format("{:.1f}", v); }
 double D(size_t n) { return static_cast<double>(n); }
@@ -53,7 +43,7 @@ std::string BarChart(const std::string& title, const std::string& unit,
         max = std::max({max, v[0], std::isnan(v[2]) ? 0.0 : v[2]});
     max = max <= 0 ? 1.0 : max * 1.08;
   }
-  const double step = NiceStep(max, 5);
+  const double step = core::AxisStep(max, 5);
   max = std::ceil(max / step) * step;
   const double plot_w = w - left - right, plot_h = h - top - bottom;
   auto y = [&](double v) { return top + plot_h * (1.0 - v / max); };
@@ -117,7 +107,7 @@ std::string TimelineChart(const Timeline& t) {
       "<svg class=\"chart\" viewBox=\"0 0 {} {}\" role=\"img\" aria-label=\"timeline\">"
       "<text x=\"{}\" y=\"18\" class=\"title\">{}</text>",
       w, Num(h), left, core::EscapeXml(t.title));
-  const double step = NiceStep(length, 8);
+  const double step = core::AxisStep(length, 8);
   for (double s = 0; s <= length + 1e-9; s += step) {
     svg += fmt::format(
         "<line x1=\"{0}\" x2=\"{0}\" y1=\"{1}\" y2=\"{2}\" class=\"grid\"/>"
@@ -165,7 +155,7 @@ std::string WaitHistogram(const std::vector<double>& waits) {
   std::vector<double> sorted = waits;
   std::sort(sorted.begin(), sorted.end());
   const double max = std::max(1.0, sorted.back());
-  const double width = NiceStep(max, 20);
+  const double width = core::AxisStep(max, 20);
   const int bins = static_cast<int>(std::ceil(max / width + 1e-9));
   std::vector<int> counts(static_cast<size_t>(std::max(bins, 1)), 0);
   for (double v : waits) {
@@ -182,7 +172,7 @@ std::string WaitHistogram(const std::vector<double>& waits) {
         Num(left + bw * D(i) + 1), Num(top + plot_h - bh), Num(std::max(1.0, bw - 2)), Num(bh),
         width * D(i), width * D(i + 1), counts[i]);
   }
-  const double tick = NiceStep(max, 8);
+  const double tick = core::AxisStep(max, 8);
   for (double s = 0; s <= bins * width + 1e-9; s += tick) {
     svg +=
         fmt::format("<text x=\"{}\" y=\"{}\" class=\"tick\" text-anchor=\"middle\">{:g} s</text>",

@@ -48,6 +48,7 @@ add_subdirectory(hardware)
 add_subdirectory(cli)
 add_subdirectory(terminal)
 add_subdirectory(reports)
+add_subdirectory(capacity)
 add_subdirectory(security)
 add_subdirectory(fleet)
 

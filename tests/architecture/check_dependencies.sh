@@ -25,7 +25,7 @@ forbid() {
   fi
 }
 
-modules="core sim worker hardware idl operator_queue orchestrator analytics reports security terminal cli bench"
+modules="core sim worker hardware idl operator_queue orchestrator analytics reports capacity security terminal cli bench"
 others() { for m in $modules; do [ "$m" != "$1" ] && [ -d "$m" ] && echo "$m"; done; }
 
 forbid "only sim/ calls MuJoCo" 'mujoco/' $(others sim)
@@ -55,6 +55,8 @@ forbid "the modules below the reports never include them" 'reports/' core sim wo
 forbid "only security/ makes certificates (OpenSSL); terminal/ speaks TLS through Beast" 'openssl/' $(others security | grep -v '^terminal$')
 forbid "security depends on core only" '(sim|worker|hardware|idl|operator_queue|orchestrator|analytics|reports|terminal|cli)/' security
 forbid "the modules below the CLI never include security" 'security/' core sim worker hardware idl operator_queue orchestrator analytics reports terminal
+forbid "capacity drives the operator queue over recorded runs only" '(sim|worker|hardware|idl|orchestrator|reports|security|terminal|mujoco|ompl|dds)/' capacity
+forbid "only the CLI uses capacity planning" 'capacity/' core sim worker hardware idl operator_queue orchestrator analytics reports security terminal
 # No source file includes another .cc file.
 if grep -rnE --include='*.h' --include='*.cc' '^#include [<"].*\.cc[>"]' $modules tests 2>/dev/null; then
   echo "violation: a .cc file is included"

@@ -9,7 +9,7 @@ cd "$root" || exit 2
 clang_format=${CLANG_FORMAT:-clang-format}
 command -v "$clang_format" >/dev/null || { echo "check_format.sh: no $clang_format"; exit 2; }
 
-dirs="core sim worker hardware idl operator_queue orchestrator analytics reports security terminal cli bench tests"
+dirs="core sim worker hardware idl operator_queue orchestrator analytics reports capacity security terminal cli bench tests"
 files=$(find $dirs \( -type d -name 'build*' -prune \) -o -type f \( -name '*.h' -o -name '*.cc' \) \
           -print 2>/dev/null | sort)
 unformatted=$(echo "$files" | xargs -r "$clang_format" --dry-run -Werror 2>&1 |

@@ -21,7 +21,7 @@ build=$(cd "$build" && pwd -P) || exit 2
   echo "check_tidy.sh: no $build/compile_commands.json (configure with CMAKE_EXPORT_COMPILE_COMMANDS)"
   exit 2
 }
-modules="core|sim|worker|hardware|idl|operator_queue|orchestrator|analytics|reports|security|terminal|cli|bench"
+modules="core|sim|worker|hardware|idl|operator_queue|orchestrator|analytics|reports|capacity|security|terminal|cli|bench"
 # GCC-only warning flags (-Wno-restrict) are unknown to clang; clang's own compiler warnings are
 # not this check's business (GCC's -Werror build is), so they must not become errors either.
 extra=(-extra-arg=-Wno-unknown-warning-option -extra-arg=-Wno-error)

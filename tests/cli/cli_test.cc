@@ -76,7 +76,7 @@ TEST_F(CliTest, VersionAndHelpOnEveryCommand) {
   EXPECT_EQ(version.code, 0);
   EXPECT_THAT(version.out, HasSubstr("guidefleet 0.1.0"));
   for (const char* command : {"", "scene", "scene check", "scene generate", "scene render", "sim",
-                              "sim push", "sim fidelity"}) {
+                              "sim push", "sim fidelity", "capacity"}) {
     const Outcome help = Guidefleet(std::string(command) + " --help");
     EXPECT_EQ(help.code, 0) << command;
     EXPECT_THAT(help.out, HasSubstr("Usage:")) << command;
@@ -114,6 +114,40 @@ TEST_F(CliTest, SecurityInitMakesTheParticipantsAndRefusesNamesItCannotUse) {
   const Outcome missing = Guidefleet("worker --robot-id r9 --security ks --domain 200");
   EXPECT_EQ(missing.code, 1);
   EXPECT_THAT(missing.err, HasSubstr("has no participant 'r9': add it with"));
+}
+
+TEST_F(CliTest, CapacityPlansFromTheStatedModelAndRefusesWhatItCannotUse) {
+  const Outcome plan = Guidefleet("capacity --robots 1,4,8 --operators 1-2 --policy fifo");
+  ASSERT_EQ(plan.code, 0) << plan.err;
+  EXPECT_THAT(plan.out, HasSubstr("Capacity plan from stated model"));
+  EXPECT_THAT(plan.out, HasSubstr("fan-out"));
+  EXPECT_THAT(plan.out, HasSubstr("Operators needed"));
+  EXPECT_THAT(plan.err, HasSubstr("simulations in"));
+  // The same seed, the same plan.
+  EXPECT_EQ(Guidefleet("capacity --robots 1,4,8 --operators 1-2 --policy fifo").out, plan.out);
+
+  const Outcome html = Guidefleet(
+      "capacity --robots 1,2,4 --operators 1 --policy robot-rr --format html --out cap.html");
+  ASSERT_EQ(html.code, 0) << html.err;
+  const std::string page = Slurp(dir_ / "cap.html");
+  EXPECT_THAT(page, HasSubstr("<svg"));
+  EXPECT_THAT(page, HasSubstr("policy robot-rr"));
+  const Outcome csv = Guidefleet("capacity --robots 2 --operators 1 --policy fifo --format csv");
+  EXPECT_THAT(csv.out, HasSubstr("robots,operators,policy,"));
+  EXPECT_THAT(csv.out, HasSubstr("\n2,1,fifo,"));
+
+  for (const char* bad : {"--robots 0", "--robots 4-2", "--robots x", "--operators 1,,2",
+                          "--policy fastest", "--validate"}) {
+    const Outcome refused = Guidefleet(std::string("capacity ") + bad);
+    EXPECT_EQ(refused.code, 2) << bad;
+    EXPECT_THAT(refused.err, HasSubstr("guidefleet capacity")) << bad;
+  }
+  const Outcome missing = Guidefleet("capacity missing.db");
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_THAT(missing.err, HasSubstr("missing.db: no such database file"));
+  Write("not-a.db", "this is not SQLite");
+  const Outcome garbage = Guidefleet("capacity not-a.db");
+  EXPECT_EQ(garbage.code, 1);
 }
 
 TEST_F(CliTest, SceneCheckAcceptsThePaperScenes) {

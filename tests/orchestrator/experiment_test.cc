@@ -16,8 +16,8 @@ const std::filesystem::path kExperiments =
     std::filesystem::path(GUIDEFLEET_SOURCE_DIR) / "experiments";
 
 TEST(ExperimentTest, TheShippedExperimentsLoad) {
-  for (const char* name :
-       {"quick.toml", "paper-parallel.toml", "paper-planners.toml", "zero-idle.toml"}) {
+  for (const char* name : {"quick.toml", "paper-parallel.toml", "paper-planners.toml",
+                           "zero-idle.toml", "capacity-check.toml"}) {
     auto x = LoadExperiment(kExperiments / name);
     ASSERT_TRUE(x.ok()) << name << ": " << x.message();
     EXPECT_FALSE(x->conditions.empty());
