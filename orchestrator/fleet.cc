@@ -67,8 +67,9 @@ void Fleet::OnAnnouncement(const idl::WorkerAnnouncement& m) {
   const std::string& robot = m.header.robot_id;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (workers_.AliveAs(robot, m.backend, m.pid)) return;  // an idle worker's periodic hello
     const bool rejoined = workers_.Join(robot, m.backend, m.pid);
-    log_.WorkerJoined({experiment_id_, robot, m.backend, m.version, m.pid, m.header.stamp_ns});
+    log_.WorkerJoined({experiment_id_, robot, m.backend, m.version, m.pid, clock_.NowNs()});
     if (rejoined) spdlog::info("worker {} rejoined", robot);
     view_.Forget(robot);
     FleetChanged();
@@ -123,7 +124,7 @@ void Fleet::OnStatus(const idl::RobotStatus& m) {
   if (waits && router_.Needed(robot) > 0) QueueChanged();
   if (change->state) {
     log_.RobotStateEntered({robot, m.job_id, std::string(core::kRobotStateNames.Name(m.state)),
-                            m.phase, m.header.stamp_ns});
+                            m.phase, clock_.NowNs()});
   }
 }
 
@@ -148,11 +149,13 @@ void Fleet::OnRequest(const idl::GuidanceRequest& m) {
   r.actions_so_far = m.actions_so_far;
   r.last_outcome = m.last_outcome;
   r.ahead = m.ahead;
-  r.created_ns = m.header.stamp_ns;
+  // The orchestrator's clock, not the sender's stamp: neither a request's place in the queue nor
+  // its deadline may depend on the hosts' clocks agreeing.
+  r.created_ns = clock_.NowNs();
   const JobOrder* order = jobs_.Find(m.job_id);
   if (order != nullptr && order->settings.budget_clock == core::BudgetClock::kWall) {
-    // Time left and stamp come from the wire: bounded (no budget is longer than a year) and
-    // added without overflow.
+    // The time left comes from the wire: bounded (no budget is longer than a year) and added
+    // without overflow.
     const double left_s = std::clamp(m.time_left_s, 0.0, kMaxTimeLeft_s);
     if (__builtin_add_overflow(r.created_ns, static_cast<int64_t>(left_s * 1e9), &r.deadline_ns))
       r.deadline_ns = std::numeric_limits<int64_t>::max();
@@ -192,7 +195,7 @@ void Fleet::OnAction(const idl::ActionReport& m) {
                                             : nlohmann::json();
   const double planning = planning_field.is_number() ? planning_field.get<double>() : 0.0;
   log_.Action({m.job_id, m.header.robot_id, m.request_id, m.action_json, outcome, planning,
-               m.header.stamp_ns});
+               clock_.NowNs()});
   view_.SetLastAction(m.header.robot_id, m.action_json);
   FleetChanged();
 }
@@ -201,7 +204,7 @@ void Fleet::OnPose(const idl::PoseSample& m) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!jobs_.RunBy(m.job_id, m.header.robot_id)) return;  // stale (or forged): dropped quietly
   view_.SetPoses(m.header.robot_id, m.robot_x, m.robot_y, m.robot_yaw, m.objects_xy,
-                 m.header.stamp_ns);
+                 clock_.NowNs());
   FleetChanged();
 }
 

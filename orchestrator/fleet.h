@@ -8,8 +8,10 @@
 // OperatorClient the operators use and the FleetView the terminal shows.
 //
 // What the experiment runner must react to comes out of NextEvent(): finished jobs and lost
-// workers. Time (deadlines, expiry, every recorded instant of the orchestrator's own) comes from
-// the injected Clock; the bus and the log are injected too, so fleet logic runs on fakes in tests.
+// workers. Time (deadlines, expiry, every instant it records) comes from the injected Clock: a
+// sample counts as arriving when it arrives, never at its sender's stamp, so hosts whose clocks
+// disagree neither reorder the queue, nor move deadlines, nor skew the record. The bus and the log
+// are injected too, so fleet logic runs on fakes in tests.
 // Thread-safe: one lock around the parts; bus handlers, the runner and operator threads all call
 // in. Nothing is published while the lock is held.
 #pragma once

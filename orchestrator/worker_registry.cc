@@ -14,6 +14,13 @@ bool WorkerRegistry::Join(const std::string& robot_id, const std::string& backen
   return rejoined;
 }
 
+bool WorkerRegistry::AliveAs(const std::string& robot_id, const std::string& backend,
+                             int64_t pid) const {
+  auto it = workers_.find(robot_id);
+  return it != workers_.end() && it->second.alive && it->second.backend == backend &&
+         it->second.pid == pid;
+}
+
 std::optional<std::string> WorkerRegistry::Lose(const std::string& robot_id) {
   auto it = workers_.find(robot_id);
   if (it == workers_.end() || !it->second.alive) return std::nullopt;

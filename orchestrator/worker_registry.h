@@ -33,6 +33,10 @@ class WorkerRegistry {
                                      uint32_t actions, const std::string& fault);
 
   bool IsAlive(const std::string& robot_id) const;
+  // Alive as this very worker process (the same backend and pid): its announcement says nothing
+  // new. A worker announces itself again every few seconds while idle, so that after a cut link
+  // it rejoins; that must not reset a worker the orchestrator has just given a job.
+  bool AliveAs(const std::string& robot_id, const std::string& backend, int64_t pid) const;
   // The job `robot_id` runs ("" when idle); nullopt when it is not alive.
   std::optional<std::string> JobOf(const std::string& robot_id) const;
   void SetJob(const std::string& robot_id, const std::string& job_id);

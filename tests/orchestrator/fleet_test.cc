@@ -133,6 +133,38 @@ TEST_F(FleetTest, ARequestPastTheRobotsWallClockBudgetExpiresAndIsRecorded) {
   EXPECT_EQ(log_.Withdrawal(request_id), "expired: the robot's time ran out");
 }
 
+TEST_F(FleetTest, ARobotWhoseClockIsWrongKeepsItsDeadlineAndItsPlaceInTheQueue) {
+  // r1's host is an hour behind, r2's an hour ahead; r1 asks first.
+  const auto r1 = Robot("r1");
+  const auto r2 = Robot("r2");
+  r1->SkewClock(-3600 * 1'000'000'000LL);
+  r2->SkewClock(3600 * 1'000'000'000LL);
+  idl::WorkerAnnouncement hello;
+  hello.backend = "sim";
+  ASSERT_TRUE(r1->Publish(hello).ok());
+  ASSERT_TRUE(r2->Publish(hello).ok());
+  for (const char* robot : {"r1", "r2"}) {
+    JobOrder job;
+    job.job_id = std::string("j-") + robot;
+    job.settings.budget_clock = core::BudgetClock::kWall;
+    ASSERT_TRUE(fleet_->Assign(job, robot).ok());
+  }
+  ASSERT_TRUE(r1->Publish(Request("r1/j-r1/1", "j-r1", 10.0)).ok());
+  clock_.Advance(0.5);
+  ASSERT_TRUE(r2->Publish(Request("r2/j-r2/1", "j-r2", 10.0)).ok());
+  // First come, first served, whatever the stamps say; and neither expired on arrival (r1's
+  // stamp + 10 s lies an hour in the past).
+  const auto open = fleet_->OpenRequests();
+  ASSERT_EQ(open.size(), 2u);
+  EXPECT_EQ(open[0].request_id, "r1/j-r1/1");
+  clock_.Advance(9.4);
+  EXPECT_EQ(fleet_->OpenRequests().size(), 2u);
+  clock_.Advance(0.2);  // 10.1 s after r1 asked: its budget, on the orchestrator's clock, is out
+  const auto left = fleet_->OpenRequests();
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left[0].request_id, "r2/j-r2/1");
+}
+
 TEST_F(FleetTest, ACpuClockBudgetDoesNotRunWhileTheRobotWaits) {
   const auto robot = Robot("r1");
   ASSERT_TRUE(JoinWithJob(*robot, "j1", core::BudgetClock::kCpu));
@@ -276,6 +308,32 @@ TEST_F(FleetTest, ALostWorkerRaisesAnEventAndItsRequestsAreWithdrawn) {
   fleet_->BeginShutdown();
   wire_.Lose("r1");
   EXPECT_FALSE(fleet_->NextEvent(0.0).has_value());
+}
+
+TEST_F(FleetTest, AWorkerSayingHelloAgainKeepsItsJobAndALostOneRejoins) {
+  const auto robot = Robot("r1");
+  ASSERT_TRUE(JoinWithJob(*robot, "j1"));
+  idl::WorkerAnnouncement hello;
+  hello.backend = "sim";
+  // The same worker process announcing again (its hello while it was idle crossed the job): its
+  // job stays.
+  ASSERT_TRUE(robot->Publish(hello).ok());
+  ASSERT_EQ(fleet_->Workers().size(), 1u);
+  EXPECT_EQ(fleet_->Workers()[0].job_id, "j1");
+  EXPECT_TRUE(fleet_->IdleWorkers().empty());
+  // Lost (its link cut): the job is given up; its hello after the link is back brings it back idle.
+  wire_.Lose("r1");
+  ASSERT_TRUE(fleet_->NextEvent(0.0).has_value());
+  EXPECT_TRUE(fleet_->IdleWorkers().empty());
+  ASSERT_TRUE(robot->Publish(hello).ok());
+  EXPECT_EQ(fleet_->IdleWorkers(), std::vector<std::string>{"r1"});
+  // A new process under the same robot id (another pid) replaces the old one.
+  JobOrder job;
+  job.job_id = "j2";
+  ASSERT_TRUE(fleet_->Assign(job, "r1").ok());
+  hello.pid = 4242;
+  ASSERT_TRUE(robot->Publish(hello).ok());
+  EXPECT_EQ(fleet_->IdleWorkers(), std::vector<std::string>{"r1"});
 }
 
 TEST_F(FleetTest, WaitingForWorkersEndsOnAStopRequest) {

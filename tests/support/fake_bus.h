@@ -48,6 +48,8 @@ class FakeBus final : public idl::Bus {
   ~FakeBus() override { wire_.Leave(this); }
 
   const std::string& sender_id() const override { return sender_; }
+  // This bus's samples are stamped `offset_ns` off the wire's clock: a host whose clock is wrong.
+  void SkewClock(int64_t offset_ns) { clock_skew_ns_ = offset_ns; }
 
   void Subscribe(Handler<idl::WorkerAnnouncement> h) override { Set(std::move(h)); }
   void Subscribe(Handler<idl::JobAssignment> h) override { Set(std::move(h)); }
@@ -112,7 +114,7 @@ class FakeBus final : public idl::Bus {
     std::lock_guard<std::recursive_mutex> lock(wire_.mutex_);
     if (m.header.robot_id.empty()) m.header.robot_id = sender_;
     m.header.seq = ++next_seq_;
-    m.header.stamp_ns = wire_.clock_.NowNs();
+    m.header.stamp_ns = wire_.clock_.NowNs() + clock_skew_ns_;
     wire_.Deliver(*this, m);
     return core::Status::Ok();
   }
@@ -149,6 +151,7 @@ class FakeBus final : public idl::Bus {
   std::string sender_;
   bool started_ = false;
   uint64_t next_seq_ = 0;
+  int64_t clock_skew_ns_ = 0;
   std::tuple<Slot<idl::WorkerAnnouncement>, Slot<idl::JobAssignment>, Slot<idl::JobCancel>,
              Slot<idl::RobotStatus>, Slot<idl::GuidanceRequest>, Slot<idl::GuidanceAnswer>,
              Slot<idl::RequestWithdrawal>, Slot<idl::ActionReport>, Slot<idl::JobResult>,

@@ -353,18 +353,29 @@ void WorkerNode::Run(const std::atomic<bool>& stop) {
   bus_->Publish(hello);
   PublishStatus(core::RobotState::kIdle, "", 0.0, 0.0, 0);
   if (options_.robot != nullptr) health_thread_ = std::thread([this] { WatchHealth(); });
+  // While idle, the worker says hello again every few seconds: an orchestrator that lost it (a cut
+  // link, its liveliness lapsed) takes it back; one that knows it ignores the repeat.
+  constexpr auto kHelloAgain = std::chrono::seconds(2);
+  auto said_hello = std::chrono::steady_clock::now();
   while (!stop) {
     idl::JobAssignment job;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       changed_.wait_for(lock, std::chrono::milliseconds(100),
                         [&] { return (!jobs_.empty() && !health_.halted) || stop.load(); });
+      if (jobs_.empty() && std::chrono::steady_clock::now() - said_hello >= kHelloAgain) {
+        lock.unlock();
+        bus_->Publish(hello);
+        said_hello = std::chrono::steady_clock::now();
+        continue;
+      }
       if (jobs_.empty() || health_.halted) continue;
       job = jobs_.front();
       jobs_.pop_front();
     }
     RunJob(job);
     PublishStatus(core::RobotState::kIdle, "", 0.0, 0.0, 0);
+    said_hello = std::chrono::steady_clock::now() - kHelloAgain;  // at once: it may have been lost
   }
   if (health_thread_.joinable()) health_thread_.join();
 }
