@@ -19,10 +19,11 @@ packages=(
 )
 # The browser tests of the operator terminal: headless Chromium driven through chromedriver; the
 # format and clang-tidy checks (tests/architecture/); clang and its sanitizer and libFuzzer
-# runtimes for the sanitized tests and the fuzz targets (scripts/run-sanitized-tests.sh).
+# runtimes for the sanitized tests and the fuzz targets (scripts/run-sanitized-tests.sh);
+# iproute2 and nftables for the fleet across network namespaces (scripts/netns-fleet.sh).
 if [ "${1:-}" = "--tests" ]; then
   packages+=(chromium chromium-driver python3 python3-selenium clang-format clang-tidy
-             clang libclang-rt-14-dev)
+             clang libclang-rt-14-dev iproute2 nftables)
 fi
 
 missing=()

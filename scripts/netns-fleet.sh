@@ -1,0 +1,163 @@
+#!/usr/bin/env bash
+# A fleet across three "hosts" on one machine (issue 14): Linux network namespaces joined by veth
+# pairs on a bridge that lives in a namespace of its own, with private addresses that exist only
+# there and no route out. Nothing is attached to the machine's own namespace, so DDS traffic never
+# leaves the namespaces. Needs root.
+#
+#   scripts/netns-fleet.sh up      make the namespaces gf-orch, gf-w1, gf-w2 (and the bridge, gf-br)
+#   scripts/netns-fleet.sh demo    up, run experiments/quick.toml with the orchestrator on gf-orch and
+#                                  one worker on each of gf-w1 and gf-w2 over Cyclone DDS unicast,
+#                                  every host dropping LOSS_PERCENT of the UDP it receives (nftables)
+#                                  and, where the kernel has netem, its link delayed; then cut
+#                                  gf-w1's link in the middle of a job and bring it back; print what
+#                                  the database recorded, check it (exit 1 if a check fails), and
+#                                  tear everything down
+#   scripts/netns-fleet.sh down    delete the namespaces (and with them the links)
+#
+# Environment: GUIDEFLEET (default build/guidefleet), WORK (default a temporary directory: the DDS
+# configurations, logs and the database), DEMO_TIMEOUT_S (default 600: the demo stops by itself),
+# LOSS_PERCENT (default 5; 0 for none), NETEM (default "delay 50ms 10ms reorder 10%", tc netem on
+# every host's link where the kernel has it - CONFIG_NET_SCH_NETEM; "" for none).
+# docs/deployment.md explains the same steps on real machines.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+GUIDEFLEET=${GUIDEFLEET:-build/guidefleet}
+NET=10.213.77
+HOSTS=(orch w1 w2)
+declare -A ADDRESS=([orch]=$NET.1 [w1]=$NET.2 [w2]=$NET.3)
+DEMO_TIMEOUT_S=${DEMO_TIMEOUT_S:-600}
+LOSS_PERCENT=${LOSS_PERCENT:-5}
+NETEM=${NETEM-delay 50ms 10ms reorder 10%}
+
+ns() { echo "gf-$1"; }
+
+down() {
+  for h in "${HOSTS[@]}" br; do
+    if ip netns list | grep -qw "$(ns "$h")"; then
+      # Stop what still runs inside, then delete the namespace (its links go with it).
+      for pid in $(ip netns pids "$(ns "$h")" 2>/dev/null); do kill "$pid" 2>/dev/null || true; done
+      ip netns delete "$(ns "$h")"
+    fi
+  done
+}
+
+up() {
+  down
+  ip netns add "$(ns br)"
+  ip -n "$(ns br)" link add br0 type bridge
+  ip -n "$(ns br)" link set br0 up
+  for h in "${HOSTS[@]}"; do
+    ip netns add "$(ns "$h")"
+    ip -n "$(ns "$h")" link set lo up
+    # Both ends are made inside the namespaces: nothing touches the machine's own.
+    ip link add eth0 netns "$(ns "$h")" type veth peer name "$h" netns "$(ns br)"
+    ip -n "$(ns br)" link set "$h" master br0
+    ip -n "$(ns br)" link set "$h" up
+    ip -n "$(ns "$h")" addr add "${ADDRESS[$h]}/24" dev eth0
+    ip -n "$(ns "$h")" link set eth0 up
+  done
+  echo "up: $(for h in "${HOSTS[@]}"; do printf '%s=%s ' "$(ns "$h")" "${ADDRESS[$h]}"; done)(bridge in $(ns br); no route out)"
+}
+
+# The Cyclone DDS configuration of a host: its namespace's eth0 only, no multicast, the other hosts
+# as unicast peers.
+dds_config() {
+  local file=$1
+  {
+    echo '<CycloneDDS xmlns="https://cdds.io/config"><Domain id="any">'
+    echo '<General><Interfaces><NetworkInterface name="eth0"/></Interfaces>'
+    echo '<AllowMulticast>false</AllowMulticast></General>'
+    echo '<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>20</MaxAutoParticipantIndex><Peers>'
+    for h in "${HOSTS[@]}"; do echo "<Peer address=\"${ADDRESS[$h]}\"/>"; done
+    echo '</Peers></Discovery></Domain></CycloneDDS>'
+  } >"$file"
+}
+
+sql() { sqlite3 -batch "$WORK/netns.db" "$1"; }
+
+demo() {
+  [ -x "$GUIDEFLEET" ] || { echo "$GUIDEFLEET: not built (run scripts/run-tests.sh or cmake --build build)" >&2; exit 2; }
+  WORK=${WORK:-$(mktemp -d /tmp/gf-netns.XXXXXX)}
+  mkdir -p "$WORK"
+  trap 'down' EXIT
+  up
+  local netem_applied=yes
+  for h in "${HOSTS[@]}"; do
+    dds_config "$WORK/$h.xml"
+    if [ "$LOSS_PERCENT" -gt 0 ]; then
+      ip netns exec "$(ns "$h")" nft -f - <<EOF
+table inet guidefleet_loss {
+  chain input { type filter hook input priority 0; meta l4proto udp numgen random mod 100 < $LOSS_PERCENT drop; }
+}
+EOF
+    fi
+    # shellcheck disable=SC2086  # NETEM is a list of netem arguments
+    if [ -n "$NETEM" ] && ! tc -n "$(ns "$h")" qdisc add dev eth0 root netem $NETEM 2>/dev/null; then
+      netem_applied=no
+    fi
+  done
+  [ "$LOSS_PERCENT" -eq 0 ] || echo "==> every host drops ${LOSS_PERCENT}% of the UDP it receives (nftables)"
+  if [ -n "$NETEM" ]; then
+    if [ $netem_applied = yes ]; then
+      echo "==> every host's link: netem $NETEM"
+    else
+      echo "==> no netem in this kernel (CONFIG_NET_SCH_NETEM): links not delayed"
+    fi
+  fi
+  echo "==> orchestrator on $(ns orch), workers r1 on $(ns w1) and r2 on $(ns w2); logs in $WORK"
+  ip netns exec "$(ns orch)" timeout "$DEMO_TIMEOUT_S" "$GUIDEFLEET" run experiments/quick.toml \
+    --workers external --db "$WORK/netns.db" --dds-config "$WORK/orch.xml" --port 8095 \
+    >"$WORK/orch.log" 2>&1 &
+  local orch=$!
+  for w in w1 w2; do
+    local id=r${w#w}
+    ip netns exec "$(ns "$w")" timeout "$DEMO_TIMEOUT_S" "$GUIDEFLEET" worker --robot-id "$id" \
+      --dds-config "$WORK/$w.xml" >"$WORK/$w.log" 2>&1 &
+  done
+  # Wait for a job on r1 to be running, then cut r1's host off for 6 s.
+  local waited=0
+  until grep -q "on r1" "$WORK/orch.log" 2>/dev/null || [ $waited -ge 120 ]; do sleep 1; waited=$((waited + 1)); done
+  sleep 3
+  local cut_at
+  cut_at=$(date +%s%N)
+  echo "==> cutting $(ns w1)'s link"
+  ip -n "$(ns w1)" link set eth0 down
+  sleep 6
+  echo "==> bringing it back"
+  ip -n "$(ns w1)" link set eth0 up
+  status=0
+  wait "$orch" || status=$?
+  echo "==> the orchestrator ended with status $status; the end of its log:"
+  tail -n 8 "$WORK/orch.log"
+  echo "==> what the database recorded"
+  local jobs open lost rejoined integrity
+  jobs=$(sql "SELECT count(*) FROM jobs WHERE status != 'done'")
+  open=$(sql "SELECT count(*) FROM guidance_requests WHERE answered_ns IS NULL AND withdrawn_ns IS NULL")
+  lost=$(sql "SELECT ifnull(printf('%.2f', (min(lost_ns) - $cut_at) / 1e9), '') FROM workers WHERE robot_id = 'r1' AND lost_ns >= $cut_at")
+  rejoined=$(sql "SELECT count(*) FROM workers WHERE robot_id = 'r1' AND joined_ns > $cut_at")
+  integrity=$(sql "PRAGMA integrity_check")
+  echo "jobs by status:        $(sql "SELECT group_concat(status || ' ' || n, ', ') FROM (SELECT status, count(*) n FROM jobs GROUP BY status)")"
+  echo "interruptions:         $(sql "SELECT count(*) || ' (' || ifnull(group_concat(robot_id || ': ' || reason, '; '), '') || ')' FROM job_interruptions")"
+  echo "r1 lost after the cut: ${lost:-never} s"
+  echo "r1 joined again:       $([ "$rejoined" -gt 0 ] && echo yes || echo no)"
+  echo "requests:              $(sql "SELECT count(*) FROM guidance_requests") asked, $(sql "SELECT count(*) FROM guidance_requests WHERE answered_ns IS NOT NULL") answered, $(sql "SELECT count(*) FROM guidance_requests WHERE withdrawn_ns IS NOT NULL") withdrawn, $open open"
+  echo "refused on the wire:   $(grep -o 'the wire: refused samples.*' "$WORK/orch.log" || echo none)"
+  echo "integrity:             $integrity"
+  local failed=0
+  check() { if [ "$1" = ok ]; then echo "check: $2"; else echo "CHECK FAILED: $2"; failed=1; fi; }
+  check "$([ "$status" -eq 0 ] && echo ok)" "the orchestrator ended cleanly"
+  check "$([ "$jobs" -eq 0 ] && echo ok)" "every job done"
+  check "$([ -n "$lost" ] && awk "BEGIN { exit !($lost <= 2.0) }" && echo ok)" "r1 noticed lost within 2 s"
+  check "$([ "$rejoined" -gt 0 ] && echo ok)" "r1 rejoined after its link came back"
+  check "$([ "$open" -eq 0 ] && echo ok)" "every request answered or withdrawn"
+  check "$([ "$integrity" = ok ] && echo ok)" "the database passes PRAGMA integrity_check"
+  return $failed
+}
+
+case "${1:-}" in
+  up) up ;;
+  down) down; echo "down" ;;
+  demo) demo ;;
+  *) echo "usage: $0 up|down|demo" >&2; exit 2 ;;
+esac

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# A fleet across three network namespaces (scripts/netns-fleet.sh demo): the orchestrator on one
+# "host", a worker on each of two others, 5% of UDP dropped on every host, one worker's link cut in
+# the middle of a job and brought back. The demo checks what the database recorded and exits 1 if
+# a check fails. Skipped (77) where namespaces cannot be made: not root, or no ip/nft.
+# Usage: netns_fleet_test.sh GUIDEFLEET SOURCE_DIR
+set -uo pipefail
+guidefleet=$1
+source_dir=$2
+if [ "$(id -u)" -ne 0 ] || ! command -v ip >/dev/null || ! command -v nft >/dev/null; then
+  echo "skipped: needs root, ip and nft"
+  exit 77
+fi
+probe=gf-probe-$$
+if ! ip netns add "$probe" 2>/dev/null; then
+  echo "skipped: cannot make a network namespace here"
+  exit 77
+fi
+ip netns delete "$probe"
+if ip netns list | grep -qE '^gf-(orch|w1|w2|br)\b'; then
+  echo "skipped: the namespaces gf-orch, gf-w1, gf-w2, gf-br are in use (another demo is running)"
+  exit 77
+fi
+work=$(mktemp -d /tmp/gf-netns-test.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+GUIDEFLEET=$guidefleet WORK=$work DEMO_TIMEOUT_S=420 "$source_dir/scripts/netns-fleet.sh" demo
