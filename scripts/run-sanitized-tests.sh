@@ -18,9 +18,10 @@ case "$mode" in
     sanitize=address,undefined
     fuzz=ON
     # The wire's checks, the queue, the fleet on its fake bus, the experiment and jobs files,
-    # the ledger, the terminal and its access rules, the reports, the certificates.
+    # the ledger, the terminal and its access rules, the reports, the certificates, the capacity
+    # simulation.
     tests=(core_tests idl_unit_tests operator_queue_tests orchestrator_tests terminal_tests
-           security_tests analytics_tests reports_tests)
+           security_tests analytics_tests reports_tests capacity_tests)
     targets=("${tests[@]}" fuzzers)
     extra=(-DGUIDEFLEET_FUZZ_SECONDS="$seconds")
     export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
