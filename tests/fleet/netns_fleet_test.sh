@@ -11,12 +11,20 @@ if [ "$(id -u)" -ne 0 ] || ! command -v ip >/dev/null || ! command -v nft >/dev/
   echo "skipped: needs root, ip and nft"
   exit 77
 fi
+# What the demo needs, tried in a namespace of its own: a veth pair and an nftables table.
 probe=gf-probe-$$
 if ! ip netns add "$probe" 2>/dev/null; then
   echo "skipped: cannot make a network namespace here"
   exit 77
 fi
+usable=yes
+ip -n "$probe" link add probe0 type veth peer name probe1 2>/dev/null || usable=no
+ip netns exec "$probe" nft add table inet guidefleet_probe 2>/dev/null || usable=no
 ip netns delete "$probe"
+if [ $usable = no ]; then
+  echo "skipped: this kernel cannot make veth pairs or nftables tables in a namespace"
+  exit 77
+fi
 if ip netns list | grep -qE '^gf-(orch|w1|w2|br)\b'; then
   echo "skipped: the namespaces gf-orch, gf-w1, gf-w2, gf-br are in use (another demo is running)"
   exit 77
