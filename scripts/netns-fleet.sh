@@ -32,13 +32,29 @@ NETEM=${NETEM-delay 50ms 10ms reorder 10%}
 
 ns() { echo "gf-$1"; }
 
+# Stops what still runs on the hosts while their links exist, then deletes the namespaces, the
+# bridge's last. The order matters: a Cyclone DDS participant whose interface has vanished cannot
+# wake its receive thread and never finishes shutting down (seen: a worker left hanging, and its
+# namespace with it, when the bridge went first).
 down() {
-  for h in "${HOSTS[@]}" br; do
+  local pids=() p
+  for h in "${HOSTS[@]}"; do
     if ip netns list | grep -qw "$(ns "$h")"; then
-      # Stop what still runs inside, then delete the namespace (its links go with it).
-      for pid in $(ip netns pids "$(ns "$h")" 2>/dev/null); do kill "$pid" 2>/dev/null || true; done
-      ip netns delete "$(ns "$h")"
+      for p in $(ip netns pids "$(ns "$h")" 2>/dev/null); do pids+=("$p"); done
     fi
+  done
+  if ((${#pids[@]})); then
+    kill "${pids[@]}" 2>/dev/null || true
+    for _ in $(seq 50); do  # up to 10 s for a clean exit
+      local alive=()
+      for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive+=("$p"); done
+      ((${#alive[@]})) || break
+      sleep 0.2
+    done
+    for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && kill -9 "$p" 2>/dev/null; done
+  fi
+  for h in "${HOSTS[@]}" br; do
+    if ip netns list | grep -qw "$(ns "$h")"; then ip netns delete "$(ns "$h")"; fi
   done
 }
 
@@ -106,13 +122,13 @@ EOF
     fi
   fi
   echo "==> orchestrator on $(ns orch), workers r1 on $(ns w1) and r2 on $(ns w2); logs in $WORK"
-  ip netns exec "$(ns orch)" timeout "$DEMO_TIMEOUT_S" "$GUIDEFLEET" run experiments/quick.toml \
+  ip netns exec "$(ns orch)" timeout -k 10 "$DEMO_TIMEOUT_S" "$GUIDEFLEET" run experiments/quick.toml \
     --workers external --db "$WORK/netns.db" --dds-config "$WORK/orch.xml" --port 8095 \
     >"$WORK/orch.log" 2>&1 &
   local orch=$!
   for w in w1 w2; do
     local id=r${w#w}
-    ip netns exec "$(ns "$w")" timeout "$DEMO_TIMEOUT_S" "$GUIDEFLEET" worker --robot-id "$id" \
+    ip netns exec "$(ns "$w")" timeout -k 10 "$DEMO_TIMEOUT_S" "$GUIDEFLEET" worker --robot-id "$id" \
       --dds-config "$WORK/$w.xml" >"$WORK/$w.log" 2>&1 &
   done
   # Wait for a job on r1 to be running, then cut r1's host off for 6 s.

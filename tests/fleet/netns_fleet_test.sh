@@ -32,3 +32,15 @@ fi
 work=$(mktemp -d /tmp/gf-netns-test.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 GUIDEFLEET=$guidefleet WORK=$work DEMO_TIMEOUT_S=420 "$source_dir/scripts/netns-fleet.sh" demo
+status=$?
+# Nothing the demo started may outlive it: no process of it, no namespace.
+if pgrep -f "$work/" >/dev/null; then
+  echo "FAILED: processes of the demo still run: $(pgrep -af "$work/")"
+  pkill -9 -f "$work/"
+  status=1
+fi
+if ip netns list | grep -qE '^gf-(orch|w1|w2|br)\b'; then
+  echo "FAILED: the demo's namespaces are still there"
+  status=1
+fi
+exit $status
