@@ -6,16 +6,11 @@
 #include <capacity/capacity_text.h>
 #include <fmt/format.h>
 
-#include <core/axis_step.h>
+#include <core/chart_style.h>
 #include <core/format.h>
 
 namespace gf::capacity {
 namespace {
-
-constexpr const char* kPalette[] = {"#2563eb", "#f59e0b", "#16a34a", "#dc2626", "#7c3aed",
-                                    "#0891b2", "#db2777", "#65a30d", "#475569", "#ea580c"};
-
-const char* Colour(size_t i) { return kPalette[i % (sizeof kPalette / sizeof *kPalette)]; }
 
 std::string FanOutChart(const CapacityPlan& plan, operator_queue::Policy policy,
                         const Validation* validation) {
@@ -77,13 +72,13 @@ std::string FanOutChart(const CapacityPlan& plan, operator_queue::Policy policy,
     std::string path;
     for (const auto& [x, y] : points) path += fmt::format("{:.1f},{:.1f} ", X(x), Y(y));
     svg += fmt::format("<polyline fill='none' stroke='{0}' stroke-width='2' points='{1}'/>\n",
-                       Colour(k), path);
+                       core::SeriesColour(k), path);
     for (const auto& [x, y] : points) {
       svg += fmt::format("<circle cx='{:.1f}' cy='{:.1f}' r='2.5' fill='{}'/>\n", X(x), Y(y),
-                         Colour(k));
+                         core::SeriesColour(k));
     }
     svg += fmt::format("<text x='{}' y='{}' fill='{}'>M = {}</text>\n", left + pw + 6,
-                       top + 30 + 15 * static_cast<double>(k), Colour(k), m);
+                       top + 30 + 15 * static_cast<double>(k), core::SeriesColour(k), m);
     ++k;
   }
   if (validation != nullptr) {

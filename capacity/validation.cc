@@ -33,12 +33,6 @@ ConditionRuns RunsOf(const std::string& condition, const std::vector<analytics::
   return out;
 }
 
-double Quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const auto at = static_cast<size_t>(std::lround(q * static_cast<double>(v.size() - 1)));
-  return v[at];
-}
-
 // Inside the interval, give or take the 0.05 s that the figures are printed to (a measured idle of
 // exactly 0 has the interval [0, 0]).
 bool Within(double value, const core::Interval& i) {
@@ -65,7 +59,6 @@ Prediction Predict(const Workload& workload, int robots, int runs, const Validat
   Prediction p;
   p.idle_per_run_s = core::Mean(idle);
   p.paper_idle_per_run_s = core::Mean(paper_idle);
-  p.range = {Quantile(idle, 0.025), Quantile(idle, 0.975)};
   p.within = Within(p.idle_per_run_s, measured.measured_interval);
   p.paper_within = Within(p.paper_idle_per_run_s, measured.measured_paper_interval);
   return p;

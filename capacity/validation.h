@@ -30,7 +30,6 @@ struct ValidationOptions {
 struct Prediction {
   double idle_per_run_s = 0.0;        // mean over the replications
   double paper_idle_per_run_s = 0.0;  // the same for the paper's idle
-  core::Interval range;               // 2.5% and 97.5% of the replications' means
   bool within = false;                // inside the measured mean's 95% interval
   bool paper_within = false;          // the paper's idle inside its measured 95% interval
 };

@@ -6,6 +6,7 @@
 #include <capacity/workload.h>
 
 #include <core/random.h>
+#include <core/statistics.h>
 
 namespace gf::capacity {
 namespace {
@@ -49,11 +50,7 @@ WorkloadSummary Summarize(const Workload& w) {
   s.requests_per_run = requests / n;
   s.work_per_run_s = work / n;
   s.success_rate = successes / n;
-  auto mean = [](const std::vector<double>& v) {
-    return v.empty() ? 0.0
-                     : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-  };
-  s.interaction_s = mean(w.decision_s) + mean(w.pickup_s);
+  s.interaction_s = core::Mean(w.decision_s) + core::Mean(w.pickup_s);
   s.neglect_s = requests > 0 ? work / requests : work / n;
   s.fan_out = s.interaction_s > 0.0 ? (s.neglect_s + s.interaction_s) / s.interaction_s : 0.0;
   return s;

@@ -124,9 +124,13 @@ int RunCapacity(const CapacityArgs& args) {
     if (!drawn.ok()) return Fail(drawn.message(), 1);
     workload = std::move(*drawn);
     if (args.validate) {
-      auto all_runs = reader.Runs({args.experiment, ""});
-      auto all_requests = reader.Requests({args.experiment, ""});
-      auto conditions = reader.Conditions({args.experiment, ""});
+      // Every condition of the experiment: the records the workload came from, unless a condition
+      // narrowed those.
+      const analytics::RunSelection experiment{args.experiment, ""};
+      const bool narrowed = !args.condition.empty();
+      auto all_runs = narrowed ? reader.Runs(experiment) : std::move(runs);
+      auto all_requests = narrowed ? reader.Requests(experiment) : std::move(requests);
+      auto conditions = reader.Conditions(experiment);
       if (!all_runs.ok() || !all_requests.ok() || !conditions.ok()) {
         return Fail("cannot read the runs to validate against", 1);
       }

@@ -2,7 +2,7 @@
 # distributions (Student's t quantile in statistics.cc).
 find_package(Boost 1.74 REQUIRED)
 add_library(gf_core
-  axis_step.cc
+  chart_style.cc
   check.cc
   clock.cc
   format.cc

@@ -21,8 +21,8 @@ core::Status OperatorQueue::Add(Request request) {
   }
   request.state = RequestState::kPending;
   const std::string id = request.request_id;
-  auto [it, inserted] = requests_.emplace(id, std::move(request));
-  open_.emplace(id, &it->second);
+  const auto added = requests_.emplace(id, std::move(request)).first;
+  open_.emplace(id, &added->second);
   return core::Status::Ok();
 }
 

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <core/axis_step.h>
+#include <core/chart_style.h>
 #include <core/format.h>
 #include <reports/report_html.h>
 #include <reports/report_tables.h>
@@ -14,14 +14,10 @@
 namespace gf::reports {
 namespace {
 
-constexpr const char* kPalette[] = {"#2563eb", "#f59e0b", "#16a34a", "#dc2626",
-                                    "#7c3aed", "#0891b2", "#db2777", "#65a30d"};
 constexpr const char* kStateColour[][2] = {{"planning", "#60a5fa"},
                                            {"executing", "#34d399"},
                                            {"waiting", "#f59e0b"},
                                            {"speculating", "#a78bfa"}};
-
-const char* Colour(size_t i) { return kPalette[i % (sizeof kPalette / sizeof *kPalette)]; }
 
 std::string Num(double v) { return fmt::format("{:.1f}", v); }
 double D(size_t n) { return static_cast<double>(n); }
@@ -70,8 +66,9 @@ std::string BarChart(const std::string& title, const std::string& unit,
       svg += fmt::format(
           "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" rx=\"2\">"
           "<title>{} {}: {:.1f}{} [{:.1f}, {:.1f}]</title></rect>",
-          Num(x + 1), Num(y(v)), Num(bar_w - 2), Num(std::max(0.0, y(0) - y(v))), Colour(k),
-          core::EscapeXml(series[k].name), core::EscapeXml(scenes[i]), v, unit, lo, hi);
+          Num(x + 1), Num(y(v)), Num(bar_w - 2), Num(std::max(0.0, y(0) - y(v))),
+          core::SeriesColour(k), core::EscapeXml(series[k].name), core::EscapeXml(scenes[i]), v,
+          unit, lo, hi);
       const double cx = x + bar_w / 2;
       if (std::isnan(lo) || std::isnan(hi)) continue;  // one run: no interval
       svg += fmt::format("<path d=\"M{0} {1}V{2}M{3} {1}H{4}M{3} {2}H{4}\" class=\"err\"/>",
@@ -86,7 +83,8 @@ std::string BarChart(const std::string& title, const std::string& unit,
     svg += fmt::format(
         "<rect x=\"{}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"{}\" rx=\"2\"/>"
         "<text x=\"{}\" y=\"{}\" class=\"legend\">{}</text>",
-        Num(lx), h - 20, Colour(k), Num(lx + 16), h - 10, core::EscapeXml(series[k].name));
+        Num(lx), h - 20, core::SeriesColour(k), Num(lx + 16), h - 10,
+        core::EscapeXml(series[k].name));
     lx += 30 + 7.0 * D(series[k].name.size());
   }
   return svg + "</svg>";
@@ -124,7 +122,7 @@ std::string TimelineChart(const Timeline& t) {
     const char* colour = "#9ca3af";
     if (s.lane == "operator") {
       auto c = robot_colour.find(s.kind);
-      colour = c == robot_colour.end() ? "#6b7280" : Colour(c->second + 3);
+      colour = c == robot_colour.end() ? "#6b7280" : core::SeriesColour(c->second + 3);
     } else {
       for (const auto& [kind, c] : kStateColour)
         if (s.kind == kind) colour = c;

@@ -1,7 +1,7 @@
 #include <cmath>
 #include <initializer_list>
 
-#include <core/axis_step.h>
+#include <core/chart_style.h>
 
 namespace gf::core {
 
@@ -13,6 +13,12 @@ double AxisStep(double max, int ticks) {
     if (raw <= m * p) return m * p;
   }
   return 10.0 * p;
+}
+
+const char* SeriesColour(size_t i) {
+  static constexpr const char* kPalette[] = {"#2563eb", "#f59e0b", "#16a34a", "#dc2626",
+                                             "#7c3aed", "#0891b2", "#db2777", "#65a30d"};
+  return kPalette[i % (sizeof kPalette / sizeof *kPalette)];
 }
 
 }  // namespace gf::core
