@@ -20,6 +20,7 @@ core::Status OperatorQueue::Add(Request request) {
     return core::Status::Error("request " + request.request_id + " is already queued");
   }
   request.state = RequestState::kPending;
+  request.arrival = ++arrivals_;
   const std::string id = request.request_id;
   const auto added = requests_.emplace(id, std::move(request)).first;
   open_.emplace(id, &added->second);
@@ -27,6 +28,9 @@ core::Status OperatorQueue::Add(Request request) {
 }
 
 void OperatorQueue::Close(Request& r, RequestState state, std::string reason, int64_t now_ns) {
+  // Kept for kKeepClosed_ns to say why it left, not to be drawn again: its observation (kilobytes
+  // each, thousands of requests in ten minutes of a large fleet) goes.
+  std::string().swap(r.observation_json);
   r.state = state;
   r.end_reason = std::move(reason);
   r.ended_ns = now_ns;
@@ -110,6 +114,33 @@ std::optional<Request> OperatorQueue::Head(int64_t now_ns) {
   const Request* first = First(options_.policy, Context(now_ns), claimable);
   if (first == nullptr) return std::nullopt;
   return *first;
+}
+
+QueueView OperatorQueue::View(int64_t now_ns, const QueueQuery& query) {
+  QueueView view;
+  view.now_ns = now_ns;
+  size_t head = 0, claimed = 0;
+  for (const Request* r : OrderedOpen(now_ns)) {
+    ++view.counts.open;
+    if (r->ahead) ++view.counts.ahead;
+    if (r->claimable()) {
+      ++view.counts.claimable;
+      if (r->deferred) ++view.counts.deferred;
+    } else {
+      ++view.counts.claimed;
+    }
+    const bool chosen = r->claimable() ? head++ < query.head : claimed++ < query.claimed;
+    if (chosen || r->request_id == query.include) view.requests.push_back(*r);
+    if (query.arrived_since && r->arrival > *query.arrived_since)
+      view.arrived.push_back(r->request_id);
+  }
+  std::sort(view.arrived.begin(), view.arrived.end(),
+            [this](const std::string& a, const std::string& b) {
+              return open_.at(a)->arrival < open_.at(b)->arrival;
+            });
+  view.arrivals = arrivals_;
+  view.closed = RecentlyClosed(now_ns, query.closed_window_ns, query.closed);
+  return view;
 }
 
 bool OperatorQueue::MarkShown(const std::string& request_id, int64_t now_ns) {
@@ -227,11 +258,13 @@ std::vector<std::string> OperatorQueue::TakeExpired() {
   return out;
 }
 
-std::vector<Request> OperatorQueue::RecentlyClosed(int64_t now_ns, int64_t window_ns) {
+std::vector<Request> OperatorQueue::RecentlyClosed(int64_t now_ns, int64_t window_ns,
+                                                   size_t limit) {
   Advance(now_ns);
   std::vector<Request> closed;
   for (auto it = closed_by_end_.rbegin();
-       it != closed_by_end_.rend() && now_ns - it->first <= window_ns; ++it) {
+       it != closed_by_end_.rend() && now_ns - it->first <= window_ns && closed.size() < limit;
+       ++it) {
     closed.push_back(requests_.at(it->second));
   }
   std::sort(closed.begin(), closed.end(), [](const Request& a, const Request& b) {

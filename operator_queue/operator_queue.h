@@ -5,11 +5,13 @@
 // claims a request before answering it, only the claiming operator can answer it, and a request is
 // answered at most once. A claim that sees no answer within `claim_timeout_ns` lapses and the
 // request is offered again. A withdrawn or expired request leaves every view; Find() still tells
-// its state and reason. Every call that takes `now_ns` first applies the time: lapsed claims go
-// back, requests past their deadline expire (their ids wait in TakeExpired()), and requests closed
-// longer than kKeepClosed_ns ago are forgotten (a very late answer then hears "no request").
+// its state and reason (not its observation, dropped on closing). Every call that takes `now_ns`
+// first applies the time: lapsed claims go back, requests past their deadline expire (their ids
+// wait in TakeExpired()), and requests closed longer than kKeepClosed_ns ago are forgotten (a very
+// late answer then hears "no request").
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -19,6 +21,7 @@
 
 #include <core/status.h>
 #include <operator_queue/policy.h>
+#include <operator_queue/queue_view.h>
 #include <operator_queue/request.h>
 
 namespace gf::operator_queue {
@@ -46,6 +49,8 @@ class OperatorQueue {
   // Requests an operator can take (pending and shown), in the policy's order.
   std::vector<Request> Claimable(int64_t now_ns);
   std::optional<Request> Head(int64_t now_ns);
+  // The counts and the bounded selection `query` asks for (queue_view.h).
+  QueueView View(int64_t now_ns, const QueueQuery& query);
 
   // A pending request was drawn in an operator's view; true the first time.
   bool MarkShown(const std::string& request_id, int64_t now_ns);
@@ -71,8 +76,8 @@ class OperatorQueue {
   std::vector<std::string> TakeExpired();
 
   // Requests that ended (answered, withdrawn, expired) within `window_ns` before `now_ns`, the
-  // latest first: how a view learns why a request left it.
-  std::vector<Request> RecentlyClosed(int64_t now_ns, int64_t window_ns);
+  // latest first, at most `limit`: how a view learns why a request left it.
+  std::vector<Request> RecentlyClosed(int64_t now_ns, int64_t window_ns, size_t limit = SIZE_MAX);
 
   // Known requests: open ones, and closed ones for `kKeepClosed_ns` after they ended.
   std::optional<Request> Find(const std::string& request_id) const;
@@ -98,6 +103,7 @@ class OperatorQueue {
   std::map<std::string, Request*> open_;
   std::multimap<int64_t, std::string> closed_by_end_;
   std::vector<std::string> expired_;
+  uint64_t arrivals_ = 0;  // requests ever added
   // Claim-to-answer times (s), per robot, the last few; their mean per robot, and their sum and
   // count over all robots (what shortest-service expects of a robot not served yet).
   std::map<std::string, std::deque<double>> service_s_;

@@ -25,6 +25,7 @@ struct Request {
   uint32_t actions_so_far = 0;
   std::string last_outcome;
   int64_t created_ns = 0;
+  uint64_t arrival = 0;  // the queue's count of requests added, this one included (set by Add)
   // When the robot's budget runs out on the queue's clock (wall-clock budgets); 0: no deadline
   // (a CPU-time budget does not run while the robot waits).
   int64_t deadline_ns = 0;

@@ -253,3 +253,43 @@ TEST(OperatorQueueTest, ShortestServiceLearnsEachRobotsAnsweringTime) {
 
 }  // namespace
 }  // namespace gf::operator_queue
+
+namespace gf::operator_queue {
+namespace {
+
+// A display of a long queue sees its counts and only the part it asks for.
+TEST(OperatorQueueViewTest, CountsEverythingAndSelectsABoundedPartInServiceOrder) {
+  OperatorQueue q;
+  for (int i = 0; i < 100; ++i) {
+    Request r = Make("q" + std::to_string(100 + i), "r" + std::to_string(i), i * kSecond);
+    r.ahead = i % 10 == 0;
+    ASSERT_TRUE(q.Add(r).ok());
+  }
+  // Operators hold five of the first requests; one of the others was put off.
+  const int64_t t = 290 * kSecond;
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(q.Claim("q" + std::to_string(101 + i), "op", t).ok());
+  ASSERT_TRUE(q.Claim("q150", "op2", t).ok());
+  ASSERT_TRUE(q.Defer("q150", "op2", t + 1).ok());
+  ASSERT_TRUE(q.Answer("q101", "op", t + 2).ok());
+  QueueQuery query;
+  query.head = 3;
+  query.claimed = 2;
+  query.closed = 5;
+  query.arrived_since = 98;  // q198 and q199 came after
+  query.include = "q190";
+  const QueueView v = q.View(300 * kSecond, query);
+  EXPECT_EQ(v.counts.open, 99u);
+  EXPECT_EQ(v.counts.claimed, 4u);
+  EXPECT_EQ(v.counts.claimable, 95u);
+  EXPECT_EQ(v.counts.deferred, 1u);
+  EXPECT_EQ(v.counts.ahead, 10u);  // q100, q110, ..., q190
+  // fifo: look-aheads go after the others, so q100 (ahead) is not the head.
+  EXPECT_THAT(Ids(v.requests),
+              ::testing::ElementsAre("q102", "q103", "q106", "q107", "q108", "q190"));
+  EXPECT_THAT(v.arrived, ::testing::ElementsAre("q198", "q199"));
+  ASSERT_EQ(v.closed.size(), 1u);
+  EXPECT_EQ(v.closed[0].request_id, "q101");
+}
+
+}  // namespace
+}  // namespace gf::operator_queue
