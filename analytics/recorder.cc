@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 
 #include <spdlog/spdlog.h>
@@ -37,6 +38,7 @@ void Recorder::Execute(std::string sql, Row args) {
     std::lock_guard<std::mutex> lock(mutex_);
     queue_.push_back({std::move(sql), std::move(args)});
     ++enqueued_;
+    peak_backlog_ = std::max(peak_backlog_, enqueued_ - done_);
     full = queue_.size() >= kBatch;
   }
   if (full) wake_.notify_one();
@@ -57,6 +59,13 @@ uint64_t Recorder::failures() const {
 uint64_t Recorder::committed() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return done_;
+}
+
+Recorder::Backlog Recorder::TakeBacklog() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Backlog b{enqueued_ - done_, peak_backlog_};
+  peak_backlog_ = b.now;
+  return b;
 }
 
 void Recorder::Loop() {

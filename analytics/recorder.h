@@ -25,6 +25,13 @@ class Recorder {
   void Flush();
   uint64_t failures() const;
   uint64_t committed() const;
+  // Statements enqueued and not yet committed: now, and the most at any moment since the
+  // previous call (whether the recorder keeps up; one reader at a time).
+  struct Backlog {
+    uint64_t now = 0;
+    uint64_t peak = 0;
+  };
+  Backlog TakeBacklog();
 
  private:
   explicit Recorder(std::unique_ptr<Database> db);
@@ -43,6 +50,7 @@ class Recorder {
   uint64_t enqueued_ = 0;
   uint64_t done_ = 0;
   uint64_t failures_ = 0;
+  uint64_t peak_backlog_ = 0;
   bool stop_ = false;
   std::thread thread_;
 };
