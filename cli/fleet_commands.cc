@@ -38,6 +38,11 @@
 namespace gf::cli {
 namespace {
 
+// Local workers share this machine's loopback DDS configuration (idl::LoopbackConfigXml); workers
+// elsewhere are bounded by what one orchestrator's bus tells apart (4096 senders) and more.
+constexpr int kMaxLocalWorkers = 64;
+constexpr int kMaxExternalWorkers = 4000;
+
 // Who answers the robots, how the queue orders them, and where the terminal listens.
 struct OperatorArgs {
   std::string kind;    // synthetic | human; empty: the experiment's
@@ -60,7 +65,7 @@ struct OperatorArgs {
     app.add_option("--operators", count,
                    "Synthetic operators sharing the queue (default: the experiment's [operator] "
                    "count, 1)")
-        ->check(CLI::Range(1, 16));
+        ->check(CLI::Range(1, orchestrator::kMaxSyntheticOperators));
     terminal.Register(app);
     app.add_option("--claim-timeout", claim_timeout_s,
                    "Seconds an operator may hold a request without answering before it goes back "
@@ -224,6 +229,24 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
     return format == "json" ? reports::ReportJson(*report).dump(2) + "\n"
                             : reports::ReportHtml(*report, /*live=*/true);
   };
+  // The terminal goes before the recorder and the fleet (Session's order).
+  options.health = [recorder = session->recorder.get(), fleet = session->fleet.get()] {
+    const analytics::Recorder::Backlog backlog = recorder->TakeBacklog();
+    const idl::BusStats wire = fleet->bus_stats();
+    return nlohmann::json{{"recorder",
+                           {{"committed", recorder->committed()},
+                            {"failures", recorder->failures()},
+                            {"backlog", backlog.now},
+                            {"backlog_peak", backlog.peak}}},
+                          {"wire",
+                           {{"delivered", wire.delivered},
+                            {"stale", wire.stale},
+                            {"malformed", wire.malformed},
+                            {"implausible", wire.ahead},
+                            {"misattributed", wire.misattributed},
+                            {"handler_errors", wire.handler_errors}}},
+                          {"refused", fleet->refusals()}};
+  };
   auto terminal = LaunchTerminal(op.terminal, op.kind == "human", std::move(options),
                                  *session->fleet, *session->fleet);
   if (terminal.ok()) {
@@ -345,6 +368,13 @@ int RunServe(const ServeArgs& args) {
   if (op.kind.empty()) op.kind = "human";
   if (op.policy.empty()) op.policy = "fifo";
   if (op.count == 0) op.count = 1;
+  if (args.workers == "local" && args.robots > kMaxLocalWorkers) {
+    fmt::print(stderr,
+               "guidefleet serve: at most {} local workers on one machine (--robots {}); start "
+               "more elsewhere and use --workers external\n",
+               kMaxLocalWorkers, args.robots);
+    return 2;
+  }
   auto session = OpenSession(args.db, args.dds, args.workers, args.robots, {}, args.log_level, 1,
                              0.0, op, exit_code);
   if (!session) return exit_code;
@@ -478,8 +508,11 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
                                         "The long-running fleet: jobs arrive with `guidefleet "
                                         "submit` and run as workers free up; Ctrl-C "
                                         "stops cleanly");
-  serve->add_option("--robots", serve_args->robots, "Local workers to start")
-      ->check(CLI::Range(1, 64))
+  serve
+      ->add_option("--robots", serve_args->robots,
+                   "Local workers to start (at most 64), or with --workers external the workers "
+                   "to wait for")
+      ->check(CLI::Range(1, kMaxExternalWorkers))
       ->capture_default_str();
   serve
       ->add_option("--workers", serve_args->workers,

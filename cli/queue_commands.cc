@@ -63,8 +63,11 @@ struct Endpoint {
   }
 };
 
-core::Result<nlohmann::json> FetchSnapshot(const Endpoint& at) {
-  auto reply = at.Call("GET", "/api/snapshot");
+// The terminal's snapshot: the queue's counts and its first requests (at most 500; and the one
+// `request_id` names, wherever it is queued).
+core::Result<nlohmann::json> FetchSnapshot(const Endpoint& at, const std::string& request_id = "") {
+  auto reply = at.Call(
+      "GET", "/api/snapshot?head=500" + (request_id.empty() ? "" : "&request=" + request_id));
   if (!reply.ok()) return reply.status();
   if (reply->status == 401 || reply->status == 403) {
     return core::Status::Error(fmt::format("{}:{} refused us (HTTP {}): {}", at.host, at.port,
@@ -97,7 +100,10 @@ std::string SuggestionText(const nlohmann::json& request) {
 
 void PrintTable(const nlohmann::json& snapshot) {
   const auto& requests = snapshot["requests"];
-  fmt::print("{} open requests, queue order {}\n", requests.size(),
+  const size_t open = snapshot.contains("queue") ? snapshot["queue"].value("open", requests.size())
+                                                 : requests.size();
+  fmt::print("{} open requests{}, queue order {}\n", open,
+             open > requests.size() ? fmt::format(" (the first {} listed)", requests.size()) : "",
              snapshot.value("policy", std::string("?")));
   if (requests.empty()) return;
   fmt::print("{:<24} {:<10} {:<22} {:>9} {:>9} {:>8}  {:<16} {}\n", "REQUEST", "ROBOT", "STATE",
@@ -168,7 +174,7 @@ int RunAnswer(const AnswerArgs& args) {
   nlohmann::json command = {{"op", "answer"}, {"request_id", args.request_id}};
   // The request's suggestion, to send (--accept) or to say how this answer relates to it.
   nlohmann::json suggestion = nullptr;
-  if (auto snapshot = FetchSnapshot(args.at); snapshot.ok()) {
+  if (auto snapshot = FetchSnapshot(args.at, args.request_id); snapshot.ok()) {
     for (const auto& r : (*snapshot)["requests"]) {
       if (r.value("request_id", "") == args.request_id) suggestion = SuggestionOf(r);
     }

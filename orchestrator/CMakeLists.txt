@@ -12,6 +12,7 @@ add_library(gf_orchestrator
   fleet.cc
   ledger.cc
   live_view.cc
+  robot_listing.cc
   local_workers.cc
   request_router.cc
   running_jobs.cc

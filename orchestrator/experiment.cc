@@ -308,8 +308,10 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   if (const toml::table* op = root["operator"].as_table()) {
     RejectUnknown(*op, {"kind", "policy", "switching_cost_s", "count"}, "operator.", problems);
     Read(*op, "count", "operator.", x.operator_count, problems, "a positive integer");
-    if (x.operator_count < 1 || x.operator_count > 16) {
-      problems.Add(op->get("count"), "operator.count", "must be 1 to 16 synthetic operators");
+    if (x.operator_count < 1 || x.operator_count > kMaxSyntheticOperators) {
+      problems.Add(
+          op->get("count"), "operator.count",
+          "must be 1 to " + std::to_string(kMaxSyntheticOperators) + " synthetic operators");
     }
     ReadName(*op, "kind", "operator.", x.operator_kind, core::kOperatorKindNames, problems);
     Read(*op, "policy", "operator.", x.policy, problems, "a queue policy");

@@ -16,6 +16,10 @@
 
 namespace gf::orchestrator {
 
+// The most synthetic operators one orchestrator runs (each is a thread; a 1000-robot fleet in
+// service needs about 140 of the paper's operators, docs/capacity.md).
+inline constexpr int kMaxSyntheticOperators = 256;
+
 struct Condition {
   std::string name;
   std::vector<std::string> scene_specs;  // resolved files or builtin:NAME, sorted naturally
@@ -55,7 +59,7 @@ struct Experiment {
   core::OperatorKind operator_kind = core::OperatorKind::kSynthetic;
   std::string policy = "fifo";
   double operator_switching_cost_s = 0.0;
-  int operator_count = 1;  // synthetic operators sharing the queue
+  int operator_count = 1;  // synthetic operators sharing the queue (1 ... kMaxSyntheticOperators)
   std::vector<Condition> conditions;
   std::vector<RobotSpec> robots;  // [[robot]]: robots that are not plain simulated ones
   int MaxRobots() const;          // the most robots a condition runs at once

@@ -7,6 +7,7 @@
 
 #include <orchestrator/answer_check.h>
 #include <orchestrator/fleet.h>
+#include <orchestrator/robot_listing.h>
 
 namespace gf::orchestrator {
 namespace {
@@ -51,6 +52,7 @@ void Fleet::BeginShutdown() {
 void Fleet::QueueChanged() {
   ++version_.queue;
   changed_.notify_all();
+  queue_changed_.notify_all();
 }
 
 void Fleet::FleetChanged() {
@@ -307,7 +309,7 @@ std::optional<operator_queue::Request> Fleet::NextRequest(const std::string& ope
   (void)operator_id;
   std::unique_lock<std::mutex> lock(mutex_);
   std::optional<operator_queue::Request> head;
-  changed_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] {
+  queue_changed_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] {
     head = router_.Head(clock_.NowNs());
     return head.has_value();
   });
@@ -365,15 +367,9 @@ bool Fleet::IsOpen(const std::string& request_id) {
   return r && r->open();
 }
 
-std::vector<operator_queue::Request> Fleet::OpenRequests() {
+operator_queue::QueueView Fleet::Queue(const operator_queue::QueueQuery& query) {
   std::lock_guard<std::mutex> lock(mutex_);
-  return router_.Open(clock_.NowNs());
-}
-
-std::vector<operator_queue::Request> Fleet::RecentlyClosed() {
-  constexpr int64_t kWindow_ns = 30'000'000'000;
-  std::lock_guard<std::mutex> lock(mutex_);
-  return router_.RecentlyClosed(clock_.NowNs(), kWindow_ns);
+  return router_.View(clock_.NowNs(), query);
 }
 
 void Fleet::MarkDrawn(const std::string& request_id, const std::string& operator_id) {
@@ -413,6 +409,21 @@ std::string Fleet::policy() {
 std::vector<RobotView> Fleet::Robots() {
   std::lock_guard<std::mutex> lock(mutex_);
   return view_.Robots(workers_.All());
+}
+
+RobotPage Fleet::Page(const RobotQuery& query) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::vector<WorkerInfo> workers = workers_.All();
+  RobotPage page;
+  page.summary = Summarize(workers);
+  const std::vector<size_t> listed = Listing(workers, query);
+  page.matching = listed.size();
+  page.first = std::min(query.first, listed.size());
+  std::vector<WorkerInfo> part;
+  for (size_t i = page.first; i < listed.size() && part.size() < query.count; ++i)
+    part.push_back(workers[listed[i]]);
+  page.robots = view_.Robots(part);
+  return page;
 }
 
 FleetVersion Fleet::WaitForChange(const FleetVersion& seen, double timeout_s) {

@@ -86,8 +86,7 @@ class Fleet : public OperatorClient, public FleetView {
   core::Status Answer(const std::string& request_id, const std::string& operator_id,
                       const OperatorAnswer& answer) override;
   bool IsOpen(const std::string& request_id) override;
-  std::vector<operator_queue::Request> OpenRequests() override;
-  std::vector<operator_queue::Request> RecentlyClosed() override;
+  operator_queue::QueueView Queue(const operator_queue::QueueQuery& query) override;
   void MarkDrawn(const std::string& request_id, const std::string& operator_id) override;
   core::Status Defer(const std::string& request_id, const std::string& operator_id) override;
   core::Status SetPolicy(const std::string& name) override;
@@ -95,6 +94,7 @@ class Fleet : public OperatorClient, public FleetView {
 
   // FleetView
   std::vector<RobotView> Robots() override;
+  RobotPage Page(const RobotQuery& query) override;
   FleetVersion WaitForChange(const FleetVersion& seen, double timeout_s) override;
 
   idl::BusStats bus_stats() const { return bus_->stats(); }
@@ -125,7 +125,10 @@ class Fleet : public OperatorClient, public FleetView {
   const core::Clock& clock_;
   std::unique_ptr<idl::Bus> bus_;
   std::mutex mutex_;
-  std::condition_variable changed_;
+  std::condition_variable changed_;  // any change (queue or fleet)
+  // Only the queue's changes: what the operators waiting for a request wake on (not for every
+  // pose sample of a thousand robots).
+  std::condition_variable queue_changed_;
   WorkerRegistry workers_;
   RequestRouter router_;
   RunningJobs jobs_;

@@ -28,10 +28,9 @@ class OperatorClient {
   // The request at the head of the queue for `operator_id`, waiting up to `timeout_s` for one.
   virtual std::optional<operator_queue::Request> NextRequest(const std::string& operator_id,
                                                              double timeout_s) = 0;
-  // Every open request (pending, shown and claimed), in the queue's service order.
-  virtual std::vector<operator_queue::Request> OpenRequests() = 0;
-  // Requests that left the queue in the last half minute, the latest first, with their reasons.
-  virtual std::vector<operator_queue::Request> RecentlyClosed() = 0;
+  // The queue's counts and the bounded part of it `query` asks for (operator_queue/queue_view.h):
+  // its first requests in service order, those being answered, the latest to leave and why.
+  virtual operator_queue::QueueView Queue(const operator_queue::QueueQuery& query) = 0;
   // A terminal page drew the request for `operator_id`.
   virtual void MarkDrawn(const std::string& request_id, const std::string& operator_id) = 0;
   // Takes the request (or renews this operator's claim on it).

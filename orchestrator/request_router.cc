@@ -24,16 +24,11 @@ std::optional<Request> RequestRouter::Head(int64_t now_ns) {
   return head;
 }
 
-std::vector<Request> RequestRouter::Open(int64_t now_ns) {
-  std::vector<Request> open = queue_.Open(now_ns);
+operator_queue::QueueView RequestRouter::View(int64_t now_ns,
+                                              const operator_queue::QueueQuery& query) {
+  operator_queue::QueueView view = queue_.View(now_ns, query);
   RecordExpired(now_ns);
-  return open;
-}
-
-std::vector<Request> RequestRouter::RecentlyClosed(int64_t now_ns, int64_t window_ns) {
-  std::vector<Request> closed = queue_.RecentlyClosed(now_ns, window_ns);
-  RecordExpired(now_ns);
-  return closed;
+  return view;
 }
 
 std::optional<Request> RequestRouter::Find(const std::string& request_id) const {

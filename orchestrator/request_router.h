@@ -25,8 +25,7 @@ class RequestRouter {
 
   // The head of the queue, recorded as shown to an operator.
   std::optional<operator_queue::Request> Head(int64_t now_ns);
-  std::vector<operator_queue::Request> Open(int64_t now_ns);
-  std::vector<operator_queue::Request> RecentlyClosed(int64_t now_ns, int64_t window_ns);
+  operator_queue::QueueView View(int64_t now_ns, const operator_queue::QueueQuery& query);
   std::optional<operator_queue::Request> Find(const std::string& request_id) const;
 
   // A page drew the request (recorded the first time; not a change of the queue's order).

@@ -20,6 +20,7 @@ add_library(gf_terminal
   http_client.cc
   operator_commands.cc
   server.cc
+  page_view.cc
   snapshot.cc
   token_file.cc
   ${GF_TERMINAL_ASSETS}

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <chrono>
@@ -21,6 +22,7 @@
 #include <terminal/command_rate.h>
 #include <terminal/json_text.h>
 #include <terminal/operator_commands.h>
+#include <terminal/page_view.h>
 #include <terminal/server.h>
 #include <terminal/snapshot.h>
 
@@ -40,6 +42,11 @@ template <typename Stream>
 constexpr bool kTls = std::is_same_v<Stream, TlsStream>;
 
 constexpr auto kFleetFrame = std::chrono::milliseconds(100);  // fleet-only changes, at most 10 Hz
+constexpr auto kQueueFrame = std::chrono::milliseconds(25);   // queue changes, at most 40 Hz
+constexpr double kViewPoll_s = 0.05;  // how soon a page's new view (or a new page) gets its frame
+constexpr size_t kHttpHead = 50;      // claimable requests in GET /api/snapshot, unless ?head=
+constexpr size_t kMaxHttpHead = 500;
+constexpr size_t kMaxViewBytes = 1024;  // a view message is never longer
 constexpr size_t kMaxQueuedFrames = 32;  // a page that reads slower than this misses frames
 constexpr auto kRequestTime = std::chrono::seconds(15);  // a request's head and body, or idle
 constexpr size_t kMaxHeaderBytes = 8 * 1024;
@@ -49,7 +56,7 @@ double SteadySeconds() {
 }
 
 // The value of `key` in the target's query string, or "". Values are plain (operator names,
-// tokens, flags): only letters, digits and -_. are kept.
+// tokens, flags, request and robot ids): only letters, digits and -_./ are kept.
 std::string QueryValue(std::string_view target, std::string_view key) {
   const size_t q = target.find('?');
   if (q == std::string_view::npos) return "";
@@ -61,7 +68,8 @@ std::string QueryValue(std::string_view target, std::string_view key) {
     if (eq != std::string_view::npos && pair.substr(0, eq) == key) {
       std::string value(pair.substr(eq + 1));
       std::erase_if(value, [](char c) {
-        return !(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.');
+        return !(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ||
+                 c == '/');
       });
       return value.substr(0, 64);
     }
@@ -99,11 +107,30 @@ RequestKind KindOf(const http::request<http::string_body>& request, const std::s
   return RequestKind::kPage;
 }
 
+class PageSession;
+
+// What one page asked to see and what it holds, shared by its session (the io thread) and the
+// broadcaster.
+struct PageState {
+  std::mutex mutex;
+  orchestrator::RobotQuery robots;  // guarded by `mutex`
+  PageMemory memory;                // the broadcaster's only
+  // A frame did not reach the page (it reads too slowly): send everything in full again.
+  std::atomic<bool> resync{false};
+  // It connected, or its view changed: it gets a frame at once.
+  std::atomic<bool> wants_frame{true};
+  std::weak_ptr<PageSession> session;
+};
+
 // A page the snapshots go to: a WebSocket session over either stream.
 class PageSession {
  public:
   virtual ~PageSession() = default;
   virtual void Send(std::shared_ptr<const std::string> frame) = 0;
+  const std::shared_ptr<PageState>& state() const { return state_; }
+
+ protected:
+  std::shared_ptr<PageState> state_ = std::make_shared<PageState>();
 };
 
 class Server;
@@ -137,7 +164,11 @@ class Server final : public TerminalServer {
 
   const AccessRules& rules() const { return rules_; }
   orchestrator::OperatorClient& client() { return client_; }
-  std::shared_ptr<const std::string> CurrentSnapshot();
+  // The snapshot for GET /api/snapshot: everything in full; `target`'s query may ask for more of
+  // the queue (head=N, request=ID) and a part of the fleet (show, robot, first, count).
+  std::string HttpSnapshot(std::string_view target);
+  // GET /api/health: the terminal's own figures, with the fleet's (TerminalOptions::health).
+  std::string Health();
   http::response<http::string_body> Handle(const http::request<http::string_body>& request,
                                            const Grant& grant);
   // Counts a refusal of `kind` and logs it (the first 20 of a kind, then every 100th).
@@ -157,8 +188,19 @@ class Server final : public TerminalServer {
   }
 
   // On the io thread only.
-  void Register(const std::shared_ptr<PageSession>& s) { sessions_.insert(s); }
-  void Unregister(const std::shared_ptr<PageSession>& s) { sessions_.erase(s); }
+  void Register(const std::shared_ptr<PageSession>& s) {
+    sessions_.insert(s);
+    s->state()->session = s;
+    std::lock_guard<std::mutex> lock(pages_mutex_);
+    pages_.push_back(s->state());
+  }
+  void Unregister(const std::shared_ptr<PageSession>& s) {
+    sessions_.erase(s);
+    std::lock_guard<std::mutex> lock(pages_mutex_);
+    std::erase(pages_, s->state());
+  }
+  // A frame to a page that had no room for it (PageSession::Send).
+  void Dropped() { ++frames_dropped_; }
 
  private:
   void Accept();
@@ -167,9 +209,14 @@ class Server final : public TerminalServer {
   // Runs the io context until the server stops; a handler that throws is logged and the
   // terminal goes on.
   void RunIo();
-  // Pushes a snapshot whenever the fleet's version moves past `sent`, the version read before any
-  // page could connect (so no change a page has not seen can be mistaken for one it has).
+  // Pushes a snapshot to every page whenever the fleet's version moves past `sent`, the version
+  // read before any page could connect (so no change a page has not seen can be mistaken for one
+  // it has): a queue change within kQueueFrame, a fleet-only change within kFleetFrame, a page's
+  // new view within kViewPoll_s. Each page gets its own frame (its robots, what it holds).
   void BroadcastLoop(orchestrator::FleetVersion sent);
+  // Makes one frame of `queue` for `page` and sends it (nothing reaches a page that is gone).
+  void SendFrame(PageState& page, const operator_queue::QueueView& queue,
+                 const std::string& policy);
 
   orchestrator::OperatorClient& client_;
   orchestrator::FleetView& view_;
@@ -183,7 +230,11 @@ class Server final : public TerminalServer {
   int max_connections_ = 64;
   std::atomic<int> connections_{0};
   std::function<core::Result<std::string>(const std::string&)> reports_;
+  std::function<nlohmann::json()> health_;
   std::set<std::shared_ptr<PageSession>> sessions_;
+  std::mutex pages_mutex_;
+  std::vector<std::shared_ptr<PageState>> pages_;  // guarded by pages_mutex_
+  std::atomic<uint64_t> frames_sent_{0}, frames_dropped_{0}, frame_bytes_max_{0};
   std::map<std::string, CommandRate> http_rates_;
   core::RefusalCounts refusals_;
   std::atomic<bool> stop_{false};
@@ -215,6 +266,7 @@ class WsSession : public PageSession, public std::enable_shared_from_this<WsSess
   std::string operator_id_;
   bool watch_;
   CommandRate rate_;
+  CommandRate view_rate_;
   beast::flat_buffer buffer_;
   std::deque<std::shared_ptr<const std::string>> out_;
 };
@@ -392,8 +444,7 @@ void WsSession<Stream>::Run(http::request<http::string_body> request) {
     nlohmann::json hello = {
         {"type", "hello"}, {"operator", self->operator_id_}, {"watch", self->watch_}};
     self->Send(std::make_shared<const std::string>(JsonText(hello)));
-    self->Send(self->server_.CurrentSnapshot());
-    self->DoRead();
+    self->DoRead();  // its first snapshot comes from the broadcaster (PageState::wants_frame)
   });
 }
 
@@ -411,17 +462,36 @@ void WsSession<Stream>::DoRead() {
     const std::string text = beast::buffers_to_string(self->buffer_.data());
     self->buffer_.consume(self->buffer_.size());
     nlohmann::json reply;
-    if (!self->rate_.Allow(SteadySeconds())) {
+    // A view message is small and acts on nothing but this page: it has a rate of its own, so
+    // that scrolling never uses up the operator's commands.
+    const nlohmann::json message = text.size() <= kMaxViewBytes
+                                       ? nlohmann::json::parse(text, nullptr, false)
+                                       : nlohmann::json();
+    const bool view = IsViewMessage(message);
+    if (!(view ? self->view_rate_ : self->rate_).Allow(SteadySeconds())) {
       self->server_.Refused("rate",
                             "a page of operator " + self->operator_id_ + " over its command rate");
       reply = {{"type", "result"},
                {"ok", false},
                {"error", "too many commands: at most " +
                              std::to_string(int(CommandRate::kPerSecond)) + " a second"}};
+    } else if (view) {
+      auto query = ParseRobotQuery(message);
+      if (query.ok()) {
+        {
+          std::lock_guard<std::mutex> lock(self->state_->mutex);
+          self->state_->robots = *query;
+        }
+        self->state_->wants_frame = true;
+        reply = {{"type", "result"}, {"op", "view"}, {"ok", true}};
+      } else {
+        reply = {{"type", "result"}, {"op", "view"}, {"ok", false}, {"error", query.message()}};
+      }
     } else {
       reply = RunCommand(self->server_.client(), self->operator_id_, text, self->watch_);
     }
-    if (reply.value("op", "") != "drawn" || !reply.value("ok", false))
+    const std::string op = reply.value("op", "");
+    if ((op != "drawn" && op != "view") || !reply.value("ok", false))
       self->Send(std::make_shared<const std::string>(JsonText(reply)));
     self->DoRead();
   });
@@ -429,7 +499,11 @@ void WsSession<Stream>::DoRead() {
 
 template <typename Stream>
 void WsSession<Stream>::Send(std::shared_ptr<const std::string> frame) {
-  if (out_.size() >= kMaxQueuedFrames) return;
+  if (out_.size() >= kMaxQueuedFrames) {
+    state_->resync = true;  // what this frame carried once must come again
+    server_.Dropped();
+    return;
+  }
   out_.push_back(std::move(frame));
   if (out_.size() == 1) DoWrite();
 }
@@ -501,6 +575,7 @@ core::Status Server::Listen(const TerminalOptions& options) {
   port_ = acceptor_.local_endpoint().port();
   max_connections_ = options.max_connections;
   reports_ = options.reports;
+  health_ = options.health;
   rules_.tokens = options.tokens;
   rules_.port = port_;
   rules_.tls = tls_.has_value();
@@ -587,37 +662,105 @@ void Server::Refused(const std::string& kind, const std::string& detail) {
     spdlog::warn("terminal: refused ({}, {}): {}", kind, n, detail);
 }
 
-std::shared_ptr<const std::string> Server::CurrentSnapshot() {
-  return std::make_shared<const std::string>(
-      JsonText(Snapshot(client_.OpenRequests(), client_.RecentlyClosed(), view_.Robots(),
-                        client_.policy(), core::UnixTimeNs())));
+void Server::SendFrame(PageState& page, const operator_queue::QueueView& queue,
+                       const std::string& policy) {
+  orchestrator::RobotQuery query;
+  {
+    std::lock_guard<std::mutex> lock(page.mutex);
+    query = page.robots;
+  }
+  if (page.resync.exchange(false)) page.memory.Forget();
+  const orchestrator::RobotPage robots = view_.Page(query);
+  auto frame = std::make_shared<const std::string>(
+      JsonText(Snapshot({queue, robots, query, policy, core::UnixTimeNs()}, &page.memory)));
+  ++frames_sent_;
+  for (uint64_t seen = frame_bytes_max_.load();
+       frame->size() > seen && !frame_bytes_max_.compare_exchange_weak(seen, frame->size());) {
+  }
+  net::post(ioc_, [session = page.session, frame] {
+    if (auto s = session.lock()) s->Send(frame);
+  });
 }
 
 void Server::BroadcastLoop(orchestrator::FleetVersion sent) {
   using Clock = std::chrono::steady_clock;
   Clock::time_point last = Clock::now();
+  std::optional<uint64_t> arrivals;  // the queue's arrivals when the previous frames were made
   while (!stop_) {
-    orchestrator::FleetVersion now = view_.WaitForChange(sent, 0.2);
-    if (now == sent) continue;
-    // Fleet-only changes wait for the next frame; a queue change goes at once.
-    while (!stop_ && now.queue == sent.queue && Clock::now() - last < kFleetFrame) {
-      const double left =
-          std::chrono::duration<double>(kFleetFrame - (Clock::now() - last)).count();
-      now = view_.WaitForChange(now, left);
+    orchestrator::FleetVersion now = view_.WaitForChange(sent, kViewPoll_s);
+    std::vector<std::shared_ptr<PageState>> pages;
+    {
+      std::lock_guard<std::mutex> lock(pages_mutex_);
+      pages = pages_;
+    }
+    const bool asked = std::any_of(pages.begin(), pages.end(),
+                                   [](const auto& p) { return p->wants_frame.load(); });
+    if (now == sent && !asked) continue;
+    // A queue change waits for the next queue frame, a fleet-only change for the next fleet
+    // frame; a page that asked goes at once.
+    while (!stop_ && !asked) {
+      const auto frame = now.queue != sent.queue ? kQueueFrame : kFleetFrame;
+      const auto due = last + std::chrono::duration_cast<Clock::duration>(frame);
+      if (Clock::now() >= due) break;
+      now = view_.WaitForChange(now, std::chrono::duration<double>(due - Clock::now()).count());
     }
     sent = now;
     last = Clock::now();
-    // The thread's top level: a snapshot that cannot be made is logged and skipped; the pages
-    // get the next one.
+    // The thread's top level: a frame that cannot be made is logged and skipped; the pages get
+    // the next one.
     try {
-      auto frame = CurrentSnapshot();
-      net::post(ioc_, [this, frame] {
-        for (const auto& s : sessions_) s->Send(frame);
-      });
+      operator_queue::QueueQuery query;
+      query.arrived_since = arrivals;
+      const operator_queue::QueueView queue = client_.Queue(query);
+      arrivals = queue.arrivals;
+      const std::string policy = client_.policy();
+      for (const auto& page : pages) {
+        page->wants_frame = false;
+        SendFrame(*page, queue, policy);
+      }
     } catch (const std::exception& e) {
       spdlog::error("terminal: a snapshot for the pages failed: {}", e.what());
     }
   }
+}
+
+std::string Server::HttpSnapshot(std::string_view target) {
+  operator_queue::QueueQuery query;
+  query.head = kHttpHead;
+  if (const std::string head = QueryValue(target, "head"); !head.empty()) {
+    query.head =
+        std::min(kMaxHttpHead, static_cast<size_t>(std::strtoull(head.c_str(), nullptr, 10)));
+  }
+  query.include = QueryValue(target, "request");
+  nlohmann::json view = {{"op", "view"}};
+  if (const std::string show = QueryValue(target, "show"); !show.empty()) view["show"] = show;
+  if (const std::string robot = QueryValue(target, "robot"); !robot.empty()) view["robot"] = robot;
+  for (const char* field : {"first", "count"}) {
+    if (const std::string v = QueryValue(target, field); !v.empty())
+      view[field] = std::strtoll(v.c_str(), nullptr, 10);
+  }
+  auto robots = ParseRobotQuery(view);
+  const orchestrator::RobotQuery robot_query = robots.ok() ? *robots : orchestrator::RobotQuery{};
+  const operator_queue::QueueView queue = client_.Queue(query);
+  const orchestrator::RobotPage page = view_.Page(robot_query);
+  return JsonText(
+      Snapshot({queue, page, robot_query, client_.policy(), core::UnixTimeNs()}, nullptr));
+}
+
+std::string Server::Health() {
+  size_t pages = 0;
+  {
+    std::lock_guard<std::mutex> lock(pages_mutex_);
+    pages = pages_.size();
+  }
+  nlohmann::json out = health_ ? health_() : nlohmann::json::object();
+  out["terminal"] = {{"pages", pages},
+                     {"connections", connections_.load()},
+                     {"frames_sent", frames_sent_.load()},
+                     {"frames_dropped", frames_dropped_.load()},
+                     {"frame_bytes_max", frame_bytes_max_.load()},
+                     {"refused", refusals_.counts()}};
+  return JsonText(out);
 }
 
 http::response<http::string_body> Server::Handle(const http::request<http::string_body>& request,
@@ -644,8 +787,9 @@ http::response<http::string_body> Server::Handle(const http::request<http::strin
         return respond(http::status::ok, asset->content_type, std::string(asset->text));
       }
       if (path == "/api/snapshot") {
-        return respond(http::status::ok, "application/json", *CurrentSnapshot());
+        return respond(http::status::ok, "application/json", HttpSnapshot(target));
       }
+      if (path == "/api/health") return respond(http::status::ok, "application/json", Health());
       if (path == "/reports" || path == "/reports.json") {
         if (!reports_) return respond(http::status::not_found, "text/plain", "no reports here\n");
         const bool json = path == "/reports.json";

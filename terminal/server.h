@@ -1,8 +1,10 @@
 // TerminalServer: the operator terminal's HTTP and WebSocket server (Boost.Beast), run by the
 // orchestrator. It serves the page and its assets (compiled in: no internet needed), the snapshot
-// (GET /api/snapshot), the command protocol (POST /api/command, and over the WebSocket at /ws), and
-// pushes a fresh snapshot to every page when the queue changes (at once) or the fleet moves (at
-// most 10 times a second).
+// (GET /api/snapshot), its health (GET /api/health: pages, frames, the fleet's own figures), the
+// command protocol (POST /api/command, and over the WebSocket at /ws), and pushes each page its
+// own bounded snapshot (terminal/snapshot.h) when the queue changes (within 25 ms), the fleet
+// moves (at most 10 times a second) or the page asks for another part of the fleet (a "view"
+// message, terminal/page_view.h).
 //
 // Nothing is done for a request that terminal/access.h does not admit: it needs one of the
 // server's access tokens (which names its operator; a page may also ask to watch, /ws?watch=1),
@@ -21,6 +23,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include <core/status.h>
 #include <orchestrator/fleet_view.h>
@@ -42,6 +46,9 @@ struct TerminalOptions {
   int max_connections = 64;
   // The reports (/reports: "html", /reports.json: "json"), built on each request; none if unset.
   std::function<core::Result<std::string>(const std::string& format)> reports;
+  // The fleet's figures for GET /api/health (the recorder's backlog, the wire's counts); the
+  // terminal adds its own under "terminal". None if unset.
+  std::function<nlohmann::json()> health;
 };
 
 class TerminalServer {

@@ -16,6 +16,19 @@ json Embedded(const std::string& text) {
   return doc.is_discarded() ? json(nullptr) : doc;
 }
 
+// Puts `text` as `field` of `out` unless the page holds it under `key`: an absent field means
+// "as you have it", null means "none".
+void Once(json& out, const char* field, const std::string& key, const std::string& text,
+          const std::set<std::string>* held, std::set<std::string>* now_held) {
+  if (text.empty()) {
+    out[field] = nullptr;
+    return;
+  }
+  if (now_held != nullptr) now_held->insert(key);
+  if (held != nullptr && held->count(key) != 0) return;
+  out[field] = Embedded(text);
+}
+
 json RequestJson(const operator_queue::Request& r, int64_t now_ns) {
   return {
       {"request_id", r.request_id},
@@ -31,7 +44,6 @@ json RequestJson(const operator_queue::Request& r, int64_t now_ns) {
       {"budget_runs_while_waiting", r.deadline_ns != 0},
       {"actions_so_far", r.actions_so_far},
       {"last_outcome", r.last_outcome},
-      {"observation", Embedded(r.observation_json)},
   };
 }
 
@@ -48,7 +60,6 @@ json RobotJson(const orchestrator::RobotView& v) {
       {"budget_s", w.budget_s},
       {"actions", w.actions},
       {"fault", w.fault},
-      {"scene", Embedded(v.scene_json)},
       {"last_action", Embedded(v.last_action_json)},
   };
   if (v.pose_ns != 0) {
@@ -64,12 +75,31 @@ json RobotJson(const orchestrator::RobotView& v) {
   return robot;
 }
 
+json QueueCountsJson(const operator_queue::QueueCounts& c) {
+  return {{"open", c.open},
+          {"claimable", c.claimable},
+          {"claimed", c.claimed},
+          {"deferred", c.deferred},
+          {"ahead", c.ahead}};
+}
+
+json SummaryJson(const orchestrator::FleetSummary& s) {
+  json by_state = json::object();
+  for (const auto& [state, n] : s.by_state)
+    by_state[std::string(core::kRobotStateNames.Name(state))] = n;
+  return {{"robots", s.robots},
+          {"lost", s.lost},
+          {"faulted", s.faulted},
+          {"waiting", s.waiting},
+          {"by_state", by_state}};
+}
+
 }  // namespace
 
-json Snapshot(const std::vector<operator_queue::Request>& open,
-              const std::vector<operator_queue::Request>& closed,
-              const std::vector<orchestrator::RobotView>& robots, const std::string& policy,
-              int64_t now_ns) {
+json Snapshot(const SnapshotParts& parts, PageMemory* memory) {
+  const std::set<std::string>* held = memory != nullptr ? &memory->held_ : nullptr;
+  std::set<std::string> now_held;
+  std::set<std::string>* now = memory != nullptr ? &now_held : nullptr;
   json policies = json::array();
   for (auto p :
        {operator_queue::Policy::kFifo, operator_queue::Policy::kLeastSlack,
@@ -77,15 +107,28 @@ json Snapshot(const std::vector<operator_queue::Request>& open,
     policies.push_back(std::string(operator_queue::PolicyName(p)));
   }
   json out = {{"type", "snapshot"},
-              {"now_ms", Ms(now_ns)},
-              {"policy", policy},
+              {"now_ms", Ms(parts.now_ns)},
+              {"policy", parts.policy},
               {"policies", policies},
               {"target_diameter_m", core::kTargetDiameter},
+              {"queue", QueueCountsJson(parts.queue.counts)},
               {"requests", json::array()},
+              {"arrived", parts.queue.arrived},
               {"closed", json::array()},
+              {"fleet", SummaryJson(parts.robots.summary)},
+              {"view",
+               {{"show", std::string(orchestrator::kRobotShowNames.Name(parts.robot_query.show))},
+                {"robot", parts.robot_query.id_contains},
+                {"first", parts.robots.first},
+                {"count", parts.robot_query.count},
+                {"matching", parts.robots.matching}}},
               {"robots", json::array()}};
-  for (const auto& r : open) out["requests"].push_back(RequestJson(r, now_ns));
-  for (const auto& r : closed) {
+  for (const auto& r : parts.queue.requests) {
+    json row = RequestJson(r, parts.now_ns);
+    Once(row, "observation", "o " + r.request_id, r.observation_json, held, now);
+    out["requests"].push_back(std::move(row));
+  }
+  for (const auto& r : parts.queue.closed) {
     out["closed"].push_back({{"request_id", r.request_id},
                              {"robot_id", r.robot_id},
                              {"state", std::string(operator_queue::RequestStateName(r.state))},
@@ -93,7 +136,12 @@ json Snapshot(const std::vector<operator_queue::Request>& open,
                              {"reason", r.end_reason},
                              {"ended_ms", Ms(r.ended_ns)}});
   }
-  for (const auto& v : robots) out["robots"].push_back(RobotJson(v));
+  for (const auto& v : parts.robots.robots) {
+    json tile = RobotJson(v);
+    Once(tile, "scene", "s " + v.worker.robot_id + " " + v.worker.job_id, v.scene_json, held, now);
+    out["robots"].push_back(std::move(tile));
+  }
+  if (memory != nullptr) memory->held_ = std::move(now_held);
   return out;
 }
 

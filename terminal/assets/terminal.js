@@ -1,6 +1,11 @@
 // The guidefleet operator terminal: the queue, the focused request's scene, the fleet.
 // It talks to the orchestrator over one WebSocket (/ws): snapshots arrive, commands go
 // (docs/terminal.md). No libraries: plain DOM and SVG.
+//
+// At a thousand robots a snapshot is still small: the queue's counts and its head, the fleet's
+// summary and the robots on screen (the page says which with a "view" message as the fleet panel
+// scrolls or is filtered). An observation or a scene is sent once; the page keeps what its latest
+// snapshot names.
 "use strict";
 
 const SVG_NS = "http://www.w3.org/2000/svg";
@@ -34,7 +39,24 @@ const state = {
   seen: new Set(),      // request ids this page has listed (a new one in the background alerts)
   sceneKey: null,       // what the scene panel shows now
   seq: 0,
+  observations: new Map(),  // request id -> observation, as sent once
+  scenes: new Map(),        // robot id + " " + job id -> the job's scene, as sent once
+  view: { show: "all", robot: "", first: 0, count: 24 },  // what the fleet panel asks to see
+  viewSent: "",             // the last view sent, as JSON
+  viewTimer: null,
+  tiles: new Map(),         // robot id -> {tile, svg, drawn}: the tiles on screen
+  // When the page first showed each request, counted or listed (ms since the epoch; the latest
+  // ARRIVALS_KEPT): what bench/fleet-load reads as "shown".
+  arrivals: new Map(),
+  drawnPending: [], drawnTimer: null, drawnLast: 0,
 };
+const ARRIVALS_KEPT = 5000;
+const TILE_H = 252, TILE_GAP = 8, ROW_H = TILE_H + TILE_GAP;
+const DRAWN_EVERY_MS = 100;  // at most ten "drawn" reports a second, under the command rate
+window.guidefleet = { arrivals: () => Object.fromEntries(state.arrivals) };
+// The sizes drawing needs, kept up to date by a ResizeObserver: reading them from the layout on
+// every snapshot would force a layout of the whole page each time.
+const layout = { sceneWidth: 0, sceneHeight: 0, listWidth: 0, listHeight: 0 };
 
 const $ = (id) => document.getElementById(id);
 
@@ -62,7 +84,12 @@ function connect() {
     "/ws" + (params.get("watch") === "1" ? "?watch=1" : "");
   const socket = new WebSocket(url);
   state.socket = socket;
-  socket.onopen = () => { $("connection").textContent = "connected"; $("connection").className = ""; };
+  socket.onopen = () => {
+    $("connection").textContent = "connected";
+    $("connection").className = "";
+    state.viewSent = "";
+    sendView();
+  };
   socket.onclose = () => {
     $("connection").textContent =
       "disconnected, retrying… (if guidefleet restarted, open the new address it printed)";
@@ -115,7 +142,24 @@ function robotOf(requestId) {
 
 // ---- snapshot and focus -----------------------------------------------------------------
 
+// What the snapshot left out the page holds from before; it keeps what this snapshot names.
+function resolveHeld(snapshot) {
+  const observations = new Map(), scenes = new Map();
+  for (const r of snapshot.requests) {
+    if (!("observation" in r)) r.observation = state.observations.get(r.request_id) ?? null;
+    if (r.observation !== null) observations.set(r.request_id, r.observation);
+  }
+  for (const t of snapshot.robots) {
+    const key = t.robot_id + " " + t.job_id;
+    if (!("scene" in t)) t.scene = state.scenes.get(key) ?? null;
+    if (t.scene !== null) scenes.set(key, t.scene);
+  }
+  state.observations = observations;
+  state.scenes = scenes;
+}
+
 function onSnapshot(snapshot) {
+  resolveHeld(snapshot);
   // The focused request left the queue without our answer: say why.
   const was = state.focusedId;
   if (!state.watch && was && !snapshot.requests.some((r) => r.request_id === was)) {
@@ -134,23 +178,48 @@ function onSnapshot(snapshot) {
     if (!r || r.state === "claimed") state.claimRefused.delete(id);
   }
   render();
-  // Report what was drawn once it is on screen.
+  // Once it is on screen: note when each new request was first shown (counted, or listed), and
+  // report the listed ones as drawn.
   requestAnimationFrame(() => {
+    const at = performance.timeOrigin + performance.now();
+    for (const id of [...(snapshot.arrived || []), ...snapshot.requests.map((r) => r.request_id)]) {
+      if (state.arrivals.has(id)) continue;
+      state.arrivals.set(id, at);
+      if (state.arrivals.size > ARRIVALS_KEPT) state.arrivals.delete(state.arrivals.keys().next().value);
+    }
     const fresh = snapshot.requests.map((r) => r.request_id).filter((id) => !state.reported.has(id));
-    if (fresh.length === 0) return;
     fresh.forEach((id) => state.reported.add(id));
-    send({ op: "drawn", request_ids: fresh });
+    reportDrawn(fresh);
   });
+}
+
+// Sends what was drawn at once, unless a report went less than DRAWN_EVERY_MS ago: then with the
+// next one.
+function reportDrawn(ids) {
+  state.drawnPending.push(...ids);
+  if (state.drawnPending.length === 0 || state.drawnTimer) return;
+  const wait = Math.max(0, state.drawnLast + DRAWN_EVERY_MS - performance.now());
+  state.drawnTimer = setTimeout(() => {
+    state.drawnTimer = null;
+    state.drawnLast = performance.now();
+    const batch = state.drawnPending.splice(0, 500);
+    if (batch.length > 0) send({ op: "drawn", request_ids: batch });
+    if (state.drawnPending.length > 0) reportDrawn([]);
+  }, wait);
 }
 
 // While the page is in the background, a new request shows in the tab's title and, if the operator
 // ticked "sound", beeps; the title comes back when the page does.
 const BASE_TITLE = document.title;
 function alertIfNew(snapshot) {
-  const fresh = snapshot.requests.filter((r) => !state.seen.has(r.request_id));
-  snapshot.requests.forEach((r) => state.seen.add(r.request_id));
+  // A new request anywhere in the queue (`arrived`), or one listed for the first time.
+  const fresh = [...(snapshot.arrived || []), ...snapshot.requests.map((r) => r.request_id)]
+    .filter((id) => !state.seen.has(id));
+  fresh.forEach((id) => state.seen.add(id));
+  if (state.seen.size > ARRIVALS_KEPT) state.seen = new Set(fresh);
   if (document.hidden && fresh.length > 0 && !state.watch) {
-    document.title = `(${snapshot.requests.length}) ${fresh[0].robot_id} asks · ${BASE_TITLE}`;
+    const open = snapshot.queue ? snapshot.queue.open : snapshot.requests.length;
+    document.title = `(${open}) ${fresh[0].split("/")[0]} asks · ${BASE_TITLE}`;
     if ($("sound").checked) beep();
   }
   if (!document.hidden) document.title = BASE_TITLE;
@@ -263,7 +332,8 @@ function rectangle(view, cx, cy, yaw, x0, x1, y0, y1) {
 
 // Draws the shelf, the objects at `poses` (name -> {x, y, yaw}), the gripper at `robot`.
 function drawScene(svg, scene, poses, robot, options) {
-  const box = svg.getBoundingClientRect();
+  // A tile passes its size: reading it from the layout for every tile would force a layout each.
+  const box = options.width ? { width: options.width, height: options.height } : svg.getBoundingClientRect();
   const w = box.width || 400, h = box.height || 300;
   svg.setAttribute("viewBox", `0 0 ${w} ${h}`);
   svg.replaceChildren();
@@ -357,14 +427,35 @@ function renderHeader() {
 
 function elapsed() { return (performance.now() - state.receivedAt) / 1000; }
 
+// The rows the queue panel lists, in service order: every request an operator can take that the
+// snapshot carries (the head), and of those being answered by others only the first few.
+const THEIRS_LISTED = 3;
+function listedRequests() {
+  const requests = state.snapshot?.requests || [];
+  let theirs = 0;
+  return requests.filter((r) => {
+    if (!(r.state === "claimed" && r.operator !== operatorName)) return true;
+    return theirs++ < THEIRS_LISTED;
+  });
+}
+
 function renderQueue() {
   const list = $("queue");
-  const requests = state.snapshot?.requests || [];
-  $("queue-count").textContent = requests.length ? `(${requests.length})` : "";
+  const snapshot = state.snapshot;
+  const requests = snapshot?.requests || [];
+  const counts = snapshot?.queue || { open: requests.length, claimable: 0, claimed: 0, deferred: 0, ahead: 0 };
+  $("queue-count").textContent = counts.open ? `(${counts.open})` : "";
+  const parts = [];
+  if (counts.claimable) parts.push(`${counts.claimable} waiting for an operator`);
+  if (counts.claimed) parts.push(`${counts.claimed} being answered`);
+  if (counts.deferred) parts.push(`${counts.deferred} put off`);
+  if (counts.ahead) parts.push(`${counts.ahead} asking ahead`);
+  $("queue-summary").textContent = parts.join(" · ");
   list.replaceChildren();
   if (requests.length === 0) { html("li", "empty", "No robot is waiting.", list); return; }
   const dt = elapsed();
-  for (const r of requests) {
+  const rows = listedRequests();
+  for (const r of rows) {
     const theirs = r.state === "claimed" && r.operator !== operatorName;
     const li = html("li", (r.request_id === state.focusedId ? "focused" : "") + (theirs ? " theirs" : ""), undefined, list);
     li.dataset.id = r.request_id;
@@ -382,6 +473,12 @@ function renderQueue() {
     if (theirs) html("div", "meta", `being answered by ${r.operator}`, li);
     else if (r.deferred) html("div", "meta", "deferred (later)", li);
   }
+  const listedTheirs = rows.filter((r) => r.state === "claimed" && r.operator !== operatorName).length;
+  const mineClaimed = rows.filter((r) => r.state === "claimed" && r.operator === operatorName).length;
+  const moreTheirs = counts.claimed - listedTheirs - mineClaimed;
+  const moreWaiting = counts.claimable - rows.filter((r) => r.state !== "claimed").length;
+  if (moreWaiting > 0) html("li", "more", `… and ${moreWaiting} more waiting`, list);
+  if (moreTheirs > 0) html("li", "more", `… and ${moreTheirs} more being answered by others`, list);
 }
 
 function currentPoses(request) {
@@ -405,7 +502,7 @@ function renderScene() {
   }
   buttons.forEach((b) => { b.disabled = state.watch; });
   // Redraw only when what is drawn changed: a click must not land on a replaced element.
-  const box = svg.getBoundingClientRect();
+  const box = { width: layout.sceneWidth, height: layout.sceneHeight };
   const key = JSON.stringify([r.request_id, state.selected, state.target, state.reach, box.width, box.height]);
   if (key === state.sceneKey) return;
   state.sceneKey = key;
@@ -418,6 +515,7 @@ function renderScene() {
     `${r.actions_so_far} actions so far` + (r.last_outcome ? ` · last: ${r.last_outcome}` : "");
   const view = drawScene(svg, r.observation.scene, currentPoses(r), r.observation.robot, {
     selected: state.selected, target: state.target, diameter: state.snapshot.target_diameter_m,
+    width: box.width, height: box.height,
   });
   svg.onclick = state.watch ? null : (event) => onSceneClick(event, r, view);
   $("action").textContent = describeAction();
@@ -438,50 +536,136 @@ function describeAction() {
   return "Click an object to push, or the goal to reach for it.";
 }
 
+// The fleet panel: the summary, the filters, and tiles for the robots on screen only. The list
+// scrolls over its full height; the page asks for the robots the scroll shows (sendView).
 function renderFleet() {
+  const snapshot = state.snapshot;
+  if (!snapshot) return;
+  renderFleetSummary(snapshot);
+  renderTiles(snapshot);
+}
+
+function renderFleetSummary(snapshot) {
+  const f = snapshot.fleet || { robots: snapshot.robots.length, lost: 0, faulted: 0, waiting: 0, by_state: {} };
+  $("fleet-count").textContent = f.robots ? `(${f.robots})` : "";
+  const summary = $("fleet-summary");
+  summary.replaceChildren();
+  const add = (cls, text) => { html("span", cls, text, summary); html("span", "", " · ", summary); };
+  if (f.faulted) add("faulted", `${f.faulted} faulted`);  // faults first: what needs a person
+  if (f.lost) add("lost", `${f.lost} lost`);
+  if (f.waiting) add("waiting", `${f.waiting} waiting`);
+  for (const [name, n] of Object.entries(f.by_state || {})) {
+    if (name !== "waiting" && name !== "speculating") add("", `${n} ${name}`);
+  }
+  if (summary.lastChild) summary.lastChild.remove();
+  const counts = { all: f.robots, waiting: f.waiting, faulted: f.faulted, lost: f.lost };
+  for (const b of document.querySelectorAll("#fleet-filters button")) {
+    b.textContent = `${b.dataset.show} (${counts[b.dataset.show] ?? 0})`;
+    b.classList.toggle("active", b.dataset.show === state.view.show);
+  }
+  const v = snapshot.view || { first: 0, matching: snapshot.robots.length };
+  const shown = snapshot.robots.length;
+  const what = state.view.show === "all" ? "" : ` ${state.view.show}`;
+  const of = state.view.robot ? ` matching "${state.view.robot}"` : "";
+  $("fleet-range").textContent = v.matching === 0 ? `no${what} robots${of}`
+    : `${v.first + 1}-${v.first + shown} of ${v.matching}${what} robots${of}`;
+}
+
+function tileWidth() {
+  return Math.max(120, (layout.listWidth - TILE_GAP) / 2);
+}
+
+function renderTiles(snapshot) {
   const fleet = $("fleet");
-  const robots = state.snapshot?.robots || [];
-  const asking = new Set((state.snapshot?.requests || []).map((r) => r.robot_id));
-  const focus = focused();
-  fleet.replaceChildren();
+  const v = snapshot.view || { first: 0, matching: snapshot.robots.length };
+  fleet.style.height = `${Math.ceil(v.matching / 2) * ROW_H}px`;
   const waiting = {};
-  for (const r of state.snapshot?.requests || []) waiting[r.robot_id] = r;
+  for (const r of snapshot.requests) waiting[r.robot_id] = r;
+  const focus = focused();
   const dt = elapsed();
-  for (const robot of robots) {
+  const width = tileWidth();
+  const keep = new Set();
+  snapshot.robots.forEach((robot, i) => {
+    keep.add(robot.robot_id);
+    let t = state.tiles.get(robot.robot_id);
+    if (!t) {
+      const tile = html("div", "tile", undefined, fleet);
+      tile.dataset.robot = robot.robot_id;
+      t = { tile, text: html("div", "", undefined, tile), svg: el("svg", { "data-robot": robot.robot_id }), foot: null, drawn: "" };
+      tile.appendChild(t.svg);
+      t.foot = html("div", "", undefined, tile);
+      state.tiles.set(robot.robot_id, t);
+    }
+    const at = v.first + i;
+    t.tile.style.top = `${Math.floor(at / 2) * ROW_H}px`;
+    t.tile.style.left = at % 2 ? `${width + TILE_GAP}px` : "0px";
+    t.tile.style.width = `${width}px`;
+    t.tile.className = "tile" + (waiting[robot.robot_id] || robot.state === "waiting" ? " asking" : "") +
+      (focus && focus.robot_id === robot.robot_id ? " focused" : "") + (robot.alive ? "" : " lost") +
+      (robot.fault ? " faulted" : "");
     // While it waits, a robot reports nothing: its time used comes from its request.
     const request = waiting[robot.robot_id];
     const usedS = request && request.budget_runs_while_waiting
       ? robot.budget_s - (request.time_left_s - dt) : robot.used_s;
-    const tile = html("div", "tile" + (asking.has(robot.robot_id) ? " asking" : "") +
-      (focus && focus.robot_id === robot.robot_id ? " focused" : "") + (robot.alive ? "" : " lost") +
-      (robot.fault ? " faulted" : ""), undefined, fleet);
-    tile.dataset.robot = robot.robot_id;
-    html("span", "name", robot.robot_id + (robot.backend && robot.backend !== "sim" ? ` (${robot.backend})` : ""), tile);
-    html("span", "state", robot.alive ? (robot.state + (robot.phase ? ": " + robot.phase : "")) : "lost", tile);
+    t.text.replaceChildren();
+    html("span", "name", robot.robot_id + (robot.backend && robot.backend !== "sim" ? ` (${robot.backend})` : ""), t.text);
+    html("span", "state", robot.alive ? (robot.state + (robot.phase ? ": " + robot.phase : "")) : "lost", t.text);
     // A real robot's fault (stale motion capture, emergency stop): what the operator must fix.
-    if (robot.fault) html("div", "fault", robot.fault, tile);
-    const svg = el("svg", { "data-robot": robot.robot_id }, tile);
-    const bar = html("div", "bar", undefined, tile);
+    if (robot.fault) html("div", "fault", robot.fault, t.text);
+    t.foot.replaceChildren();
+    const bar = html("div", "bar", undefined, t.foot);
     const used = robot.budget_s > 0 ? Math.min(1, usedS / robot.budget_s) : 0;
     html("div", "", undefined, bar).style.width = `${fmt(100 * used, 1)}%`;
-    html("div", "meta", `${fmt(usedS, 0)} / ${fmt(robot.budget_s, 0)} s used · ${robot.actions} actions`, tile);
+    html("div", "meta", `${fmt(usedS, 0)} / ${fmt(robot.budget_s, 0)} s used · ${robot.actions} actions`, t.foot);
     const last = robot.last_action;
     if (last) {
       const outcome = last.outcome || "";
       const what = last.object ? `${last.object} → (${fmt(last.x)}, ${fmt(last.y)})` : "reach";
       // A reach has no outcome of its own: the run's result says how it ended.
       html("div", "meta " + (outcome === "succeeded" ? "outcome-succeeded" : outcome ? "outcome-failed" : ""),
-        `last: ${what}` + (outcome ? `: ${outcome}` : ""), tile);
+        `last: ${what}` + (outcome ? `: ${outcome}` : ""), t.foot);
     }
-    if (robot.scene) {
-      const poses = {};
-      if (robot.pose) robot.scene.objects.forEach((o, i) => {
-        const xy = robot.pose.objects[i];
-        if (xy) poses[o.name] = { x: xy[0], y: xy[1], yaw: o.yaw };
-      });
-      drawScene(svg, robot.scene, poses, robot.pose ? robot.pose.robot : robot.scene.robot, { small: true });
-    }
+    // The picture is redrawn only when what it shows changed.
+    const svgWidth = width - 14;
+    const drawn = JSON.stringify([robot.job_id, robot.pose ? robot.pose.at_ms : 0, !!robot.scene, svgWidth]);
+    if (drawn === t.drawn) return;
+    t.drawn = drawn;
+    if (!robot.scene) { t.svg.replaceChildren(); return; }
+    const poses = {};
+    if (robot.pose) robot.scene.objects.forEach((o, k) => {
+      const xy = robot.pose.objects[k];
+      if (xy) poses[o.name] = { x: xy[0], y: xy[1], yaw: o.yaw };
+    });
+    drawScene(t.svg, robot.scene, poses, robot.pose ? robot.pose.robot : robot.scene.robot,
+      { small: true, width: svgWidth, height: 150 });
+  });
+  for (const [id, t] of state.tiles) {
+    if (!keep.has(id)) { t.tile.remove(); state.tiles.delete(id); }
   }
+}
+
+// Asks for the robots the fleet list shows now (after the scroll settles, or at once).
+function sendView(soon) {
+  const list = $("fleet-list");
+  const firstRow = Math.floor(list.scrollTop / ROW_H);
+  const rows = Math.ceil(layout.listHeight / ROW_H) + 1;
+  state.view.first = firstRow * 2;
+  state.view.count = Math.min(200, Math.max(2, rows * 2));
+  const text = JSON.stringify(state.view);
+  if (text === state.viewSent) return;
+  clearTimeout(state.viewTimer);
+  state.viewTimer = setTimeout(() => {
+    if (!state.socket || state.socket.readyState !== WebSocket.OPEN) return;
+    state.viewSent = text;
+    state.socket.send(JSON.stringify({ op: "view", ...state.view }));
+  }, soon ? 80 : 0);
+}
+
+function setShow(show) {
+  state.view.show = show;
+  $("fleet-list").scrollTop = 0;
+  sendView(false);
+  if (state.snapshot) renderFleetSummary(state.snapshot);
 }
 
 // ---- operator actions -------------------------------------------------------------------
@@ -631,7 +815,7 @@ function arrowDelta(key, step, shelf) {
 }
 
 document.addEventListener("keydown", (event) => {
-  if (event.target.tagName === "SELECT" || state.watch) return;
+  if (event.target.tagName === "SELECT" || event.target.tagName === "INPUT" || state.watch) return;
   const r = focused();
   switch (event.key) {
     case "Enter": sendAction(); break;
@@ -647,7 +831,7 @@ document.addEventListener("keydown", (event) => {
     case "l": case "L": later(); break;
     case "Tab": cycleObject(event.shiftKey ? -1 : 1); break;
     case "1": case "2": case "3": case "4": case "5": case "6": case "7": case "8": case "9": {
-      const nth = (state.snapshot?.requests || [])[Number(event.key) - 1];
+      const nth = listedRequests()[Number(event.key) - 1];
       if (nth) take(nth.request_id);
       break;
     }
@@ -671,7 +855,29 @@ $("reach").onclick = stageReach;
 $("later").onclick = later;
 $("cancel").onclick = () => { clearAction(); showMessage("", false); renderScene(); };
 $("policy").onchange = (event) => send({ op: "policy", name: event.target.value });
-window.addEventListener("resize", () => render());
+const resized = new ResizeObserver((entries) => {
+  for (const e of entries) {
+    const box = e.contentRect;
+    if (e.target.id === "scene") { layout.sceneWidth = box.width; layout.sceneHeight = box.height; }
+    else { layout.listWidth = box.width; layout.listHeight = box.height; }
+  }
+  render();
+  sendView(true);
+});
+resized.observe($("scene"));
+resized.observe($("fleet-list"));
+for (const id of ["scene", "fleet-list"]) {
+  const box = $(id).getBoundingClientRect();  // once, before the first snapshot
+  if (id === "scene") { layout.sceneWidth = box.width; layout.sceneHeight = box.height; }
+  else { layout.listWidth = box.width; layout.listHeight = box.height; }
+}
+$("fleet-list").addEventListener("scroll", () => sendView(true), { passive: true });
+for (const b of document.querySelectorAll("#fleet-filters button")) b.onclick = () => setShow(b.dataset.show);
+$("robot-filter").addEventListener("input", (event) => {
+  state.view.robot = event.target.value.replace(/[^A-Za-z0-9_./-]/g, "").slice(0, 64);
+  $("fleet-list").scrollTop = 0;
+  sendView(true);
+});
 setInterval(() => { renderQueue(); renderFleet(); }, 500);  // live waiting and used times
 
 connect();

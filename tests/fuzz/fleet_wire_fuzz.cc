@@ -20,6 +20,7 @@
 
 #include "../support/fake_bus.h"
 #include "../support/manual_clock.h"
+#include "../support/queue_views.h"
 #include "../support/recording_fleet_log.h"
 
 namespace {
@@ -179,12 +180,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       default:
         (void)fleet->NextEvent(0.0);
         (void)fleet->Robots();
-        (void)fleet->RecentlyClosed();
+        (void)gf::testing::RecentlyClosed(*fleet);
         break;
     }
   }
   // Every open request is one a live, announced robot asked for a job it runs.
-  for (const auto& r : fleet->OpenRequests()) {
+  for (const auto& r : gf::testing::OpenRequests(*fleet)) {
     bool alive = false;
     for (const auto& w : fleet->Workers()) alive = alive || (w.robot_id == r.robot_id && w.alive);
     if (!alive) std::abort();

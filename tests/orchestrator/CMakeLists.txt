@@ -1,5 +1,6 @@
 gf_add_test(NAME orchestrator_tests LABELS unit
-  SOURCES experiment_test.cc fleet_test.cc jobs_file_test.cc ledger_test.cc time_left_test.cc
+  SOURCES experiment_test.cc fleet_test.cc jobs_file_test.cc ledger_test.cc robot_listing_test.cc
+          time_left_test.cc
   LIBS gf_orchestrator)
 
 # Real processes: an orchestrator and its workers over DDS on loopback, recording to SQLite.

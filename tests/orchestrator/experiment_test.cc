@@ -118,7 +118,7 @@ guidance = "operator"
   ASSERT_FALSE(bad.ok());
   EXPECT_THAT(bad.message(), HasSubstr("operator.policy: \"lifo\" is not one of fifo, least-slack, "
                                        "shortest-service, robot-rr"));
-  EXPECT_THAT(bad.message(), HasSubstr("operator.count: must be 1 to 16 synthetic operators"));
+  EXPECT_THAT(bad.message(), HasSubstr("operator.count: must be 1 to 256 synthetic operators"));
 }
 
 TEST(ExperimentTest, PhysicsIsInheritedOverriddenAndChecked) {

@@ -16,6 +16,7 @@
 
 #include "../support/fake_bus.h"
 #include "../support/manual_clock.h"
+#include "../support/queue_views.h"
 #include "../support/recording_fleet_log.h"
 
 namespace gf::orchestrator {
@@ -121,10 +122,10 @@ TEST_F(FleetTest, ARequestPastTheRobotsWallClockBudgetExpiresAndIsRecorded) {
   ASSERT_TRUE(robot->Publish(Request(request_id, job_id, 0.3)).ok());  // 0.3 s of budget left
   ASSERT_TRUE(fleet_->NextRequest("op", 0.0).has_value());
   clock_.Advance(0.29);
-  EXPECT_EQ(fleet_->OpenRequests().size(), 1u);  // not yet
+  EXPECT_EQ(gf::testing::OpenRequests(*fleet_).size(), 1u);  // not yet
   clock_.Advance(0.02);
-  EXPECT_TRUE(fleet_->OpenRequests().empty());
-  const auto closed = fleet_->RecentlyClosed();
+  EXPECT_TRUE(gf::testing::OpenRequests(*fleet_).empty());
+  const auto closed = gf::testing::RecentlyClosed(*fleet_);
   ASSERT_EQ(closed.size(), 1u);
   EXPECT_EQ(closed[0].state, operator_queue::RequestState::kExpired);
   const auto late = fleet_->Answer(request_id, "op", OperatorAnswer{true, "", 0, 0});
@@ -154,13 +155,13 @@ TEST_F(FleetTest, ARobotWhoseClockIsWrongKeepsItsDeadlineAndItsPlaceInTheQueue) 
   ASSERT_TRUE(r2->Publish(Request("r2/j-r2/1", "j-r2", 10.0)).ok());
   // First come, first served, whatever the stamps say; and neither expired on arrival (r1's
   // stamp + 10 s lies an hour in the past).
-  const auto open = fleet_->OpenRequests();
+  const auto open = gf::testing::OpenRequests(*fleet_);
   ASSERT_EQ(open.size(), 2u);
   EXPECT_EQ(open[0].request_id, "r1/j-r1/1");
   clock_.Advance(9.4);
-  EXPECT_EQ(fleet_->OpenRequests().size(), 2u);
+  EXPECT_EQ(gf::testing::OpenRequests(*fleet_).size(), 2u);
   clock_.Advance(0.2);  // 10.1 s after r1 asked: its budget, on the orchestrator's clock, is out
-  const auto left = fleet_->OpenRequests();
+  const auto left = gf::testing::OpenRequests(*fleet_);
   ASSERT_EQ(left.size(), 1u);
   EXPECT_EQ(left[0].request_id, "r2/j-r2/1");
 }
@@ -170,7 +171,7 @@ TEST_F(FleetTest, ACpuClockBudgetDoesNotRunWhileTheRobotWaits) {
   ASSERT_TRUE(JoinWithJob(*robot, "j1", core::BudgetClock::kCpu));
   ASSERT_TRUE(robot->Publish(Request("r1/j1/1", "j1", 0.3)).ok());
   clock_.Advance(3600.0);
-  EXPECT_EQ(fleet_->OpenRequests().size(), 1u);
+  EXPECT_EQ(gf::testing::OpenRequests(*fleet_).size(), 1u);
 }
 
 TEST_F(FleetTest, AnswersAreCheckedAgainstTheScenesAndDeliveredToTheirRobot) {
@@ -227,7 +228,7 @@ TEST_F(FleetTest, ARobotWithdrawsOnlyItsOwnRequestAndTheAnswerCarriesTheOperator
   EXPECT_FALSE(fleet_->IsOpen("r1/j1/1"));
   EXPECT_EQ(log_.Withdrawal("r1/j1/1"), own.reason);
   EXPECT_FALSE(fleet_->Answer("r1/j1/1", "op", {true, "", 0, 0}).ok());
-  const auto closed = fleet_->RecentlyClosed();
+  const auto closed = gf::testing::RecentlyClosed(*fleet_);
   ASSERT_FALSE(closed.empty());
   EXPECT_EQ(closed[0].end_reason, own.reason);
   // The other request is answered 2.5 s after it was claimed: the answer says so.
@@ -282,14 +283,14 @@ TEST_F(FleetTest, ALookAheadWaitsBehindWaitingRobotsUntilItsRobotComesToWaitForI
   idl::GuidanceRequest ahead = Request("r1/j1/1", "j1");
   ahead.ahead = true;
   ASSERT_TRUE(robot->Publish(ahead).ok());
-  ASSERT_EQ(fleet_->OpenRequests().size(), 1u);
-  EXPECT_TRUE(fleet_->OpenRequests()[0].ahead);
+  ASSERT_EQ(gf::testing::OpenRequests(*fleet_).size(), 1u);
+  EXPECT_TRUE(gf::testing::OpenRequests(*fleet_)[0].ahead);
   // r1 finishes its push and waits: its look-ahead is now an ordinary request.
   idl::RobotStatus waiting{};
   waiting.job_id = "j1";
   waiting.state = core::RobotState::kSpeculating;
   ASSERT_TRUE(robot->Publish(waiting).ok());
-  EXPECT_FALSE(fleet_->OpenRequests()[0].ahead);
+  EXPECT_FALSE(gf::testing::OpenRequests(*fleet_)[0].ahead);
 }
 
 TEST_F(FleetTest, ALostWorkerRaisesAnEventAndItsRequestsAreWithdrawn) {
@@ -378,7 +379,7 @@ TEST_F(FleetTest, TwoOperatorsSharingTheQueueAnswerEachRequestOnce) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     // Every request is closed now: neither operator can find another to answer.
-    EXPECT_TRUE(fleet_->OpenRequests().empty());
+    EXPECT_TRUE(gf::testing::OpenRequests(*fleet_).empty());
     // Leaving the scope stops and joins both operators.
     answered = a.answered() + b.answered();
   }

@@ -2,6 +2,7 @@
 // tests of the terminal without DDS or workers. Records what the terminal asked of it.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
@@ -11,6 +12,7 @@
 #include <operator_queue/operator_queue.h>
 #include <orchestrator/fleet_view.h>
 #include <orchestrator/operator_client.h>
+#include <orchestrator/robot_listing.h>
 
 namespace gf::terminal {
 
@@ -47,13 +49,9 @@ class FakeFleet : public orchestrator::OperatorClient, public orchestrator::Flee
     std::lock_guard<std::mutex> lock(mutex_);
     return queue_.Head(now_ns);
   }
-  std::vector<operator_queue::Request> OpenRequests() override {
+  operator_queue::QueueView Queue(const operator_queue::QueueQuery& query) override {
     std::lock_guard<std::mutex> lock(mutex_);
-    return queue_.Open(now_ns);
-  }
-  std::vector<operator_queue::Request> RecentlyClosed() override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return queue_.RecentlyClosed(now_ns, 30'000'000'000);
+    return queue_.View(now_ns, query);
   }
   void MarkDrawn(const std::string& id, const std::string&) override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -110,6 +108,26 @@ class FakeFleet : public orchestrator::OperatorClient, public orchestrator::Flee
     std::lock_guard<std::mutex> lock(mutex_);
     return robots_;
   }
+  // As the Fleet pages its robots (orchestrator/robot_listing.h), over the robots set here.
+  orchestrator::RobotPage Page(const orchestrator::RobotQuery& query) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<orchestrator::WorkerInfo> workers;
+    for (const auto& r : robots_) workers.push_back(r.worker);
+    orchestrator::RobotPage page;
+    page.summary = orchestrator::Summarize(workers);
+    const std::vector<size_t> listed = orchestrator::Listing(workers, query);
+    page.matching = listed.size();
+    page.first = std::min(query.first, listed.size());
+    for (size_t i = page.first; i < listed.size() && page.robots.size() < query.count; ++i)
+      page.robots.push_back(robots_[listed[i]]);
+    ++pages_;
+    return page;
+  }
+  // How many pages the terminal asked for.
+  int pages() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return pages_;
+  }
   orchestrator::FleetVersion WaitForChange(const orchestrator::FleetVersion& seen,
                                            double timeout_s) override {
     std::unique_lock<std::mutex> lock(mutex_);
@@ -131,6 +149,7 @@ class FakeFleet : public orchestrator::OperatorClient, public orchestrator::Flee
   std::vector<orchestrator::OperatorAnswer> answers_;
   std::vector<std::string> answered_by_;
   int policy_changes_ = 0;
+  int pages_ = 0;
   orchestrator::FleetVersion version_;
 };
 

@@ -7,6 +7,7 @@
 #include <terminal/http_client.h>
 #include <terminal/server.h>
 
+#include "../support/queue_views.h"
 #include "bounded_websocket.h"
 #include "fake_fleet.h"
 
@@ -152,7 +153,7 @@ TEST_F(TerminalServerTest, PagesGetSnapshotsPushedAndRepliesToCommands) {
   ASSERT_TRUE(reply.has_value()) << "no reply to the claim";
   EXPECT_TRUE((*reply)["ok"].get<bool>()) << reply->dump();
   EXPECT_EQ((*reply)["seq"], 7);
-  const auto open = fleet.OpenRequests();
+  const auto open = gf::testing::OpenRequests(fleet);
   ASSERT_EQ(open.size(), 2u);
   EXPECT_EQ(open[1].operator_id, "alice");
   ws.Close();

@@ -5,6 +5,7 @@
 #include <terminal/operator_commands.h>
 #include <terminal/snapshot.h>
 
+#include "../support/queue_views.h"
 #include "fake_fleet.h"
 
 namespace gf::terminal {
@@ -14,6 +15,22 @@ using nlohmann::json;
 using ::testing::HasSubstr;
 using ::testing::Not;
 constexpr int64_t kSecond = 1'000'000'000;
+
+// A snapshot of these requests and robots, as the queue and the fleet would hand them over.
+json Snap(const std::vector<operator_queue::Request>& open,
+          const std::vector<operator_queue::Request>& closed,
+          const std::vector<orchestrator::RobotView>& robots, const std::string& policy,
+          int64_t now_ns, PageMemory* memory = nullptr) {
+  operator_queue::QueueView queue;
+  queue.now_ns = now_ns;
+  queue.requests = open;
+  queue.closed = closed;
+  orchestrator::RobotPage page;
+  page.robots = robots;
+  page.matching = robots.size();
+  const orchestrator::RobotQuery query;
+  return Snapshot({queue, page, query, policy, now_ns}, memory);
+}
 
 TEST(SnapshotTest, ListsRequestsInTheGivenOrderWithLiveTimes) {
   operator_queue::Request a = MakeRequest("a", "r1", 10 * kSecond);
@@ -26,7 +43,7 @@ TEST(SnapshotTest, ListsRequestsInTheGivenOrderWithLiveTimes) {
   gone.state = operator_queue::RequestState::kWithdrawn;
   gone.end_reason = "worker lost";
   gone.ended_ns = 20 * kSecond;
-  const json s = Snapshot({b, a}, {gone}, {}, "least-slack", 40 * kSecond);
+  const json s = Snap({b, a}, {gone}, {}, "least-slack", 40 * kSecond);
   ASSERT_EQ(s["closed"].size(), 1u);
   EXPECT_EQ(s["closed"][0]["state"], "withdrawn");
   EXPECT_EQ(s["closed"][0]["reason"], "worker lost");
@@ -59,7 +76,7 @@ TEST(SnapshotTest, RobotsCarryTheirSceneAndLatestPoses) {
   v.last_action_json = R"({"object": "o4", "outcome": "succeeded"})";
   orchestrator::RobotView idle;
   idle.worker.robot_id = "r2";
-  const json s = Snapshot({}, {}, {v, idle}, "fifo", 6 * kSecond);
+  const json s = Snap({}, {}, {v, idle}, "fifo", 6 * kSecond);
   ASSERT_EQ(s["robots"].size(), 2u);
   const json& r = s["robots"][0];
   EXPECT_EQ(r["scene"]["name"], "paper-s1");
@@ -68,6 +85,64 @@ TEST(SnapshotTest, RobotsCarryTheirSceneAndLatestPoses) {
   EXPECT_EQ(r["last_action"]["outcome"], "succeeded");
   EXPECT_TRUE(s["robots"][1]["pose"].is_null());
   EXPECT_TRUE(s["robots"][1]["scene"].is_null());
+}
+
+// What is large and unchanging goes to a page once; what its previous frame did not name, again.
+TEST(SnapshotTest, APageGetsEachObservationAndSceneOnceWhileItHoldsThem) {
+  const operator_queue::Request a = MakeRequest("a", "r1", 1 * kSecond);
+  const operator_queue::Request b = MakeRequest("b", "r2", 2 * kSecond);
+  orchestrator::RobotView tile;
+  tile.worker.robot_id = "r1";
+  tile.worker.alive = true;
+  tile.worker.job_id = "j1";
+  tile.scene_json = R"({"name": "paper-s1"})";
+  PageMemory page;
+  json s = Snap({a}, {}, {tile}, "fifo", 3 * kSecond, &page);
+  EXPECT_EQ(s["requests"][0]["observation"]["scene"]["name"], "s");
+  EXPECT_EQ(s["robots"][0]["scene"]["name"], "paper-s1");
+  s = Snap({a, b}, {}, {tile}, "fifo", 4 * kSecond, &page);
+  EXPECT_FALSE(s["requests"][0].contains("observation"));  // held: as the page has it
+  EXPECT_TRUE(s["requests"][1]["observation"].is_object());
+  EXPECT_FALSE(s["robots"][0].contains("scene"));
+  tile.worker.job_id = "j2";  // a new job: its scene comes
+  s = Snap({b}, {}, {tile}, "fifo", 5 * kSecond, &page);
+  EXPECT_EQ(s["robots"][0]["scene"]["name"], "paper-s1");
+  s = Snap({a, b}, {}, {tile}, "fifo", 6 * kSecond, &page);  // a was not named by the last one
+  EXPECT_TRUE(s["requests"][0]["observation"].is_object());
+  EXPECT_FALSE(s["requests"][1].contains("observation"));
+  page.Forget();  // a frame did not reach it
+  s = Snap({a, b}, {}, {tile}, "fifo", 7 * kSecond, &page);
+  EXPECT_TRUE(s["requests"][1]["observation"].is_object());
+  EXPECT_EQ(page.size(), 3u);
+  // Without memory (GET /api/snapshot) everything is in full.
+  s = Snap({a}, {}, {tile}, "fifo", 8 * kSecond);
+  EXPECT_TRUE(s["requests"][0]["observation"].is_object());
+}
+
+TEST(SnapshotTest, CarriesTheQueuesCountsArrivalsAndTheFleetsSummary) {
+  operator_queue::QueueView queue;
+  queue.counts = {.open = 300, .claimable = 250, .claimed = 50, .deferred = 2, .ahead = 7};
+  queue.arrived = {"x", "y"};
+  orchestrator::RobotPage page;
+  page.summary.robots = 1000;
+  page.summary.lost = 3;
+  page.summary.faulted = 2;
+  page.summary.waiting = 290;
+  page.summary.by_state = {{core::RobotState::kPlanning, 600}, {core::RobotState::kWaiting, 290}};
+  page.matching = 290;
+  page.first = 24;
+  orchestrator::RobotQuery query;
+  query.show = orchestrator::RobotShow::kWaiting;
+  query.first = 24;
+  const json s = Snapshot({queue, page, query, "fifo", 0}, nullptr);
+  EXPECT_EQ(s["queue"]["open"], 300);
+  EXPECT_EQ(s["queue"]["claimed"], 50);
+  EXPECT_EQ(s["arrived"], json::parse(R"(["x", "y"])"));
+  EXPECT_EQ(s["fleet"]["robots"], 1000);
+  EXPECT_EQ(s["fleet"]["by_state"]["planning"], 600);
+  EXPECT_EQ(s["view"]["show"], "waiting");
+  EXPECT_EQ(s["view"]["matching"], 290);
+  EXPECT_EQ(s["view"]["first"], 24);
 }
 
 class CommandsTest : public ::testing::Test {
@@ -162,7 +237,7 @@ TEST_F(CommandsTest, AnswersReachTheClientAndAreRefusedForAnotherOperatorsReques
 
 TEST_F(CommandsTest, LaterDrawnAndPolicyGoThroughTheClient) {
   EXPECT_TRUE(Run("web-1", R"({"op": "later", "request_id": "a"})")["ok"].get<bool>());
-  EXPECT_EQ(fleet.OpenRequests().front().request_id, "b");
+  EXPECT_EQ(gf::testing::OpenRequests(fleet).front().request_id, "b");
   EXPECT_TRUE(Run("web-1", R"({"op": "drawn", "request_ids": ["a", "b", 3]})")["ok"].get<bool>());
   EXPECT_EQ(fleet.drawn(), (std::vector<std::string>{"a", "b"}));
   EXPECT_TRUE(Run("web-1", R"({"op": "policy", "name": "robot-rr"})")["ok"].get<bool>());

@@ -1,0 +1,22 @@
+// The fleet panel's arithmetic over the workers' records, for FleetView::Page: the summary in
+// numbers, and which robots a query lists in which order (fleet_view.h). Pure functions.
+#pragma once
+
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include <orchestrator/fleet_view.h>
+
+namespace gf::orchestrator {
+
+FleetSummary Summarize(const std::vector<WorkerInfo>& workers);
+
+// Indices into `workers` of the robots `query.show` and `query.id_contains` let through, in
+// display order (RobotQuery); `first` and `count` are not applied.
+std::vector<size_t> Listing(const std::vector<WorkerInfo>& workers, const RobotQuery& query);
+
+// Robot ids in natural order: digit runs compare as numbers ("r2" < "r10"), the rest as text.
+bool NaturalLess(std::string_view a, std::string_view b);
+
+}  // namespace gf::orchestrator
