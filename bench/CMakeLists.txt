@@ -19,3 +19,10 @@ target_link_libraries(bench_wire PRIVATE gf_idl gf_security gf_warnings spdlog::
 target_compile_definitions(bench_wire PRIVATE GUIDEFLEET_BINARY="$<TARGET_FILE:guidefleet>")
 set_target_properties(bench_wire PROPERTIES OUTPUT_NAME wire)
 add_dependencies(bench_wire guidefleet)
+
+# fleet-load-robots: N robots' traffic on the real wire, driven by bench/fleet-load.
+add_executable(bench_fleet_load_robots fleet_load/fleet_load_robots.cc fleet_load/load_robot.cc
+                                       fleet_load/run_trace.cc)
+target_link_libraries(bench_fleet_load_robots PRIVATE gf_idl gf_core gf_warnings CLI11::CLI11
+                                              spdlog::spdlog nlohmann_json::nlohmann_json)
+set_target_properties(bench_fleet_load_robots PROPERTIES OUTPUT_NAME fleet-load-robots)
