@@ -46,7 +46,7 @@ constexpr auto kQueueFrame = std::chrono::milliseconds(25);   // queue changes, 
 constexpr double kViewPoll_s = 0.05;  // how soon a page's new view (or a new page) gets its frame
 constexpr size_t kHttpHead = 50;      // claimable requests in GET /api/snapshot, unless ?head=
 constexpr size_t kMaxHttpHead = 500;
-constexpr size_t kMaxViewBytes = 1024;  // a view message is never longer
+constexpr size_t kMaxViewBytes = 1024;   // a view message is never longer
 constexpr size_t kMaxQueuedFrames = 32;  // a page that reads slower than this misses frames
 constexpr auto kRequestTime = std::chrono::seconds(15);  // a request's head and body, or idle
 constexpr size_t kMaxHeaderBytes = 8 * 1024;
