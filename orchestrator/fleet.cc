@@ -414,16 +414,10 @@ std::vector<RobotView> Fleet::Robots() {
 RobotPage Fleet::Page(const RobotQuery& query) {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::vector<WorkerInfo> workers = workers_.All();
-  RobotPage page;
-  page.summary = Summarize(workers);
-  const std::vector<size_t> listed = Listing(workers, query);
-  page.matching = listed.size();
-  page.first = std::min(query.first, listed.size());
+  const ListedPage listed = ListPage(workers, query);
   std::vector<WorkerInfo> part;
-  for (size_t i = page.first; i < listed.size() && part.size() < query.count; ++i)
-    part.push_back(workers[listed[i]]);
-  page.robots = view_.Robots(part);
-  return page;
+  for (size_t i : listed.robots) part.push_back(workers[i]);
+  return {listed.summary, listed.matching, listed.first, view_.Robots(part)};
 }
 
 FleetVersion Fleet::WaitForChange(const FleetVersion& seen, double timeout_s) {

@@ -94,4 +94,15 @@ std::vector<size_t> Listing(const std::vector<WorkerInfo>& workers, const RobotQ
   return listed;
 }
 
+ListedPage ListPage(const std::vector<WorkerInfo>& workers, const RobotQuery& query) {
+  ListedPage page;
+  page.summary = Summarize(workers);
+  const std::vector<size_t> listed = Listing(workers, query);
+  page.matching = listed.size();
+  page.first = std::min(query.first, listed.size());
+  for (size_t i = page.first; i < listed.size() && page.robots.size() < query.count; ++i)
+    page.robots.push_back(listed[i]);
+  return page;
+}
+
 }  // namespace gf::orchestrator

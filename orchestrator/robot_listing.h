@@ -16,6 +16,16 @@ FleetSummary Summarize(const std::vector<WorkerInfo>& workers);
 // display order (RobotQuery); `first` and `count` are not applied.
 std::vector<size_t> Listing(const std::vector<WorkerInfo>& workers, const RobotQuery& query);
 
+// The page `query` asks for, as indices into `workers`: the summary, how many the filter lets
+// through, where the page starts among them (at most that many), and its robots in display order.
+struct ListedPage {
+  FleetSummary summary;
+  size_t matching = 0;
+  size_t first = 0;
+  std::vector<size_t> robots;
+};
+ListedPage ListPage(const std::vector<WorkerInfo>& workers, const RobotQuery& query);
+
 // Robot ids in natural order: digit runs compare as numbers ("r2" < "r10"), the rest as text.
 bool NaturalLess(std::string_view a, std::string_view b);
 

@@ -113,13 +113,9 @@ class FakeFleet : public orchestrator::OperatorClient, public orchestrator::Flee
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<orchestrator::WorkerInfo> workers;
     for (const auto& r : robots_) workers.push_back(r.worker);
-    orchestrator::RobotPage page;
-    page.summary = orchestrator::Summarize(workers);
-    const std::vector<size_t> listed = orchestrator::Listing(workers, query);
-    page.matching = listed.size();
-    page.first = std::min(query.first, listed.size());
-    for (size_t i = page.first; i < listed.size() && page.robots.size() < query.count; ++i)
-      page.robots.push_back(robots_[listed[i]]);
+    const orchestrator::ListedPage listed = orchestrator::ListPage(workers, query);
+    orchestrator::RobotPage page{listed.summary, listed.matching, listed.first, {}};
+    for (size_t i : listed.robots) page.robots.push_back(robots_[i]);
     ++pages_;
     return page;
   }
