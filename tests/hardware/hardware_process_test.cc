@@ -9,8 +9,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <tests/support/dds_domain.h>
-#include <tests/support/processes.h>
+#include <tests/support/process_fixture.h>
 
 #include <analytics/database.h>
 #include <idl/ros2.h>
@@ -19,43 +18,15 @@
 namespace gf {
 namespace {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-class HardwareProcessTest : public ::testing::Test {
+class HardwareProcessTest : public testing::ProcessFixture {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("gf_hardware_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-    db_ = (dir_ / "fleet.db").string();
-    domain_ = std::to_string(gf::testing::ExclusiveDomain());
+    ProcessFixture::SetUp();
+    db_ = Path("fleet.db");
   }
-  void TearDown() override {
-    for (pid_t pid : pids_) testing::Terminate(pid);
-    fs::remove_all(dir_);
-  }
-
-  // Starts guidefleet with `args`; output appended to NAME.out and NAME.err.
-  pid_t Start(const std::string& name, const std::vector<std::string>& args) {
-    const pid_t pid =
-        testing::Spawn(GUIDEFLEET_BINARY, args, Path(name + ".out"), Path(name + ".err"));
-    EXPECT_GT(pid, 0);
-    pids_.push_back(pid);
-    return pid;
-  }
-  // Runs guidefleet to the end (bounded); its exit status.
-  int Run(const std::string& name, const std::vector<std::string>& args, double timeout_s) {
-    const pid_t pid = Start(name, args);
-    const int status = testing::WaitExit(pid, timeout_s);
-    std::erase(pids_, pid);
-    if (status == -1) testing::Terminate(pid);
-    return status;
-  }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string Output(const std::string& name) { return testing::ReadFile(Path(name)); }
 
   json Report() {
     EXPECT_EQ(Run("report", {"report", db_, "--format", "json"}, 60.0), 0) << Output("report.err");
@@ -68,15 +39,12 @@ class HardwareProcessTest : public ::testing::Test {
     return nullptr;
   }
 
-  fs::path dir_;
   std::string db_;
-  std::string domain_;
-  std::vector<pid_t> pids_;
 };
 
 TEST_F(HardwareProcessTest, AMixedFleetRunsSimulatedAndRos2RobotsInOneExperiment) {
   const std::string toml = std::string(GUIDEFLEET_SOURCE_DIR) + "/experiments/hardware-twin.toml";
-  ASSERT_EQ(Run("run", {"run", toml, "--db", db_, "--domain", domain_, "--port", "0"}, 400.0), 0)
+  ASSERT_EQ(Run("run", {"run", toml, "--db", db_, "--domain", domain(), "--port", "0"}, 400.0), 0)
       << Output("run.err");
   EXPECT_NE((Output("run.out") + Output("run.err")).find("2 of 2 jobs done"), std::string::npos)
       << Output("run.err");
@@ -106,7 +74,7 @@ TEST_F(HardwareProcessTest, AMixedFleetRunsSimulatedAndRos2RobotsInOneExperiment
 
 TEST_F(HardwareProcessTest, AStronglyPerturbedTwinFailsInExecutionAndTheReportSaysSoPerBackend) {
   const std::string toml = std::string(GUIDEFLEET_SOURCE_DIR) + "/experiments/reality-gap.toml";
-  ASSERT_EQ(Run("run", {"run", toml, "--db", db_, "--domain", domain_, "--port", "0"}, 400.0), 0)
+  ASSERT_EQ(Run("run", {"run", toml, "--db", db_, "--domain", domain(), "--port", "0"}, 400.0), 0)
       << Output("run.err");
   const json report = Report();
   const json* ros2 = Backend(report, "ros2");
@@ -133,11 +101,11 @@ TEST_F(HardwareProcessTest, AStronglyPerturbedTwinFailsInExecutionAndTheReportSa
 TEST_F(HardwareProcessTest, StaleMotionCaptureAndTheEmergencyStopShowInTheTerminal) {
   const std::string scene = std::string(GUIDEFLEET_SOURCE_DIR) + "/scenes/quick/quick-1.json";
   const pid_t twin =
-      Start("twin", {"twin", "--namespace", "h1", "--scene", scene, "--domain", domain_});
+      Start("twin", {"twin", "--namespace", "h1", "--scene", scene, "--domain", domain()});
   Start("worker", {"worker", "--robot-id", "r1", "--backend", "ros2", "--namespace", "h1",
-                   "--domain", domain_});
+                   "--domain", domain()});
   Start("serve", {"serve", "--robots", "1", "--workers", "external", "--operator", "synthetic",
-                  "--db", db_, "--domain", domain_, "--port", "0"});
+                  "--db", db_, "--domain", domain(), "--port", "0"});
   // The terminal's port and access token, from the address serve printed.
   uint16_t port = 0;
   std::string token;
@@ -193,7 +161,7 @@ TEST_F(HardwareProcessTest, StaleMotionCaptureAndTheEmergencyStopShowInTheTermin
   EXPECT_EQ(robot["fault"], "") << robot.dump();
 
   // The emergency stop halts the robot and its worker: the job ends, no new one starts.
-  auto node = idl::ros2::Node::Create({static_cast<uint32_t>(std::stoul(domain_)), ""});
+  auto node = idl::ros2::Node::Create({domain_, ""});
   ASSERT_TRUE(node.ok()) << node.message();
   auto estop = (*node)->Advertise<idl::ros2::Bool>("/h1/estop", idl::ros2::Qos::kDefault);
   ASSERT_TRUE(estop.ok());

@@ -206,20 +206,27 @@ TEST_F(SecureWireTest, ACertificateForR2CannotSpeakAsR1) {
   impostor.governance = forged_governance_file;
   Peer self_granted(PeerArgs("r1", impostor));
 
-  // r2 with its own files, in its own partition, naming r1 in the sample.
-  Peer claimant(PeerArgs("r2", r2, "r1"));
   Peer robot(PeerArgs("r1", security::FilesOf(dir_.string(), "r1")));
   ASSERT_TRUE(self_granted.Ready()) << self_granted.output();
-  ASSERT_TRUE(claimant.Ready()) << claimant.output();
   ASSERT_TRUE(robot.Ready()) << robot.output();
   ASSERT_TRUE(HeardFrom(robot.pid(), 20.0));
+  // r2 with its own files, in its own partition, naming r1 in the sample. It starts once r1 was
+  // heard: the announcements of one robot id share an instance kept one deep, so a claimant
+  // heard at the same moment as r1 could be replaced by r1's sample before the bus reads it.
+  Peer claimant(PeerArgs("r2", r2, "r1"));
+  ASSERT_TRUE(claimant.Ready()) << claimant.output();
   EXPECT_FALSE(HeardFrom(self_granted.pid(), kGraceS));
   EXPECT_FALSE(HeardFrom(claimant.pid(), 0.1));
+  for (int k = 0; k < 200 && orchestrator_->stats().misattributed == 0; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   for (const WorkerAnnouncement& m : Heard()) EXPECT_EQ(m.pid, robot.pid());
   // The claimant was authenticated and matched (its partition is its own): its sample arrived
   // and was refused as not from the robot it names.
-  EXPECT_EQ(orchestrator_->stats().misattributed, 1u);
-  EXPECT_EQ(orchestrator_->stats().delivered, 1u);
+  const BusStats stats = orchestrator_->stats();
+  EXPECT_EQ(stats.misattributed, 1u)
+      << "delivered " << stats.delivered << ", stale " << stats.stale << ", ahead " << stats.ahead
+      << ", malformed " << stats.malformed;
+  EXPECT_EQ(stats.delivered, 1u);
 }
 
 }  // namespace

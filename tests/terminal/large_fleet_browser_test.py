@@ -124,7 +124,9 @@ class LargeFleetInTheBrowser(unittest.TestCase):
         wait_for("the top again", lambda: self.tiles() and self.tiles()[0][0] == "r7", 10)
 
     def test_4_the_queue_shows_its_counts_and_its_head(self):
-        self.assertEqual(self.text("queue-count"), "(300)")
+        # The queue moves every 50 ms (one answered, then one more arrives): a frame drawn between
+        # the two shows 299.
+        self.assertIn(self.text("queue-count"), ("(299)", "(300)"))
         self.assertIn("waiting for an operator", self.text("queue-summary"))
         rows = self.js("return document.querySelectorAll('#queue li[data-id]').length;")
         self.assertLessEqual(rows, 16)
