@@ -63,6 +63,7 @@ core::Result<std::unique_ptr<Database>> Database::Open(const std::filesystem::pa
          "3",
          {"ALTER TABLE conditions ADD COLUMN physics TEXT NOT NULL DEFAULT 'fast'",
           "ALTER TABLE submissions ADD COLUMN physics TEXT NOT NULL DEFAULT 'fast'"}},
+        {"3", "4", {"ALTER TABLE workers ADD COLUMN clock_offset_s REAL"}},
     };
     for (const Upgrade& upgrade : upgrades) {
       if (found != upgrade.from) continue;

@@ -64,6 +64,9 @@ class FleetLog {
   virtual ~FleetLog() = default;
 
   virtual void WorkerJoined(const WorkerJoinedRecord& r) = 0;
+  // The live worker's clock minus the orchestrator's, in seconds (workers.clock_offset_s), each
+  // time a better measure comes (orchestrator/clock_offsets.h).
+  virtual void WorkerClockOffset(const std::string& robot_id, double clock_offset_s) = 0;
   // The worker left (lost or stopped) at `at_ns`: its open membership and state interval end.
   virtual void WorkerLeft(const std::string& robot_id, int64_t at_ns) = 0;
   virtual void RobotStateEntered(const RobotStateRecord& r) = 0;

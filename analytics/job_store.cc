@@ -141,6 +141,24 @@ core::Status JobStore::RecordInterruptionOfLatestAttempt(const std::string& job_
       {reason, at_ns, job_id});
 }
 
+core::Status JobStore::WithdrawOpenRequests(const std::string& job_id, const std::string& reason,
+                                            int64_t at_ns) {
+  return db_->Execute(
+      "UPDATE guidance_requests SET withdrawn_ns = ?, withdraw_reason = ? WHERE job_id = ? AND "
+      "answered_ns IS NULL AND withdrawn_ns IS NULL",
+      {at_ns, reason, job_id});
+}
+
+core::Status JobStore::EndOpenMemberships(int64_t before_ns, int64_t at_ns) {
+  if (core::Status s =
+          db_->Execute("UPDATE workers SET lost_ns = ? WHERE lost_ns IS NULL AND joined_ns < ?",
+                       {at_ns, before_ns});
+      !s.ok())
+    return s;
+  return db_->Execute("UPDATE robot_states SET end_ns = ? WHERE end_ns IS NULL AND start_ns < ?",
+                      {at_ns, before_ns});
+}
+
 core::Status JobStore::Submit(const SubmissionRecord& r) {
   return db_->Execute(
       "INSERT INTO submissions (submitted_ns, scene_name, scene_json, guidance, planner, "

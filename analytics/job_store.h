@@ -142,6 +142,14 @@ class JobStore {
   // The same for the job's latest attempt, on the robot the database says ran it.
   core::Status RecordInterruptionOfLatestAttempt(const std::string& job_id,
                                                  const std::string& reason, int64_t at_ns);
+  // What an orchestrator that stopped without closing its record left open, closed at `at_ns`
+  // by the run that resumed it: the job's requests neither answered nor withdrawn are withdrawn
+  // with `reason`.
+  core::Status WithdrawOpenRequests(const std::string& job_id, const std::string& reason,
+                                    int64_t at_ns);
+  // Every worker membership and robot state interval begun before `before_ns` and still open ends
+  // at `at_ns` (the workers that are still alive join the resumed run again).
+  core::Status EndOpenMemberships(int64_t before_ns, int64_t at_ns);
 
   core::Status Submit(const SubmissionRecord& r);
   core::Result<std::vector<SubmissionRecord>> QueuedSubmissions();

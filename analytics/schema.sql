@@ -31,7 +31,8 @@ CREATE TABLE IF NOT EXISTS workers (
   version TEXT,
   pid INTEGER,
   joined_ns INTEGER NOT NULL,
-  lost_ns INTEGER);
+  lost_ns INTEGER,
+  clock_offset_s REAL);
 CREATE TABLE IF NOT EXISTS jobs (
   id TEXT PRIMARY KEY,
   experiment_id INTEGER REFERENCES experiments(id),

@@ -15,6 +15,11 @@ void SqliteFleetLog::WorkerJoined(const WorkerJoinedRecord& r) {
       {NullIfZero(r.experiment_id), r.robot_id, r.backend, r.version, r.pid, r.joined_ns});
 }
 
+void SqliteFleetLog::WorkerClockOffset(const std::string& robot_id, double clock_offset_s) {
+  recorder_.Execute("UPDATE workers SET clock_offset_s = ? WHERE robot_id = ? AND lost_ns IS NULL",
+                    {clock_offset_s, robot_id});
+}
+
 void SqliteFleetLog::WorkerLeft(const std::string& robot_id, int64_t at_ns) {
   recorder_.Execute("UPDATE workers SET lost_ns = ? WHERE robot_id = ? AND lost_ns IS NULL",
                     {at_ns, robot_id});

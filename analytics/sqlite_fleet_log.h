@@ -12,6 +12,7 @@ class SqliteFleetLog final : public FleetLog {
   explicit SqliteFleetLog(Recorder& recorder) : recorder_(recorder) {}
 
   void WorkerJoined(const WorkerJoinedRecord& r) override;
+  void WorkerClockOffset(const std::string& robot_id, double clock_offset_s) override;
   void WorkerLeft(const std::string& robot_id, int64_t at_ns) override;
   void RobotStateEntered(const RobotStateRecord& r) override;
   void RequestCreated(const RequestCreatedRecord& r) override;

@@ -123,6 +123,7 @@ struct Traits<JobAssignment> : TraitsBase {
     c.suggest = m.suggest;
     c.fallback_after_s = m.fallback_after_s;
     c.execution = Str(core::kExecutionPaceNames.Name(m.execution));
+    c.worker_pid = m.worker_pid;
     return c;
   }
   static JobAssignment FromC(const C& c) {
@@ -141,7 +142,8 @@ struct Traits<JobAssignment> : TraitsBase {
             c.speculate,
             c.suggest,
             c.fallback_after_s,
-            core::kExecutionPaceNames.Parse(Str(c.execution)).value_or(core::ExecutionPace::kFast)};
+            core::kExecutionPaceNames.Parse(Str(c.execution)).value_or(core::ExecutionPace::kFast),
+            c.worker_pid};
   }
   static bool NamesKnown(const C& c) {
     return core::kPlannerNames.Parse(Str(c.planner)) &&
@@ -343,6 +345,11 @@ struct Traits<PoseSample> : TraitsBase {
   }
 };
 
+// A stamp in nanoseconds as microseconds; 0 for a negative one.
+uint64_t MicrosOf(int64_t stamp_ns) {
+  return stamp_ns > 0 ? static_cast<uint64_t>(stamp_ns / 1000) : 0;
+}
+
 uint64_t MicrosSinceEpoch() {
   return static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
                                    std::chrono::system_clock::now().time_since_epoch())
@@ -479,7 +486,8 @@ class TypedReader : public ReaderBase {
                Traits<T>::kName, m.header.robot_id);
       return;
     }
-    switch (sequence_.Check(m.header.robot_id, m.header.seq, MicrosSinceEpoch())) {
+    switch (sequence_.Check(m.header.robot_id, m.header.seq, MicrosOf(m.header.stamp_ns),
+                            MicrosSinceEpoch())) {
       case SequenceCheck::kAccepted:
         break;
       case SequenceCheck::kStale:
@@ -489,8 +497,10 @@ class TypedReader : public ReaderBase {
       case SequenceCheck::kTooFarAhead:
       case SequenceCheck::kTooManySenders:
         ++bus_.ahead;
-        bus_.Log("implausible (sequence number far ahead, or too many senders)", Traits<T>::kName,
-                 m.header.robot_id);
+        bus_.Log(
+            "implausible (sequence number far ahead of its sender's clock, a clock more than "
+            "a day off, or too many senders)",
+            Traits<T>::kName, m.header.robot_id);
         return;
     }
     if (Call([&] { handler_(m); })) ++bus_.delivered;

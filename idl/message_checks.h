@@ -7,12 +7,14 @@
 //   are set (a job's time limits positive, an answer's object for a push, pose pairs). Enums
 //   carried by name are checked by the bus that decodes them.
 // - SequenceFilter: per sender, a sample whose sequence number is not above the last accepted one
-//   is stale or a duplicate; one implausibly far ahead is refused without being remembered.
+//   is stale or a duplicate; one implausibly far ahead of its sender's clock is refused without
+//   being remembered.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -59,15 +61,21 @@ bool WellFormed(const PoseSample& m);
 enum class SequenceCheck {
   kAccepted,
   kStale,        // not above the last accepted from its sender: stale or a duplicate
-  kTooFarAhead,  // implausibly far ahead: forged (UINT64_MAX), or clocks far apart
+  kTooFarAhead,  // implausibly far ahead of its sender's clock: forged (UINT64_MAX)
   kTooManySenders,
 };
 
 // Sequence numbers are their sender's start time in microseconds since the epoch plus its count
-// of samples (DdsBus), so no honest one runs ahead of the receiver's clock by more than the two
-// clocks are apart. One more than kMaxSequenceLeadUs ahead is refused and not remembered: a
-// forged UINT64_MAX cannot make every later sample of its robot look stale.
-inline constexpr uint64_t kMaxSequenceLeadUs = 10ull * 60 * 1'000'000;  // clocks 10 minutes apart
+// of samples (DdsBus), so an honest one is never ahead of its sender's clock: at most the
+// receiver's clock plus the two clocks' offset. The filter measures
+// that offset per sender from the first sample it accepts (its stamp against the receiver's
+// clock), so hosts whose clocks disagree, even by hours, are heard. A sample more than
+// kMaxSequenceLeadUs ahead of where its sender's clock should be is refused and not remembered: a
+// forged UINT64_MAX cannot make every later sample of its robot look stale. A first sample whose
+// stamp is more than kMaxClockOffsetUs from the receiver's clock is refused too (no honest clock is
+// a day wrong).
+inline constexpr uint64_t kMaxSequenceLeadUs = 10ull * 60 * 1'000'000;  // 10 minutes
+inline constexpr int64_t kMaxClockOffsetUs = 24ll * 3600 * 1'000'000;   // a day
 // Senders remembered at most; samples from further ones are refused (a flood of made-up ids
 // cannot grow the filter without bound).
 inline constexpr size_t kMaxSenders = 4096;
@@ -75,23 +83,58 @@ inline constexpr size_t kMaxSenders = 4096;
 // One per topic and receiver. Not thread-safe.
 class SequenceFilter {
  public:
-  // Accepted (and remembered) when `seq` is above the last accepted from `robot_id` and at most
-  // kMaxSequenceLeadUs ahead of `now_us` (the receiver's clock, microseconds since the epoch).
-  SequenceCheck Check(const std::string& robot_id, uint64_t seq, uint64_t now_us) {
-    if (seq > now_us + kMaxSequenceLeadUs) return SequenceCheck::kTooFarAhead;
-    auto it = last_seq_.find(robot_id);
-    if (it == last_seq_.end()) {
-      if (last_seq_.size() >= kMaxSenders) return SequenceCheck::kTooManySenders;
-      last_seq_.emplace(robot_id, seq);
+  // `seq` and `stamp_us` as the sample carries them (its stamp in microseconds since the epoch on
+  // the sender's clock), `now_us` the receiver's clock. Accepted (and remembered) when `seq` is
+  // above the last accepted from `robot_id` and at most kMaxSequenceLeadUs
+  // ahead of the receiver's clock shifted by the sender's measured offset.
+  SequenceCheck Check(const std::string& robot_id, uint64_t seq, uint64_t stamp_us,
+                      uint64_t now_us) {
+    auto it = senders_.find(robot_id);
+    if (it == senders_.end()) {
+      if (senders_.size() >= kMaxSenders) return SequenceCheck::kTooManySenders;
+      const int64_t offset = Difference(stamp_us, now_us);
+      if (offset > kMaxClockOffsetUs || offset < -kMaxClockOffsetUs)
+        return SequenceCheck::kTooFarAhead;
+      if (!WithinLead(seq, now_us, offset)) return SequenceCheck::kTooFarAhead;
+      senders_.emplace(robot_id, Sender{seq, offset});
       return SequenceCheck::kAccepted;
     }
-    if (seq <= it->second) return SequenceCheck::kStale;
-    it->second = seq;
+    if (!WithinLead(seq, now_us, it->second.offset_us)) return SequenceCheck::kTooFarAhead;
+    if (seq <= it->second.last_seq) return SequenceCheck::kStale;
+    it->second.last_seq = seq;
     return SequenceCheck::kAccepted;
   }
 
+  // The sender's clock minus the receiver's, in microseconds, as measured from its first accepted
+  // sample (network delay included); nullopt for a sender not heard.
+  std::optional<int64_t> ClockOffsetUs(const std::string& robot_id) const {
+    auto it = senders_.find(robot_id);
+    if (it == senders_.end()) return std::nullopt;
+    return it->second.offset_us;
+  }
+
  private:
-  std::map<std::string, uint64_t> last_seq_;
+  struct Sender {
+    uint64_t last_seq = 0;
+    int64_t offset_us = 0;
+  };
+  // a - b, saturated to the int64 range.
+  static int64_t Difference(uint64_t a, uint64_t b) {
+    if (a >= b) {
+      const uint64_t d = a - b;
+      return d > static_cast<uint64_t>(INT64_MAX) ? INT64_MAX : static_cast<int64_t>(d);
+    }
+    const uint64_t d = b - a;
+    return d > static_cast<uint64_t>(INT64_MAX) ? INT64_MIN : -static_cast<int64_t>(d);
+  }
+  static bool WithinLead(uint64_t seq, uint64_t now_us, int64_t offset_us) {
+    // now + offset + lead, computed without overflow (offset within a day, now an epoch time).
+    const int64_t limit =
+        static_cast<int64_t>(now_us) + offset_us + static_cast<int64_t>(kMaxSequenceLeadUs);
+    return limit > 0 && seq <= static_cast<uint64_t>(limit);
+  }
+
+  std::map<std::string, Sender> senders_;
 };
 
 }  // namespace gf::idl

@@ -46,6 +46,11 @@ struct JobAssignment {
   bool suggest = false;
   double fallback_after_s = 0.0;  // 0: never
   core::ExecutionPace execution = core::ExecutionPace::kFast;
+  // The worker process the job is for (its announcement's pid). Assignments are kept for workers
+  // that join later (transient local), so a robot's restarted worker would otherwise find the job
+  // its previous process was given; it takes only its own. No clock is compared: hosts' clocks may
+  // disagree.
+  int64_t worker_pid = 0;
 };
 
 struct JobCancel {

@@ -69,15 +69,34 @@ void Fleet::OnAnnouncement(const idl::WorkerAnnouncement& m) {
   const std::string& robot = m.header.robot_id;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (workers_.AliveAs(robot, m.backend, m.pid)) return;  // an idle worker's periodic hello
+    if (workers_.AliveAs(robot, m.backend, m.pid)) {  // an idle worker's periodic hello
+      ObserveClock(robot, m.header.stamp_ns, clock_.NowNs());
+      return;
+    }
     const bool rejoined = workers_.Join(robot, m.backend, m.pid);
-    log_.WorkerJoined({experiment_id_, robot, m.backend, m.version, m.pid, clock_.NowNs()});
+    const int64_t now = clock_.NowNs();
+    clocks_.Forget(robot);
+    // Recorded once measured (ObserveClock); one sample is not a measure.
+    (void)clocks_.Observe(robot, m.header.stamp_ns, now);
+    log_.WorkerJoined({experiment_id_, robot, m.backend, m.version, m.pid, now});
     if (rejoined) spdlog::info("worker {} rejoined", robot);
     view_.Forget(robot);
     FleetChanged();
   }
   spdlog::info("worker {} joined ({} backend, pid {})", robot, m.backend, m.pid);
   Event("worker_joined", robot, "", m.backend);
+}
+
+void Fleet::ObserveClock(const std::string& robot, int64_t stamp_ns, int64_t arrival_ns) {
+  if (const std::optional<double> better = clocks_.Observe(robot, stamp_ns, arrival_ns))
+    log_.WorkerClockOffset(robot, *better);
+  if (clocks_.ShouldWarn(robot)) {
+    const double off = clocks_.Of(robot).value_or(0.0);
+    spdlog::warn(
+        "worker {}'s clock is {:.1f} s {} this host's: its samples are still heard, and deadlines, "
+        "the queue and the record keep this host's clock (docs/deployment.md, \"Clocks\")",
+        robot, off > 0 ? off : -off, off > 0 ? "ahead of" : "behind");
+  }
 }
 
 void Fleet::OnLost(const std::string& robot_id) {
@@ -115,6 +134,7 @@ void Fleet::OnStatus(const idl::RobotStatus& m) {
     refused_.Count("unknown_robot", "status from unknown robot '" + robot + "'");
     return;
   }
+  ObserveClock(robot, m.header.stamp_ns, clock_.NowNs());
   if (change->fault) {
     if (!m.fault.empty()) spdlog::warn("robot {}: {}", robot, m.fault);
     Event(m.fault.empty() ? "robot_fault_cleared" : "robot_fault", robot, m.job_id,
@@ -254,11 +274,13 @@ std::vector<std::string> Fleet::IdleWorkers() {
 }
 
 core::Status Fleet::Assign(const JobOrder& job, const std::string& robot_id) {
+  int64_t worker_pid = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::optional<std::string> running = workers_.JobOf(robot_id);
     if (!running) return core::Status::Error("no live worker " + robot_id);
     if (!running->empty()) return core::Status::Error(robot_id + " is busy with " + *running);
+    worker_pid = workers_.PidOf(robot_id).value_or(0);
     workers_.SetJob(robot_id, job.job_id);
     jobs_.Start(job, robot_id);
     view_.StartJob(robot_id, job.scene_json);
@@ -281,6 +303,7 @@ core::Status Fleet::Assign(const JobOrder& job, const std::string& robot_id) {
   m.suggest = job.settings.suggest;
   m.fallback_after_s = job.settings.fallback_after_s;
   m.execution = job.settings.execution;
+  m.worker_pid = worker_pid;
   return bus_->Publish(m);
 }
 

@@ -30,6 +30,7 @@
 #include <analytics/fleet_log.h>
 #include <core/clock.h>
 #include <idl/bus.h>
+#include <orchestrator/clock_offsets.h>
 #include <orchestrator/fleet_view.h>
 #include <orchestrator/job_order.h>
 #include <orchestrator/live_view.h>
@@ -120,6 +121,8 @@ class Fleet : public OperatorClient, public FleetView {
   void FleetChanged();
   void Event(const std::string& kind, const std::string& robot, const std::string& job,
              const std::string& detail);
+  // Measures `robot`'s clock from a sample it stamped (under mutex_); records a better measure.
+  void ObserveClock(const std::string& robot, int64_t stamp_ns, int64_t arrival_ns);
 
   analytics::FleetLog& log_;
   const core::Clock& clock_;
@@ -132,6 +135,7 @@ class Fleet : public OperatorClient, public FleetView {
   WorkerRegistry workers_;
   RequestRouter router_;
   RunningJobs jobs_;
+  ClockOffsets clocks_;
   LiveView view_;
   Refusals refused_;
   std::deque<FleetEvent> events_;

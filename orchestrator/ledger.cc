@@ -68,8 +68,11 @@ core::Result<int64_t> Ledger::Begin(const Experiment& x, std::vector<JobSpec>& j
       if (it->second.status == "running") {
         (void)store.RecordInterruptionOfLatestAttempt(job.id, "the orchestrator stopped",
                                                       clock_.NowNs());
+        interrupted_.push_back(job.id);
       }
     }
+    // What this orchestrator's fleet recorded began after the ledger opened.
+    (void)store.EndOpenMemberships(opened_ns_, clock_.NowNs());
     if (core::Status s = store.SetExperimentRunning(experiment_id_); !s.ok()) return s;
     return experiment_id_;
   }
@@ -172,6 +175,12 @@ core::Status Ledger::MarkInterrupted(const JobSpec& job, const std::string& robo
 }
 
 core::Status Ledger::Finish(int64_t experiment_id, const std::string& status) {
+  // The interrupted jobs' requests nobody answered: the robot may have asked the resumed run
+  // again (its request is kept for a late reader) and been answered; what is still open now was
+  // left by the stopped orchestrator.
+  for (const std::string& job_id : interrupted_)
+    (void)store_->WithdrawOpenRequests(job_id, "the orchestrator stopped", clock_.NowNs());
+  interrupted_.clear();
   return store_->FinishExperiment(experiment_id, status, clock_.NowNs());
 }
 

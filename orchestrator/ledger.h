@@ -48,7 +48,9 @@ class Ledger {
                                                     const core::Clock& clock = core::SystemClock());
 
   // A new experiment with its conditions and jobs; or, resuming, the newest unfinished experiment
-  // of this name, its jobs' statuses loaded into `jobs` (running ones count as interrupted).
+  // of this name, its jobs' statuses loaded into `jobs` (running ones count as interrupted; worker
+  // memberships and robot states the stopped orchestrator left open end now, and the interrupted
+  // jobs' requests still open when the run finishes are withdrawn "the orchestrator stopped").
   core::Result<int64_t> Begin(const Experiment& experiment, std::vector<JobSpec>& jobs,
                               bool resume);
   core::Status MarkRunning(const JobSpec& job, const std::string& robot_id);
@@ -71,9 +73,13 @@ class Ledger {
 
  private:
   Ledger(std::unique_ptr<analytics::JobStore> store, const core::Clock& clock)
-      : store_(std::move(store)), clock_(clock) {}
+      : store_(std::move(store)), clock_(clock), opened_ns_(clock.NowNs()) {}
   std::unique_ptr<analytics::JobStore> store_;
   const core::Clock& clock_;
+  // When it opened: a resumed run closes what was left open before (Begin).
+  int64_t opened_ns_;
+  // Resuming: the jobs the stopped orchestrator was running (their open requests close at Finish).
+  std::vector<std::string> interrupted_;
   std::map<size_t, int64_t> condition_ids_;
   int64_t experiment_id_ = 0;
 };

@@ -55,6 +55,12 @@ bool WorkerRegistry::IsAlive(const std::string& robot_id) const {
   return it != workers_.end() && it->second.alive;
 }
 
+std::optional<int64_t> WorkerRegistry::PidOf(const std::string& robot_id) const {
+  auto it = workers_.find(robot_id);
+  if (it == workers_.end() || !it->second.alive) return std::nullopt;
+  return it->second.pid;
+}
+
 std::optional<std::string> WorkerRegistry::JobOf(const std::string& robot_id) const {
   auto it = workers_.find(robot_id);
   if (it == workers_.end() || !it->second.alive) return std::nullopt;

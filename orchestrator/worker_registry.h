@@ -37,6 +37,8 @@ class WorkerRegistry {
   // new. A worker announces itself again every few seconds while idle, so that after a cut link
   // it rejoins; that must not reset a worker the orchestrator has just given a job.
   bool AliveAs(const std::string& robot_id, const std::string& backend, int64_t pid) const;
+  // The pid of the worker process `robot_id` is alive as; nullopt when it is not alive.
+  std::optional<int64_t> PidOf(const std::string& robot_id) const;
   // The job `robot_id` runs ("" when idle); nullopt when it is not alive.
   std::optional<std::string> JobOf(const std::string& robot_id) const;
   void SetJob(const std::string& robot_id, const std::string& job_id);

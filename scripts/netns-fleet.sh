@@ -8,16 +8,22 @@
 #   scripts/netns-fleet.sh demo    up, run experiments/quick.toml with the orchestrator on gf-orch and
 #                                  one worker on each of gf-w1 and gf-w2 over Cyclone DDS unicast,
 #                                  every host dropping LOSS_PERCENT of the UDP it receives (nftables)
-#                                  and, where the kernel has netem, its link delayed; then cut
-#                                  gf-w1's link in the middle of a job and bring it back; print what
-#                                  the database recorded, check it (exit 1 if a check fails), and
-#                                  tear everything down
+#                                  and its input delayed and reordered (tc netem where the kernel has
+#                                  it, else gf-link-delay in user space); cut gf-w1's link in the
+#                                  middle of a job and bring it back; kill the orchestrator's host
+#                                  in the middle of the run and resume it (`run --resume`) while the
+#                                  workers go on; print what the database recorded, check it (exit 1
+#                                  if a check fails), and tear everything down
 #   scripts/netns-fleet.sh down    delete the namespaces (and with them the links)
 #
 # Environment: GUIDEFLEET (default build/guidefleet), WORK (default a temporary directory: the DDS
 # configurations, logs and the database), DEMO_TIMEOUT_S (default 600: the demo stops by itself),
 # LOSS_PERCENT (default 5; 0 for none), NETEM (default "delay 50ms 10ms reorder 10%", tc netem on
-# every host's link where the kernel has it - CONFIG_NET_SCH_NETEM; "" for none).
+# every host's link where the kernel has it - CONFIG_NET_SCH_NETEM; "" for no delay at all),
+# LINK_DELAY (default build/tests/fleet/gf-link-delay: where the kernel has no netem, the same
+# delay of DELAY_MS, default 50, +- JITTER_MS, default 10, on every host's input, in user space
+# through an iptables NFQUEUE rule; packets whose delays cross are reordered), KILL_ORCHESTRATOR
+# (default 1; 0 to leave the orchestrator's host alone).
 # docs/deployment.md explains the same steps on real machines.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,6 +35,10 @@ declare -A ADDRESS=([orch]=$NET.1 [w1]=$NET.2 [w2]=$NET.3)
 DEMO_TIMEOUT_S=${DEMO_TIMEOUT_S:-600}
 LOSS_PERCENT=${LOSS_PERCENT:-5}
 NETEM=${NETEM-delay 50ms 10ms reorder 10%}
+LINK_DELAY=${LINK_DELAY:-build/tests/fleet/gf-link-delay}
+DELAY_MS=${DELAY_MS:-50}
+JITTER_MS=${JITTER_MS:-10}
+KILL_ORCHESTRATOR=${KILL_ORCHESTRATOR:-1}
 
 ns() { echo "gf-$1"; }
 
@@ -117,8 +127,19 @@ EOF
   if [ -n "$NETEM" ]; then
     if [ $netem_applied = yes ]; then
       echo "==> every host's link: netem $NETEM"
+    elif [ -x "$LINK_DELAY" ] && command -v iptables >/dev/null; then
+      # The same delay in user space: each host's UDP input goes through NFQUEUE queue 0 to a
+      # gf-link-delay of its own, which holds every packet DELAY_MS +- JITTER_MS (seeded per host).
+      local seed=1
+      for h in "${HOSTS[@]}"; do
+        ip netns exec "$(ns "$h")" iptables -A INPUT -i eth0 -p udp -j NFQUEUE --queue-num 0 --queue-bypass
+        ip netns exec "$(ns "$h")" timeout -k 5 "$DEMO_TIMEOUT_S" "$LINK_DELAY" --queue 0 \
+          --delay-ms "$DELAY_MS" --jitter-ms "$JITTER_MS" --seed "$seed" >"$WORK/delay-$h.log" 2>&1 &
+        seed=$((seed + 1))
+      done
+      echo "==> no netem in this kernel (CONFIG_NET_SCH_NETEM): every host's input delayed ${DELAY_MS} ms +- ${JITTER_MS} ms in user space (gf-link-delay), reordering packets whose delays cross"
     else
-      echo "==> no netem in this kernel (CONFIG_NET_SCH_NETEM): links not delayed"
+      echo "==> no netem in this kernel (CONFIG_NET_SCH_NETEM) and no $LINK_DELAY or iptables: links not delayed"
     fi
   fi
   echo "==> orchestrator on $(ns orch), workers r1 on $(ns w1) and r2 on $(ns w2); logs in $WORK"
@@ -142,10 +163,49 @@ EOF
   sleep 6
   echo "==> bringing it back"
   ip -n "$(ns w1)" link set eth0 up
+  local killed_at=""
+  if [ "$KILL_ORCHESTRATOR" = 1 ]; then
+    # Once a job is done, the orchestrator's host dies: its guidefleet is killed (SIGKILL: nothing
+    # is flushed or closed) and its link goes down for 3 s. Then the run resumes on it, while the
+    # workers on the other hosts went on.
+    local done_jobs=0
+    waited=0
+    until [ "$done_jobs" -ge 1 ] || [ $waited -ge 200 ]; do
+      sleep 1
+      waited=$((waited + 1))
+      done_jobs=$(sql "SELECT count(*) FROM jobs WHERE status = 'done'" 2>/dev/null || echo 0)
+    done
+    sleep 2
+    echo "==> killing the orchestrator's host ($done_jobs job(s) done)"
+    killed_at=$(date +%s%N)
+    local p
+    for p in $(ip netns pids "$(ns orch)"); do
+      [ "$(cat "/proc/$p/comm" 2>/dev/null)" = guidefleet ] && kill -9 "$p"
+    done
+    wait "$orch" 2>/dev/null || true
+    ip -n "$(ns orch)" link set eth0 down
+    sleep 3
+    ip -n "$(ns orch)" link set eth0 up
+    echo "==> resuming the run on $(ns orch)"
+    ip netns exec "$(ns orch)" timeout -k 10 "$DEMO_TIMEOUT_S" "$GUIDEFLEET" run experiments/quick.toml \
+      --workers external --resume --db "$WORK/netns.db" --dds-config "$WORK/orch.xml" --port 8095 \
+      >"$WORK/orch-resumed.log" 2>&1 &
+    orch=$!
+  fi
   status=0
   wait "$orch" || status=$?
+  local final_log="$WORK/orch.log"
+  [ -z "$killed_at" ] || final_log="$WORK/orch-resumed.log"
   echo "==> the orchestrator ended with status $status; the end of its log:"
-  tail -n 8 "$WORK/orch.log"
+  tail -n 8 "$final_log"
+  if ls "$WORK"/delay-*.log >/dev/null 2>&1; then
+    for p in $(for h in "${HOSTS[@]}"; do ip netns pids "$(ns "$h")"; done); do
+      [ "$(cat "/proc/$p/comm" 2>/dev/null)" = gf-link-delay ] && kill "$p"
+    done
+    sleep 1
+    echo "==> the links' delays"
+    for h in "${HOSTS[@]}"; do echo "$(ns "$h"): $(tail -n 1 "$WORK/delay-$h.log")"; done
+  fi
   echo "==> what the database recorded"
   local jobs open lost rejoined integrity
   jobs=$(sql "SELECT count(*) FROM jobs WHERE status != 'done'")
@@ -158,7 +218,16 @@ EOF
   echo "r1 lost after the cut: ${lost:-never} s"
   echo "r1 joined again:       $([ "$rejoined" -gt 0 ] && echo yes || echo no)"
   echo "requests:              $(sql "SELECT count(*) FROM guidance_requests") asked, $(sql "SELECT count(*) FROM guidance_requests WHERE answered_ns IS NOT NULL") answered, $(sql "SELECT count(*) FROM guidance_requests WHERE withdrawn_ns IS NOT NULL") withdrawn, $open open"
-  echo "refused on the wire:   $(grep -o 'the wire: refused samples.*' "$WORK/orch.log" || echo none)"
+  echo "refused on the wire:   $(grep -h -o 'the wire: refused samples.*' "$WORK/orch.log" "$final_log" | sort -u | tr '\n' ' ' || echo none)"
+  local results_off=0 resumed_left_open=0
+  if [ -n "$killed_at" ]; then
+    # Every done job has one result for its last attempt; the stopped orchestrator's requests were
+    # closed when the run resumed.
+    results_off=$(sql "SELECT count(*) FROM jobs j WHERE j.status = 'done' AND (SELECT count(*) FROM job_results r WHERE r.job_id = j.id AND r.attempt = j.attempts) != 1")
+    resumed_left_open=$(sql "SELECT count(*) FROM workers WHERE lost_ns IS NULL AND joined_ns < $killed_at")
+    echo "orchestrator killed:   after $(sql "SELECT count(*) FROM jobs WHERE status = 'done' AND id IN (SELECT job_id FROM job_results WHERE recorded_ns < $killed_at)") job(s); resumed: $(grep -o '[0-9]* of [0-9]* jobs already done' "$final_log" || echo '?')"
+    echo "stopped with it:       $(sql "SELECT count(*) FROM job_interruptions WHERE reason = 'the orchestrator stopped'") job(s) interrupted, $(sql "SELECT count(*) FROM guidance_requests WHERE withdraw_reason = 'the orchestrator stopped'") request(s) withdrawn"
+  fi
   echo "integrity:             $integrity"
   local failed=0
   check() { if [ "$1" = ok ]; then echo "check: $2"; else echo "CHECK FAILED: $2"; failed=1; fi; }
@@ -168,6 +237,11 @@ EOF
   check "$([ "$rejoined" -gt 0 ] && echo ok)" "r1 rejoined after its link came back"
   check "$([ "$open" -eq 0 ] && echo ok)" "every request answered or withdrawn"
   check "$([ "$integrity" = ok ] && echo ok)" "the database passes PRAGMA integrity_check"
+  if [ -n "$killed_at" ]; then
+    check "$([ "$results_off" -eq 0 ] && echo ok)" "every done job has one result for its last attempt"
+    check "$([ "$resumed_left_open" -eq 0 ] && echo ok)" "the resumed run closed what the killed orchestrator left open"
+    check "$(grep -q 'jobs already done' "$final_log" && echo ok)" "the run resumed where it stopped"
+  fi
   return $failed
 }
 

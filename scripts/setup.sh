@@ -20,10 +20,14 @@ packages=(
 # The browser tests of the operator terminal: headless Chromium driven through chromedriver; the
 # format and clang-tidy checks (tests/architecture/); clang and its sanitizer and libFuzzer
 # runtimes for the sanitized tests and the fuzz targets (scripts/run-sanitized-tests.sh);
-# iproute2 and nftables for the fleet across network namespaces (scripts/netns-fleet.sh).
+# iproute2, nftables, iptables and libnetfilter-queue for the fleet across network namespaces
+# (scripts/netns-fleet.sh: its loss, and its delay where the kernel has no netem); eProsima
+# Fast DDS for the wire-compatibility test with ROS 2's default middleware (tests/hardware/fastdds);
+# libfaketime for workers whose clocks are off (tests/fleet/clock_skew_test.cc).
 if [ "${1:-}" = "--tests" ]; then
   packages+=(chromium chromium-driver python3 python3-selenium clang-format clang-tidy
-             clang libclang-rt-14-dev iproute2 nftables)
+             clang libclang-rt-14-dev iproute2 nftables iptables libnetfilter-queue-dev
+             libfastrtps-dev faketime)
 fi
 
 missing=()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A fleet across three network namespaces (scripts/netns-fleet.sh demo): the orchestrator on one
-# "host", a worker on each of two others, 5% of UDP dropped on every host, one worker's link cut in
-# the middle of a job and brought back. The demo checks what the database recorded and exits 1 if
+# "host", a worker on each of two others, 5% of UDP dropped and every packet delayed 50 +- 10 ms
+# (reordered) on every host, one worker's link cut in the middle of a job and brought back, the
+# orchestrator's host killed in the middle of the run and the run resumed. The demo checks what the database recorded and exits 1 if
 # a check fails. Skipped (77) where namespaces cannot be made: not root, or no ip/nft.
 # Usage: netns_fleet_test.sh GUIDEFLEET SOURCE_DIR
 set -uo pipefail
@@ -31,7 +32,7 @@ if ip netns list | grep -qE '^gf-(orch|w1|w2|br)\b'; then
 fi
 work=$(mktemp -d /tmp/gf-netns-test.XXXXXX)
 trap 'rm -rf "$work"' EXIT
-GUIDEFLEET=$guidefleet WORK=$work DEMO_TIMEOUT_S=420 "$source_dir/scripts/netns-fleet.sh" demo
+GUIDEFLEET=$guidefleet WORK=$work DEMO_TIMEOUT_S=600 "$source_dir/scripts/netns-fleet.sh" demo
 status=$?
 # Nothing the demo started may outlive it: no process of it, no namespace.
 if pgrep -f "$work/" >/dev/null; then

@@ -56,23 +56,56 @@ TEST(MessageChecksTest, IdsAndTextsMustBeValidUtf8AndIdsBounded) {
 TEST(MessageChecksTest, SequenceNumbersMustGrowPerSender) {
   SequenceFilter filter;
   const uint64_t now = 1'800'000'000'000'000;  // microseconds since the epoch
-  EXPECT_EQ(filter.Check("r1", 5, now), SequenceCheck::kAccepted);
-  EXPECT_EQ(filter.Check("r1", 5, now), SequenceCheck::kStale);
-  EXPECT_EQ(filter.Check("r1", 4, now), SequenceCheck::kStale);
-  EXPECT_EQ(filter.Check("r2", 1, now), SequenceCheck::kAccepted);
-  EXPECT_EQ(filter.Check("r1", 6, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("r1", 5, now, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("r1", 5, now, now), SequenceCheck::kStale);
+  EXPECT_EQ(filter.Check("r1", 4, now, now), SequenceCheck::kStale);
+  EXPECT_EQ(filter.Check("r2", 1, now, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("r1", 6, now, now), SequenceCheck::kAccepted);
 }
 
 // A forged UINT64_MAX once made every later sample of its robot stale.
 TEST(MessageChecksTest, ASequenceNumberFarAheadIsRefusedAndDoesNotPoisonTheSender) {
   SequenceFilter filter;
   const uint64_t now = 1'800'000'000'000'000;
-  EXPECT_EQ(filter.Check("r1", now, now), SequenceCheck::kAccepted);
-  EXPECT_EQ(filter.Check("r1", UINT64_MAX, now), SequenceCheck::kTooFarAhead);
-  EXPECT_EQ(filter.Check("r1", now + kMaxSequenceLeadUs + 1, now), SequenceCheck::kTooFarAhead);
-  EXPECT_EQ(filter.Check("r1", now + 1, now), SequenceCheck::kAccepted);
-  // A sender whose clock is a few minutes ahead is still heard.
-  EXPECT_EQ(filter.Check("r9", now + 5 * 60 * 1'000'000ull, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("r1", now, now, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("r1", UINT64_MAX, now, now), SequenceCheck::kTooFarAhead);
+  EXPECT_EQ(filter.Check("r1", UINT64_MAX, UINT64_MAX, now), SequenceCheck::kTooFarAhead);
+  EXPECT_EQ(filter.Check("r1", now + kMaxSequenceLeadUs + 1, now, now),
+            SequenceCheck::kTooFarAhead);
+  EXPECT_EQ(filter.Check("r1", now + 1, now, now), SequenceCheck::kAccepted);
+  // A first sample claiming a clock a day off is refused, and so is its sequence number.
+  EXPECT_EQ(filter.Check("r8", UINT64_MAX, UINT64_MAX, now), SequenceCheck::kTooFarAhead);
+  EXPECT_EQ(filter.Check("r8", now, now + 25 * 3600 * 1'000'000ull, now),
+            SequenceCheck::kTooFarAhead);
+  EXPECT_FALSE(filter.ClockOffsetUs("r8").has_value());
+  EXPECT_EQ(filter.Check("r8", now, now, now), SequenceCheck::kAccepted);
+}
+
+// Hosts whose clocks disagree by hours are heard: the filter measures each sender's offset from
+// its first sample, and holds its later ones to that clock.
+TEST(MessageChecksTest, SendersWhoseClocksAreHoursApartAreHeardAndStillHeldToTheirClock) {
+  SequenceFilter filter;
+  const uint64_t now = 1'800'000'000'000'000;
+  const uint64_t hour = 3600ull * 1'000'000;
+  // Its clock two hours ahead: sequence numbers (its start time) two hours ahead of ours.
+  EXPECT_EQ(filter.Check("ahead", now + 2 * hour, now + 2 * hour, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.ClockOffsetUs("ahead"), static_cast<int64_t>(2 * hour));
+  EXPECT_EQ(filter.Check("ahead", now + 2 * hour + 1, now + 2 * hour, now + 10),
+            SequenceCheck::kAccepted);
+  // It restarts an hour later: a new start time, still on its clock.
+  EXPECT_EQ(filter.Check("ahead", now + 3 * hour, now + 3 * hour, now + hour),
+            SequenceCheck::kAccepted);
+  // But not more than the lead beyond where its clock should be.
+  EXPECT_EQ(
+      filter.Check("ahead", now + 3 * hour + kMaxSequenceLeadUs + hour, now + 4 * hour, now + hour),
+      SequenceCheck::kTooFarAhead);
+  // Its clock three hours behind.
+  EXPECT_EQ(filter.Check("behind", now - 3 * hour, now - 3 * hour, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.ClockOffsetUs("behind"), -static_cast<int64_t>(3 * hour));
+  EXPECT_EQ(filter.Check("behind", now - 3 * hour + kMaxSequenceLeadUs + 10, now, now),
+            SequenceCheck::kTooFarAhead);
+  EXPECT_EQ(filter.Check("behind", now - 3 * hour + 5, now - 3 * hour, now),
+            SequenceCheck::kAccepted);
 }
 
 // A newline or an escape sequence in an id would forge lines in logs and terminals.
@@ -124,10 +157,10 @@ TEST(MessageChecksTest, JsonDocumentsAreBoundedInDepthAndSize) {
 TEST(MessageChecksTest, MadeUpSendersCannotGrowTheFilterWithoutBound) {
   SequenceFilter filter;
   for (size_t i = 0; i < kMaxSenders; ++i) {
-    ASSERT_EQ(filter.Check("fake-" + std::to_string(i), 1, 1000), SequenceCheck::kAccepted);
+    ASSERT_EQ(filter.Check("fake-" + std::to_string(i), 1, 1000, 1000), SequenceCheck::kAccepted);
   }
-  EXPECT_EQ(filter.Check("one-more", 1, 1000), SequenceCheck::kTooManySenders);
-  EXPECT_EQ(filter.Check("fake-0", 2, 1000), SequenceCheck::kAccepted);  // known ones go on
+  EXPECT_EQ(filter.Check("one-more", 1, 1000, 1000), SequenceCheck::kTooManySenders);
+  EXPECT_EQ(filter.Check("fake-0", 2, 1000, 1000), SequenceCheck::kAccepted);  // known ones go on
 }
 
 }  // namespace

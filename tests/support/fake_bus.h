@@ -129,7 +129,9 @@ class FakeBus final : public idl::Bus {
       return;
     }
     const uint64_t now_us = static_cast<uint64_t>(wire_.clock_.NowNs() / 1000);
-    switch (s.sequence.Check(m.header.robot_id, m.header.seq, now_us)) {
+    const uint64_t stamp_us =
+        m.header.stamp_ns > 0 ? static_cast<uint64_t>(m.header.stamp_ns / 1000) : 0;
+    switch (s.sequence.Check(m.header.robot_id, m.header.seq, stamp_us, now_us)) {
       case idl::SequenceCheck::kAccepted:
         break;
       case idl::SequenceCheck::kStale:

@@ -38,6 +38,7 @@ class RecordingFleetLog final : public analytics::FleetLog {
   }
 
   void WorkerJoined(const analytics::WorkerJoinedRecord&) override {}
+  void WorkerClockOffset(const std::string&, double) override {}
   void WorkerLeft(const std::string&, int64_t) override {}
   void RobotStateEntered(const analytics::RobotStateRecord& r) override {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -114,13 +114,14 @@ core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions
   if (options.robot_id.empty()) return core::Status::Error("a worker needs a robot id");
   std::unique_ptr<WorkerNode> node(new WorkerNode(options, clock));
   node->bus_ = std::move(bus);
-  node->started_ns_ = clock.NowNs();
+  node->pid_ = getpid();
   WorkerNode* self = node.get();
   const std::string me = options.robot_id;
   node->bus_->Subscribe([self, me](const idl::JobAssignment& job) {
     if (job.header.robot_id != me) return;
-    if (job.header.stamp_ns < self->started_ns_) {
-      spdlog::info("{}: ignoring job {} assigned before this worker started", me, job.job_id);
+    if (job.worker_pid != self->pid_) {
+      spdlog::info("{}: ignoring job {}: assigned to another process of this robot (pid {})", me,
+                   job.job_id, job.worker_pid);
       return;
     }
     std::lock_guard<std::mutex> lock(self->mutex_);
@@ -349,7 +350,7 @@ void WorkerNode::Run(const std::atomic<bool>& stop) {
   idl::WorkerAnnouncement hello;
   hello.backend = std::string(backend());
   hello.version = GUIDEFLEET_VERSION;
-  hello.pid = getpid();
+  hello.pid = pid_;
   bus_->Publish(hello);
   PublishStatus(core::RobotState::kIdle, "", 0.0, 0.0, 0);
   if (options_.robot != nullptr) health_thread_ = std::thread([this] { WatchHealth(); });

@@ -71,7 +71,7 @@ class WorkerNode : private guidance::GuidanceChannel {
   WorkerOptions options_;
   const core::Clock& clock_;
   std::unique_ptr<idl::Bus> bus_;
-  int64_t started_ns_ = 0;
+  int64_t pid_ = 0;  // this process's, as announced: it takes only jobs assigned to it
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<idl::JobAssignment> jobs_;
