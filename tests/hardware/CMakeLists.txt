@@ -27,3 +27,4 @@ add_test(NAME hardware.FaultBrowserTest
                  $<TARGET_FILE:guidefleet> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
 set_tests_properties(hardware.FaultBrowserTest PROPERTIES LABELS "integration;browser" TIMEOUT 300)
+add_subdirectory(fastdds)
