@@ -11,6 +11,7 @@
 //   being remembered.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -66,14 +67,14 @@ enum class SequenceCheck {
 };
 
 // Sequence numbers are their sender's start time in microseconds since the epoch plus its count
-// of samples (DdsBus), so an honest one is never ahead of its sender's clock: at most the
-// receiver's clock plus the two clocks' offset. The filter measures
-// that offset per sender from the first sample it accepts (its stamp against the receiver's
-// clock), so hosts whose clocks disagree, even by hours, are heard. A sample more than
-// kMaxSequenceLeadUs ahead of where its sender's clock should be is refused and not remembered: a
-// forged UINT64_MAX cannot make every later sample of its robot look stale. A first sample whose
-// stamp is more than kMaxClockOffsetUs from the receiver's clock is refused too (no honest clock is
-// a day wrong).
+// of samples (DdsBus), so an honest one is never ahead of its sender's clock. The filter measures
+// each sender's clock offset from what it accepts (the largest stamp - receiver's clock seen: a
+// sample's delay, or its age when it was kept in a writer's history, only lowers the difference)
+// and refuses a sequence number more than kMaxSequenceLeadUs ahead of the receiver's clock plus
+// that offset (a sender behind counts as on time), without remembering it: a forged UINT64_MAX
+// cannot make every later sample of its robot look stale, and hosts whose clocks disagree, even by
+// hours, are heard. A sample whose stamp is more than kMaxClockOffsetUs from the receiver's clock
+// is refused too (no honest clock is a day wrong).
 inline constexpr uint64_t kMaxSequenceLeadUs = 10ull * 60 * 1'000'000;  // 10 minutes
 inline constexpr int64_t kMaxClockOffsetUs = 24ll * 3600 * 1'000'000;   // a day
 // Senders remembered at most; samples from further ones are refused (a flood of made-up ids
@@ -84,29 +85,31 @@ inline constexpr size_t kMaxSenders = 4096;
 class SequenceFilter {
  public:
   // `seq` and `stamp_us` as the sample carries them (its stamp in microseconds since the epoch on
-  // the sender's clock), `now_us` the receiver's clock. Accepted (and remembered) when `seq` is
-  // above the last accepted from `robot_id` and at most kMaxSequenceLeadUs
-  // ahead of the receiver's clock shifted by the sender's measured offset.
+  // the sender's clock), `now_us` the receiver's clock. Accepted (and remembered) when the stamp
+  // is within a day of `now_us`, and `seq` is above the last accepted from `robot_id` and at most
+  // kMaxSequenceLeadUs ahead of `now_us` plus the sender's measured offset (when it is ahead).
   SequenceCheck Check(const std::string& robot_id, uint64_t seq, uint64_t stamp_us,
                       uint64_t now_us) {
+    const int64_t offset = Difference(stamp_us, now_us);
+    if (offset > kMaxClockOffsetUs || offset < -kMaxClockOffsetUs)
+      return SequenceCheck::kTooFarAhead;
     auto it = senders_.find(robot_id);
     if (it == senders_.end()) {
       if (senders_.size() >= kMaxSenders) return SequenceCheck::kTooManySenders;
-      const int64_t offset = Difference(stamp_us, now_us);
-      if (offset > kMaxClockOffsetUs || offset < -kMaxClockOffsetUs)
-        return SequenceCheck::kTooFarAhead;
       if (!WithinLead(seq, now_us, offset)) return SequenceCheck::kTooFarAhead;
       senders_.emplace(robot_id, Sender{seq, offset});
       return SequenceCheck::kAccepted;
     }
-    if (!WithinLead(seq, now_us, it->second.offset_us)) return SequenceCheck::kTooFarAhead;
-    if (seq <= it->second.last_seq) return SequenceCheck::kStale;
-    it->second.last_seq = seq;
+    Sender& sender = it->second;
+    if (!WithinLead(seq, now_us, sender.offset_us)) return SequenceCheck::kTooFarAhead;
+    if (seq <= sender.last_seq) return SequenceCheck::kStale;
+    sender.last_seq = seq;
+    sender.offset_us = std::max(sender.offset_us, offset);
     return SequenceCheck::kAccepted;
   }
 
-  // The sender's clock minus the receiver's, in microseconds, as measured from its first accepted
-  // sample (network delay included); nullopt for a sender not heard.
+  // The sender's clock minus the receiver's, in microseconds, as measured so far (a lower bound:
+  // network delay included); nullopt for a sender not heard.
   std::optional<int64_t> ClockOffsetUs(const std::string& robot_id) const {
     auto it = senders_.find(robot_id);
     if (it == senders_.end()) return std::nullopt;
@@ -127,11 +130,10 @@ class SequenceFilter {
     const uint64_t d = b - a;
     return d > static_cast<uint64_t>(INT64_MAX) ? INT64_MIN : -static_cast<int64_t>(d);
   }
+  // seq <= now + max(offset, 0) + lead, without overflow (offset within a day, now an epoch time).
   static bool WithinLead(uint64_t seq, uint64_t now_us, int64_t offset_us) {
-    // now + offset + lead, computed without overflow (offset within a day, now an epoch time).
-    const int64_t limit =
-        static_cast<int64_t>(now_us) + offset_us + static_cast<int64_t>(kMaxSequenceLeadUs);
-    return limit > 0 && seq <= static_cast<uint64_t>(limit);
+    const uint64_t ahead = offset_us > 0 ? static_cast<uint64_t>(offset_us) : 0;
+    return seq <= now_us + ahead + kMaxSequenceLeadUs;
   }
 
   std::map<std::string, Sender> senders_;

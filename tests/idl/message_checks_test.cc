@@ -82,7 +82,7 @@ TEST(MessageChecksTest, ASequenceNumberFarAheadIsRefusedAndDoesNotPoisonTheSende
 }
 
 // Hosts whose clocks disagree by hours are heard: the filter measures each sender's offset from
-// its first sample, and holds its later ones to that clock.
+// what it accepts, and holds its later samples to that clock.
 TEST(MessageChecksTest, SendersWhoseClocksAreHoursApartAreHeardAndStillHeldToTheirClock) {
   SequenceFilter filter;
   const uint64_t now = 1'800'000'000'000'000;
@@ -99,12 +99,33 @@ TEST(MessageChecksTest, SendersWhoseClocksAreHoursApartAreHeardAndStillHeldToThe
   EXPECT_EQ(
       filter.Check("ahead", now + 3 * hour + kMaxSequenceLeadUs + hour, now + 4 * hour, now + hour),
       SequenceCheck::kTooFarAhead);
-  // Its clock three hours behind.
+  // Its clock three hours behind: heard, and held to our clock (it is never ahead of it).
   EXPECT_EQ(filter.Check("behind", now - 3 * hour, now - 3 * hour, now), SequenceCheck::kAccepted);
   EXPECT_EQ(filter.ClockOffsetUs("behind"), -static_cast<int64_t>(3 * hour));
-  EXPECT_EQ(filter.Check("behind", now - 3 * hour + kMaxSequenceLeadUs + 10, now, now),
-            SequenceCheck::kTooFarAhead);
   EXPECT_EQ(filter.Check("behind", now - 3 * hour + 5, now - 3 * hour, now),
+            SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("behind", now + kMaxSequenceLeadUs + 1, now - 3 * hour, now),
+            SequenceCheck::kTooFarAhead);
+}
+
+// The first sample a receiver sees of a sender is often one its writer kept (an assignment from an
+// hour ago): its stamp is old, which must not hold the sender's later samples, or a restarted
+// sender's, to an hour ago.
+TEST(MessageChecksTest, AnOldFirstSampleDoesNotHoldTheSenderToThePast) {
+  SequenceFilter filter;
+  const uint64_t now = 1'800'000'000'000'000;
+  const uint64_t hour = 3600ull * 1'000'000;
+  EXPECT_EQ(filter.Check("orchestrator", now - 2 * hour, now - hour, now),
+            SequenceCheck::kAccepted);
+  // The orchestrator restarts now: its sequence numbers start from now.
+  EXPECT_EQ(filter.Check("orchestrator", now + 5, now + 5, now + 10), SequenceCheck::kAccepted);
+  // A sender an hour ahead whose first sample here was kept for 30 minutes: its next samples,
+  // fresh, raise the measure; a restart of it is then heard too.
+  EXPECT_EQ(filter.Check("ahead", now + hour - hour / 2, now + hour / 2, now),
+            SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("ahead", now + hour - hour / 2 + 1, now + hour, now),
+            SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("ahead", now + hour + 10, now + hour + 10, now + 10),
             SequenceCheck::kAccepted);
 }
 
