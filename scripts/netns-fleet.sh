@@ -68,6 +68,17 @@ down() {
   done
 }
 
+# Sends signal SIG to every process named COMM on the given hosts: signal_named SIG COMM HOST...
+signal_named() {
+  local sig=$1 comm=$2 h p
+  shift 2
+  for h in "$@"; do
+    for p in $(ip netns pids "$(ns "$h")" 2>/dev/null); do
+      if [ "$(cat "/proc/$p/comm" 2>/dev/null)" = "$comm" ]; then kill -s "$sig" "$p" 2>/dev/null || true; fi
+    done
+  done
+}
+
 up() {
   down
   ip netns add "$(ns br)"
@@ -178,10 +189,7 @@ EOF
     sleep 2
     echo "==> killing the orchestrator's host ($done_jobs job(s) done)"
     killed_at=$(date +%s%N)
-    local p
-    for p in $(ip netns pids "$(ns orch)"); do
-      [ "$(cat "/proc/$p/comm" 2>/dev/null)" = guidefleet ] && kill -9 "$p"
-    done
+    signal_named KILL guidefleet orch
     wait "$orch" 2>/dev/null || true
     ip -n "$(ns orch)" link set eth0 down
     sleep 3
@@ -199,9 +207,7 @@ EOF
   echo "==> the orchestrator ended with status $status; the end of its log:"
   tail -n 8 "$final_log"
   if ls "$WORK"/delay-*.log >/dev/null 2>&1; then
-    for p in $(for h in "${HOSTS[@]}"; do ip netns pids "$(ns "$h")"; done); do
-      [ "$(cat "/proc/$p/comm" 2>/dev/null)" = gf-link-delay ] && kill "$p"
-    done
+    signal_named TERM gf-link-delay "${HOSTS[@]}"
     sleep 1
     echo "==> the links' delays"
     for h in "${HOSTS[@]}"; do echo "$(ns "$h"): $(tail -n 1 "$WORK/delay-$h.log")"; done

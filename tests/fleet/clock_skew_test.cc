@@ -9,7 +9,6 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include <gtest/gtest.h>
 #include <tests/support/process_fixture.h>
@@ -20,7 +19,6 @@ namespace gf {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 constexpr const char* kFakeTime = "/usr/lib/x86_64-linux-gnu/faketime/libfaketime.so.1";
 
@@ -45,11 +43,7 @@ TEST_F(ClockSkewTest, WorkersAnHourAheadAndAnHourBehindRunTheirJobsOnTheOrchestr
   StartShifted("behind", {"worker", "--robot-id", "r2", "--domain", domain()}, "-1h");
   Start("serve", {"serve", "--robots", "2", "--workers", "external", "--operator", "synthetic",
                   "--db", db, "--domain", domain(), "--port", "0"});
-  for (int k = 0; k < 600 && Output("serve.err").find("operator terminal") == std::string::npos;
-       ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_NE(Output("serve.err").find("operator terminal"), std::string::npos)
-      << Output("serve.err");
+  ASSERT_TRUE(WaitForOutput("serve", "operator terminal", 30.0)) << Output("serve.err");
   const std::string quick = std::string(GUIDEFLEET_SOURCE_DIR) + "/scenes/quick/";
   {
     // quick-2 twice: with the default hand the synthetic operator solves it in 3 actions, where
@@ -63,20 +57,11 @@ TEST_F(ClockSkewTest, WorkersAnHourAheadAndAnHourBehindRunTheirJobsOnTheOrchestr
   }
 
   // Both jobs end (bounded).
-  std::vector<analytics::Row> results;
-  const auto deadline = Clock::now() + std::chrono::seconds(240);
-  while (Clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    auto opened = analytics::Database::Open(db);
-    if (!opened.ok()) continue;
-    auto rows = (*opened)->Query(
-        "SELECT robot_id, success, actions_proposed, failure, planning_time_s FROM job_results "
-        "ORDER BY robot_id");
-    if (rows.ok() && rows->size() == 2) {
-      results = *rows;
-      break;
-    }
-  }
+  const std::vector<analytics::Row> results = QueryWhen(
+      db,
+      "SELECT robot_id, success, actions_proposed, failure, planning_time_s FROM job_results "
+      "ORDER BY robot_id",
+      2, 240.0);
   ASSERT_EQ(results.size(), 2u) << Output("serve.err") << Output("ahead.err")
                                 << Output("behind.err");
   const auto wall_after = std::chrono::system_clock::now();

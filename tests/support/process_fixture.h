@@ -3,14 +3,18 @@
 // the end (SIGTERM, then SIGKILL). GUIDEFLEET_BINARY is the guidefleet under test.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <tests/support/dds_domain.h>
 #include <tests/support/processes.h>
 #include <unistd.h>
+
+#include <analytics/database.h>
 
 namespace gf::testing {
 
@@ -62,6 +66,35 @@ class ProcessFixture : public ::testing::Test {
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   std::string Output(const std::string& name) const { return ReadFile(Path(name)); }
   std::string domain() const { return std::to_string(domain_); }
+
+  // Polls NAME.err until it holds `text` (bounded); whether it did.
+  bool WaitForOutput(const std::string& name, const std::string& text, double timeout_s) const {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (Output(name + ".err").find(text) == std::string::npos) {
+      if (std::chrono::steady_clock::now() >= deadline) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return true;
+  }
+  // Polls database `db` every half second until `sql` gives at least `rows` rows, and returns
+  // them; fewer (what it last gave) when `timeout_s` ran out first.
+  std::vector<analytics::Row> QueryWhen(const std::string& db, const std::string& sql, size_t rows,
+                                        double timeout_s) const {
+    std::vector<analytics::Row> last;
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      auto opened = analytics::Database::Open(db);
+      if (!opened.ok()) continue;
+      auto got = (*opened)->Query(sql);
+      if (!got.ok()) continue;
+      last = std::move(got).value();
+      if (last.size() >= rows) break;
+    }
+    return last;
+  }
 
   std::filesystem::path dir_;
   uint32_t domain_ = 0;

@@ -10,6 +10,8 @@ message(STATUS "Fast DDS ${fastrtps_VERSION}: building the Fast DDS peer test")
 
 add_executable(ros2-fastdds-relay relay_main.cc relay.cc loopback_participant.cc)
 target_link_libraries(ros2-fastdds-relay PRIVATE fastrtps fastcdr CLI11::CLI11 gf_warnings)
+# For hardware/topics.h (header only: the ROS 2 namespace rule); nothing of ours is linked.
+target_include_directories(ros2-fastdds-relay PRIVATE ${PROJECT_SOURCE_DIR})
 
 gf_add_test(NAME fastdds_peer_tests LABELS integration slow
   SOURCES fastdds_peer_test.cc

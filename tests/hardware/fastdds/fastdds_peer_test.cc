@@ -11,7 +11,6 @@
 #include <optional>
 #include <regex>
 #include <thread>
-#include <tuple>
 
 #include <gtest/gtest.h>
 #include <tests/support/process_fixture.h>
@@ -164,32 +163,21 @@ TEST_F(FastDdsPeerTest, AGuidedJobRunsAgainstATwinBehindFastDds) {
   Start("serve", {"serve", "--robots", "1", "--workers", "external", "--operator", "synthetic",
                   "--db", db, "--domain", domain, "--port", "0"});
   // serve has made the database once it printed its terminal's address.
-  for (int k = 0; k < 300 && Output("serve.err").find("operator terminal") == std::string::npos;
-       ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(WaitForOutput("serve", "operator terminal", 15.0)) << Output("serve.err");
   ASSERT_EQ(Run("submit", {"submit", "--db", db, scene, "--time-limit", "120"}, 30.0), 0)
       << Output("submit.err");
 
-  // success, pushes that succeeded, result_json
-  std::optional<std::tuple<std::string, int64_t, std::string>> result;
-  const auto deadline = Clock::now() + std::chrono::seconds(300);
-  while (!result && Clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    auto opened = analytics::Database::Open(db);
-    if (!opened.ok()) continue;
-    auto rows = (*opened)->Query("SELECT success, actions_succeeded, result_json FROM job_results");
-    if (rows.ok() && !rows->empty())
-      result = {analytics::AsText((*rows)[0][0]), analytics::AsInt((*rows)[0][1]),
-                analytics::AsText((*rows)[0][2])};
-  }
-  ASSERT_TRUE(result.has_value()) << "no result in 300 s\n"
-                                  << Output("worker.err") << Output("relay.err");
+  const std::vector<analytics::Row> results =
+      QueryWhen(db, "SELECT success, actions_succeeded, result_json FROM job_results", 1, 300.0);
+  ASSERT_FALSE(results.empty()) << "no result in 300 s\n"
+                                << Output("worker.err") << Output("relay.err");
+  const analytics::Row& result = results[0];
   // Pushes the worker planned were executed by the twin through Fast DDS and ended where planned
   // (the motion capture it saw came through Fast DDS too). Whether the job as a whole succeeds
   // is the planner's business, under a wall-clock budget on a shared machine.
-  EXPECT_GE(std::get<1>(*result), 1) << std::get<2>(*result);
-  std::cout << "job: success " << std::get<0>(*result) << ", pushes succeeded "
-            << std::get<1>(*result) << "\n";
+  EXPECT_GE(analytics::AsInt(result[1]), 1) << analytics::AsText(result[2]);
+  std::cout << "job: success " << analytics::AsText(result[0]) << ", pushes succeeded "
+            << analytics::AsInt(result[1]) << "\n";
 
   auto opened = analytics::Database::Open(db);
   ASSERT_TRUE(opened.ok());

@@ -12,6 +12,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <hardware/topics.h>
+
 #include "loopback_participant.h"
 #include "ros2_types.h"
 
@@ -49,12 +51,6 @@ void Apply(RosQos preset, Qos& qos) {
 // "/ns/topic" as ROS 2 names it on DDS.
 std::string Dds(const std::string& ns, const std::string& topic) {
   return "rt/" + ns + "/" + topic;
-}
-
-bool ValidNamespace(const std::string& ns) {
-  return !ns.empty() && ns.front() != '/' && ns.back() != '/' &&
-         ns.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_/") ==
-             std::string::npos;
 }
 
 }  // namespace
@@ -114,10 +110,8 @@ Relay::~Relay() {
 
 std::unique_ptr<Relay> Relay::Create(const RelayOptions& options, std::string* error) {
   for (const std::string* ns : {&options.front, &options.back}) {
-    if (!ValidNamespace(*ns)) {
-      *error = "namespace '" + *ns +
-               "': ROS 2 names are letters, digits, '_' and inner '/', without leading or "
-               "trailing '/'";
+    if (std::string problem = hardware::CheckNamespace(*ns); !problem.empty()) {
+      *error = problem;
       return nullptr;
     }
   }
