@@ -74,6 +74,7 @@ void Fleet::OnAnnouncement(const idl::WorkerAnnouncement& m) {
       return;
     }
     const bool rejoined = workers_.Join(robot, m.backend, m.pid);
+    unannounced_.Announced(robot);
     const int64_t now = clock_.NowNs();
     clocks_.Forget(robot);
     // Recorded once measured (ObserveClock); one sample is not a measure.
@@ -131,7 +132,10 @@ void Fleet::OnStatus(const idl::RobotStatus& m) {
   const std::optional<StatusChange> change =
       workers_.Report(robot, m.state, m.phase, m.used_s, m.budget_s, m.actions, m.fault);
   if (!change) {
-    refused_.Count("unknown_robot", "status from unknown robot '" + robot + "'");
+    // Often only early: its announcement may come after it (unannounced_senders.h).
+    if (!unannounced_.Hold(robot, clock_.NowNs()))
+      refused_.Count("unknown_robot", "status from unknown robot '" + robot + "'");
+    RefuseUnannounced();
     return;
   }
   ObserveClock(robot, m.header.stamp_ns, clock_.NowNs());
@@ -248,8 +252,18 @@ void Fleet::OnResult(const idl::JobResult& m) {
   FleetChanged();
 }
 
+void Fleet::RefuseUnannounced() {
+  // Once the fleet is shutting down, no announcement is awaited any more.
+  const int64_t now = shutting_down_ ? std::numeric_limits<int64_t>::max() / 2 : clock_.NowNs();
+  for (const std::string& robot : unannounced_.Expired(now))
+    refused_.Count("unknown_robot",
+                   "status from robot '" + robot + "', which has not announced itself within " +
+                       std::to_string(UnannouncedSenders::kGraceNs / 1'000'000'000) + " s");
+}
+
 std::map<std::string, uint64_t> Fleet::refusals() {
   std::lock_guard<std::mutex> lock(mutex_);
+  RefuseUnannounced();
   return refused_.counts();
 }
 

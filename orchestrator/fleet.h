@@ -38,6 +38,7 @@
 #include <orchestrator/refusals.h>
 #include <orchestrator/request_router.h>
 #include <orchestrator/running_jobs.h>
+#include <orchestrator/unannounced_senders.h>
 #include <orchestrator/worker_registry.h>
 
 namespace gf::orchestrator {
@@ -123,6 +124,9 @@ class Fleet : public OperatorClient, public FleetView {
              const std::string& detail);
   // Measures `robot`'s clock from a sample it stamped (under mutex_); records a better measure.
   void ObserveClock(const std::string& robot, int64_t stamp_ns, int64_t arrival_ns);
+  // Refuses the robots heard from that have not announced themselves within the grace
+  // (orchestrator/unannounced_senders.h), or all of them once shutting down (under mutex_).
+  void RefuseUnannounced();
 
   analytics::FleetLog& log_;
   const core::Clock& clock_;
@@ -138,6 +142,7 @@ class Fleet : public OperatorClient, public FleetView {
   ClockOffsets clocks_;
   LiveView view_;
   Refusals refused_;
+  UnannouncedSenders unannounced_;
   std::deque<FleetEvent> events_;
   int64_t experiment_id_ = 0;
   bool shutting_down_ = false;

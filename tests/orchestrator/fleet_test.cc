@@ -79,6 +79,36 @@ TEST_F(FleetTest, RequestsFromUnknownRobotsAreIgnored) {
   EXPECT_TRUE(log_.created().empty());
 }
 
+// An orchestrator that starts after its workers is often handed a worker's status before its
+// announcement (DDS orders samples within a topic, not across topics): no intrusion, so nothing is
+// refused. A robot that stays unannounced is refused once, after the grace or at shutdown, and
+// a flood of invented robots is refused at once beyond what is held.
+TEST_F(FleetTest, AStatusBeforeItsAnnouncementIsNotRefusedOneNeverAnnouncedIs) {
+  const auto early = Robot("r1");
+  const auto never = Robot("r7");
+  idl::RobotStatus idle{};
+  idle.state = core::RobotState::kIdle;
+  ASSERT_TRUE(early->Publish(idle).ok());
+  ASSERT_TRUE(never->Publish(idle).ok());
+  clock_.Advance(1.0);
+  idl::WorkerAnnouncement hello;
+  hello.backend = "sim";
+  ASSERT_TRUE(early->Publish(hello).ok());
+  ASSERT_EQ(fleet_->Workers().size(), 1u);
+  EXPECT_TRUE(fleet_->refusals().empty());
+  clock_.Advance(UnannouncedSenders::kGraceNs / 1e9);
+  ASSERT_TRUE(never->Publish(idle).ok());  // still unannounced: refused, and only once
+  auto refused = fleet_->refusals();
+  EXPECT_EQ(refused.size(), 1u);
+  EXPECT_EQ(refused["unknown_robot"], 1u);
+
+  for (size_t i = 0; i < UnannouncedSenders::kCapacity + 5; ++i)
+    ASSERT_TRUE(Robot("x" + std::to_string(i))->Publish(idle).ok());
+  EXPECT_EQ(fleet_->refusals()["unknown_robot"], 1u + 5u) << "beyond what is held: at once";
+  fleet_->BeginShutdown();  // no announcement is awaited any more: the held are refused
+  EXPECT_EQ(fleet_->refusals()["unknown_robot"], 1u + 5u + UnannouncedSenders::kCapacity);
+}
+
 TEST_F(FleetTest, AnnouncedRobotsAreRegisteredAndTheirStatesRecorded) {
   const auto robot = Robot("r1");
   ASSERT_TRUE(JoinWithJob(*robot, "j1"));
@@ -262,9 +292,11 @@ TEST_F(FleetTest, SamplesForJobsTheRobotDoesNotRunAreRefusedCountedAndChangeNoth
   EXPECT_TRUE(log_.actions().empty());
   EXPECT_FALSE(fleet_->NextRequest("op", 0.0).has_value());
   EXPECT_TRUE(fleet_->IdleWorkers().empty()) << "a result for another job freed the robot";
+  EXPECT_EQ(fleet_->refusals().count("unknown_robot"), 0u) << "refused within the grace";
+  clock_.Advance(UnannouncedSenders::kGraceNs / 1e9);
   const auto refused = fleet_->refusals();
-  EXPECT_EQ(refused.at("not_its_job"), 3u);  // the action, the request, the result
-  EXPECT_EQ(refused.at("unknown_robot"), 1u);
+  EXPECT_EQ(refused.at("not_its_job"), 3u);    // the action, the request, the result
+  EXPECT_EQ(refused.at("unknown_robot"), 1u);  // r2's status, once r2 stayed unannounced
   // r1's own report is recorded, even when it arrives after its job's result (the two topics are
   // not ordered with each other); a planning time of the wrong type reads as none.
   idl::JobResult done{};

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <tests/support/process_fixture.h>
 
 #include <analytics/database.h>
@@ -172,12 +173,24 @@ TEST_F(FastDdsPeerTest, AGuidedJobRunsAgainstATwinBehindFastDds) {
   ASSERT_FALSE(results.empty()) << "no result in 300 s\n"
                                 << Output("worker.err") << Output("relay.err");
   const analytics::Row& result = results[0];
-  // Pushes the worker planned were executed by the twin through Fast DDS and ended where planned
-  // (the motion capture it saw came through Fast DDS too). Whether the job as a whole succeeds
-  // is the planner's business, under a wall-clock budget on a shared machine.
-  EXPECT_GE(analytics::AsInt(result[1]), 1) << analytics::AsText(result[2]);
+  // Motions the worker planned were executed by the twin through Fast DDS, and the worker judged
+  // where they ended from the motion capture that came through Fast DDS too: an action executed
+  // (its push ended in or out of its region) or the reach that ended the job. Whether the pushes
+  // land, or the job succeeds, is the planner's business under a wall-clock budget on a shared
+  // machine.
+  const nlohmann::json job = nlohmann::json::parse(analytics::AsText(result[2]), nullptr, false);
+  ASSERT_TRUE(job.is_object()) << analytics::AsText(result[2]);
+  int executed = job.value("success", false) ? 1 : 0;
+  for (const nlohmann::json& action : job.value("actions", nlohmann::json::array())) {
+    const std::string outcome = action.value("outcome", nlohmann::json()).is_string()
+                                    ? action["outcome"].get<std::string>()
+                                    : "";
+    if (outcome == "succeeded" || outcome == "execution_missed" || outcome == "execution_invalid")
+      ++executed;
+  }
+  EXPECT_GE(executed, 1) << analytics::AsText(result[2]);
   std::cout << "job: success " << analytics::AsText(result[0]) << ", pushes succeeded "
-            << analytics::AsInt(result[1]) << "\n";
+            << analytics::AsInt(result[1]) << ", motions executed and judged " << executed << "\n";
 
   auto opened = analytics::Database::Open(db);
   ASSERT_TRUE(opened.ok());
