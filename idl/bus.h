@@ -78,6 +78,18 @@ class Bus {
   virtual core::Status Publish(JobResult m) = 0;
   virtual core::Status Publish(PoseSample m) = 0;
 
+  // Requests, answers and withdrawals are keyed by request id: each request is an instance of its
+  // own, which the writer's history keeps for readers that match later (a restarted
+  // orchestrator) and readers keep too, until the writer unregisters it. Retire(id) unregisters
+  // the instances this bus wrote for request `id`; RetireFor(robot) those of every request about
+  // `robot`. What was written before is still delivered to the readers matched now; a reader
+  // matched later no longer receives it. Ids this bus did not write, or retired already, are
+  // ignored. The owner retires a request once its other side has it (docs/wire.md, "Instances").
+  virtual void Retire(const std::string& request_id) = 0;
+  virtual void RetireFor(const std::string& robot_id) = 0;
+  // Requests this bus wrote on and has not retired (bounded by what its owner leaves open).
+  virtual size_t UnretiredRequests() const = 0;
+
   // Readers matched by this process's writer for `topic` (discovery progress).
   virtual int MatchedReaders(Topic topic) const = 0;
   // Waits until the writer for `topic` has at least `count` matched readers; false on timeout.

@@ -47,6 +47,12 @@ class DdsBus final : public Bus {
   // another topic is refused. A robot's sender id must be a robot id (RobotIdOk).
   static core::Result<std::unique_ptr<Bus>> Create(const DdsOptions& options, WireRole role,
                                                    std::string sender_id);
+  // Writers only, for robot `sender_id`, on `host`'s participant (a robot's own DdsBus): it
+  // publishes and retires as `sender_id`, its writers in that robot's partition, and reads
+  // nothing (its subscriptions are ignored, with an error logged; Start does nothing). Destroying
+  // it deletes its writers, as a worker's exit would (its announcement goes NOT_ALIVE). `host`
+  // must outlive it. Many robots behind one participant: idl/dds_robot_group.h.
+  static core::Result<std::unique_ptr<Bus>> CreateSharing(const Bus& host, std::string sender_id);
   ~DdsBus() override;
   DdsBus(const DdsBus&) = delete;
   DdsBus& operator=(const DdsBus&) = delete;
@@ -77,6 +83,10 @@ class DdsBus final : public Bus {
   core::Status Publish(ActionReport m) override;
   core::Status Publish(JobResult m) override;
   core::Status Publish(PoseSample m) override;
+
+  void Retire(const std::string& request_id) override;
+  void RetireFor(const std::string& robot_id) override;
+  size_t UnretiredRequests() const override;
 
   int MatchedReaders(Topic topic) const override;
   bool WaitForReaders(Topic topic, int count, double timeout_s) const override;

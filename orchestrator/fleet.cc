@@ -117,6 +117,7 @@ void Fleet::OnLost(const std::string& robot_id) {
     QueueChanged();
     FleetChanged();
   }
+  bus_->RetireFor(robot_id);  // answers to a worker process that is gone
   if (stopping) {
     spdlog::info("worker {} stopped", robot_id);
     Event("worker_stopped", robot_id, job, "");
@@ -194,23 +195,37 @@ void Fleet::OnRequest(const idl::GuidanceRequest& m) {
 }
 
 void Fleet::OnWithdrawal(const idl::RequestWithdrawal& m) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  const std::optional<operator_queue::Request> request = router_.Find(m.request_id);
-  if (!request || request->robot_id != m.header.robot_id) {
-    refused_.Count("not_its_request", "withdrawal of request '" + m.request_id + "' by '" +
-                                          m.header.robot_id + "', which did not ask it");
-    return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::optional<operator_queue::Request> request = router_.Find(m.request_id);
+    if (!request || request->robot_id != m.header.robot_id) {
+      refused_.Count("not_its_request", "withdrawal of request '" + m.request_id + "' by '" +
+                                            m.header.robot_id + "', which did not ask it");
+      return;
+    }
+    if (router_.Withdraw(m.request_id, m.reason, clock_.NowNs())) QueueChanged();
   }
-  if (router_.Withdraw(m.request_id, m.reason, clock_.NowNs())) QueueChanged();
+  bus_->Retire(m.request_id);  // an answer that crossed the withdrawal
 }
 
 void Fleet::OnAction(const idl::ActionReport& m) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!jobs_.RunsOrRan(m.job_id, m.header.robot_id)) {
-    refused_.Count("not_its_job", "action report for job '" + m.job_id + "' from '" +
-                                      m.header.robot_id + "', which did not run it");
-    return;
+  bool acted_on = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!jobs_.RunsOrRan(m.job_id, m.header.robot_id)) {
+      refused_.Count("not_its_job", "action report for job '" + m.job_id + "' from '" +
+                                        m.header.robot_id + "', which did not run it");
+      return;
+    }
+    RecordAction(m);
+    const std::optional<operator_queue::Request> request = router_.Find(m.request_id);
+    acted_on = request && request->robot_id == m.header.robot_id;
   }
+  // The robot acted on the answer to its own request, so it has it.
+  if (acted_on) bus_->Retire(m.request_id);
+}
+
+void Fleet::RecordAction(const idl::ActionReport& m) {
   const nlohmann::json action = nlohmann::json::parse(m.action_json, nullptr, false);
   const std::string outcome =
       action.is_object() && action.contains("outcome") && action["outcome"].is_string()
@@ -235,21 +250,24 @@ void Fleet::OnPose(const idl::PoseSample& m) {
 }
 
 void Fleet::OnResult(const idl::JobResult& m) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  // Only the result of the job the robot runs frees it: a forged or stale one leaves it busy.
-  if (workers_.JobOf(m.header.robot_id) == m.job_id) workers_.ClearJob(m.header.robot_id);
-  if (!jobs_.RunBy(m.job_id, m.header.robot_id)) {
-    refused_.Count("not_its_job", "result for job '" + m.job_id + "' from '" + m.header.robot_id +
-                                      "', which was not running it");
-    return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Only the result of the job the robot runs frees it: a forged or stale one leaves it busy.
+    if (workers_.JobOf(m.header.robot_id) == m.job_id) workers_.ClearJob(m.header.robot_id);
+    if (!jobs_.RunBy(m.job_id, m.header.robot_id)) {
+      refused_.Count("not_its_job", "result for job '" + m.job_id + "' from '" + m.header.robot_id +
+                                        "', which was not running it");
+      return;
+    }
+    const double operator_time_s = jobs_.Finish(m.job_id);
+    // A request still open when its job ends (the robot's time ran out while it waited) is
+    // withdrawn, in the queue and in the record.
+    router_.WithdrawRobot(m.header.robot_id, "job finished", clock_.NowNs());
+    events_.push_back(JobFinished{m.job_id, m.header.robot_id, m.result_json, operator_time_s});
+    QueueChanged();
+    FleetChanged();
   }
-  const double operator_time_s = jobs_.Finish(m.job_id);
-  // A request still open when its job ends (the robot's time ran out while it waited) is
-  // withdrawn, in the queue and in the record.
-  router_.WithdrawRobot(m.header.robot_id, "job finished", clock_.NowNs());
-  events_.push_back(JobFinished{m.job_id, m.header.robot_id, m.result_json, operator_time_s});
-  QueueChanged();
-  FleetChanged();
+  bus_->RetireFor(m.header.robot_id);  // the job's answers, acted on or not
 }
 
 void Fleet::RefuseUnannounced() {

@@ -115,6 +115,8 @@ class Fleet : public OperatorClient, public FleetView {
   // request it did not ask.
   void OnWithdrawal(const idl::RequestWithdrawal& m);
   void OnAction(const idl::ActionReport& m);
+  // Records an accepted action report (under mutex_).
+  void RecordAction(const idl::ActionReport& m);
   void OnResult(const idl::JobResult& m);
   void OnPose(const idl::PoseSample& m);
   // Bump the change counters and wake waiters (under mutex_).

@@ -175,6 +175,7 @@ void LoadRobot::Ask() {
 void LoadRobot::OnAnswer(const idl::GuidanceAnswer& answer) {
   if (stopped_ || answer.request_id != open_request_) return;  // not the one it waits for
   ++counters_.answers;
+  bus_->Retire(answer.request_id);  // as the worker: answered, so no longer kept
   open_request_.clear();
   answered_request_ = answer.request_id;
   if (answer.reach) {
@@ -220,6 +221,7 @@ void LoadRobot::EndJob(bool publish_result) {
     Send(std::move(result));
     ++counters_.results;
   }
+  bus_->RetireFor(id_);  // as the worker: the job's requests are over
   job_id_.clear();
   trace_ = nullptr;
   used_s_ = budget_s_ = 0.0;

@@ -36,11 +36,13 @@ class OverlapFleetTest : public ::testing::Test {
     const idl::DdsOptions dds{gf::testing::ExclusiveDomain(), ""};
     auto bus = idl::DdsBus::Create(dds, idl::WireRole::kOrchestrator, "orchestrator");
     ASSERT_TRUE(bus.ok()) << bus.message();
+    orchestrator_bus_ = bus->get();
     auto fleet = orchestrator::Fleet::Create(std::move(bus).value(), log_, core::SystemClock());
     ASSERT_TRUE(fleet.ok()) << fleet.message();
     fleet_ = std::move(fleet).value();
     auto worker_bus = idl::DdsBus::Create(dds, idl::WireRole::kRobot, "r1");
     ASSERT_TRUE(worker_bus.ok()) << worker_bus.message();
+    worker_bus_ = worker_bus->get();
     auto node = worker::node::WorkerNode::Create({"r1", nullptr}, std::move(worker_bus).value(),
                                                  core::SystemClock());
     ASSERT_TRUE(node.ok()) << node.message();
@@ -90,11 +92,24 @@ class OverlapFleetTest : public ::testing::Test {
     while (waited.wall_s() < 240.0) {
       const std::optional<orchestrator::FleetEvent> e = fleet_->NextEvent(1.0);
       if (!e) continue;
-      if (const auto* done = std::get_if<orchestrator::JobFinished>(&*e))
+      if (const auto* done = std::get_if<orchestrator::JobFinished>(&*e)) {
+        ExpectEveryRequestRetired();
         return nlohmann::json::parse(done->result_json);
+      }
     }
     ADD_FAILURE() << "the job did not finish in 240 s";
     return {};
+  }
+
+  // Once a job is over, neither side keeps any of its requests, answers or withdrawals in its
+  // writers' history (idl/bus.h, Retire): each retires them just after the result (bounded wait).
+  void ExpectEveryRequestRetired() {
+    const core::Stopwatch waited;
+    while ((worker_bus_->UnretiredRequests() != 0 || orchestrator_bus_->UnretiredRequests() != 0) &&
+           waited.wall_s() < 5.0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    EXPECT_EQ(worker_bus_->UnretiredRequests(), 0u);
+    EXPECT_EQ(orchestrator_bus_->UnretiredRequests(), 0u);
   }
 
   static orchestrator::OperatorAnswer PushO1() { return {false, "o1", 1.50, 0.20}; }
@@ -103,6 +118,8 @@ class OverlapFleetTest : public ::testing::Test {
   gf::testing::RecordingFleetLog log_;
   std::unique_ptr<orchestrator::Fleet> fleet_;
   std::unique_ptr<worker::node::WorkerNode> node_;
+  idl::Bus* orchestrator_bus_ = nullptr;  // owned by fleet_
+  idl::Bus* worker_bus_ = nullptr;        // owned by node_
   std::unique_ptr<orchestrator::AutomaticOperator> operator_;
   std::atomic<bool> stop_{false};
   std::thread worker_;

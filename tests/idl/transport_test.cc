@@ -14,6 +14,7 @@
 #include <idl/dds_bus.h>
 
 #include "../support/dds_domain.h"
+#include "../support/inbox.h"
 
 extern char** environ;
 
@@ -23,32 +24,7 @@ namespace {
 // Each test on a domain of its own, so that tests running in parallel never hear each other.
 uint32_t TestDomain() { return gf::testing::ExclusiveDomain(); }
 
-// Collects what a handler receives; waits on a condition, never by sleeping.
-template <typename T>
-class Inbox {
- public:
-  Bus::Handler<T> Handler() {
-    return [this](const T& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      items_.push_back(m);
-      changed_.notify_all();
-    };
-  }
-  bool WaitFor(size_t n, double timeout_s = 5.0) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    return changed_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                             [&] { return items_.size() >= n; });
-  }
-  std::vector<T> Items() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return items_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::vector<T> items_;
-};
+using gf::testing::Inbox;
 
 std::unique_ptr<Bus> MakeBus(uint32_t domain, const std::string& id) {
   DdsOptions options;
@@ -96,6 +72,45 @@ TEST(TransportTest, MessagesRoundTripBetweenTwoParticipants) {
   EXPECT_DOUBLE_EQ(got.time_left_s, 250.5);
   EXPECT_EQ(got.actions_so_far, 3u);
   EXPECT_EQ(got.last_outcome, "push_failed");
+}
+
+// Requests are transient-local and keyed by request id: without retiring, a worker's writer keeps
+// every request it ever asked for an orchestrator that matches later (a restarted one, which would
+// refuse them all as not its job). A retired request is still delivered to the readers matched
+// now, and no longer to one that matches later; one not retired still is.
+TEST(TransportTest, ARetiredRequestIsDeliveredButNotKeptForAReaderThatMatchesLater) {
+  const uint32_t domain = TestDomain();
+  auto first = MakeBus(domain, "orchestrator");
+  auto worker = MakeBus(domain, "r1");
+  Inbox<GuidanceRequest> heard_first;
+  first->Subscribe(heard_first.Handler());
+  ASSERT_TRUE(first->Start().ok());
+  ASSERT_TRUE(worker->Start().ok());
+  ASSERT_TRUE(worker->WaitForReaders(Topic::kGuidanceRequest, 1, 10.0));
+  GuidanceRequest r;
+  r.job_id = "j1";
+  r.request_id = "r1/j1/1";
+  ASSERT_TRUE(worker->Publish(r).ok());
+  worker->Retire(r.request_id);  // at once: still delivered to `first`
+  worker->Retire("never-written");
+  r.request_id = "r1/j1/2";
+  ASSERT_TRUE(worker->Publish(r).ok());
+  EXPECT_EQ(worker->UnretiredRequests(), 1u);
+  ASSERT_TRUE(heard_first.WaitFor(2));
+  EXPECT_EQ(heard_first.Items()[0].request_id, "r1/j1/1");
+  EXPECT_EQ(heard_first.Items()[1].request_id, "r1/j1/2");
+
+  // A reader that matches now is handed the kept request only (a writer's history is delivered in
+  // the order it was written, so the retired one would have come first).
+  auto later = MakeBus(domain, "orchestrator");
+  Inbox<GuidanceRequest> heard_later;
+  later->Subscribe(heard_later.Handler());
+  ASSERT_TRUE(later->Start().ok());
+  ASSERT_TRUE(heard_later.WaitFor(1, 10.0));
+  EXPECT_EQ(heard_later.Items()[0].request_id, "r1/j1/2");
+  EXPECT_EQ(heard_later.Items().size(), 1u);
+  worker->RetireFor("r1");
+  EXPECT_EQ(worker->UnretiredRequests(), 0u);
 }
 
 TEST(TransportTest, MalformedSamplesAreDroppedAndCounted) {

@@ -27,7 +27,9 @@ using gf::testing::FakeBus;
 class FleetTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto fleet = Fleet::Create(wire_.Join("orchestrator"), log_, clock_);
+    auto bus = wire_.Join("orchestrator");
+    orchestrator_bus_ = bus.get();
+    auto fleet = Fleet::Create(std::move(bus), log_, clock_);
     ASSERT_TRUE(fleet.ok()) << fleet.message();
     fleet_ = std::move(*fleet);
   }
@@ -67,6 +69,7 @@ class FleetTest : public ::testing::Test {
   gf::testing::FakeWire wire_{clock_};
   gf::testing::RecordingFleetLog log_;
   std::unique_ptr<Fleet> fleet_;
+  gf::testing::FakeBus* orchestrator_bus_ = nullptr;  // the fleet's own, for what it retires
 };
 
 TEST_F(FleetTest, RequestsFromUnknownRobotsAreIgnored) {
@@ -267,6 +270,49 @@ TEST_F(FleetTest, ARobotWithdrawsOnlyItsOwnRequestAndTheAnswerCarriesTheOperator
   ASSERT_TRUE(fleet_->Answer("r1/j1/2", "op", {true, "", 0, 0}).ok());
   ASSERT_EQ(delivered.size(), 1u);
   EXPECT_NEAR(delivered[0].decision_s, 2.5, 1e-9);
+}
+
+// Answers are keyed by request id: each one an instance the orchestrator's writer keeps until it is
+// retired (idl/bus.h). It retires an answer once its robot reports acting on it, or withdraws the
+// request, and all of a robot's at its job's end or its loss, so that nothing grows with the
+// fleet's lifetime. A report naming another robot's request retires nothing.
+TEST_F(FleetTest, AnAnswerIsRetiredOnceActedOnAndEveryOneAtTheJobsEnd) {
+  const auto robot = Robot("r1");
+  ASSERT_TRUE(JoinWithJob(*robot, "j1"));
+  for (const char* id : {"r1/j1/1", "r1/j1/2", "r1/j1/3"}) {
+    ASSERT_TRUE(robot->Publish(Request(id, "j1")).ok());
+    ASSERT_TRUE(fleet_->Answer(id, "op", {true, "", 0, 0}).ok());
+  }
+  EXPECT_EQ(orchestrator_bus_->UnretiredRequests(), 3u);
+  idl::ActionReport acted{};
+  acted.job_id = "j1";
+  acted.request_id = "r1/j1/1";
+  acted.action_json = R"({"action": "reach"})";
+  ASSERT_TRUE(robot->Publish(acted).ok());
+  EXPECT_EQ(orchestrator_bus_->UnretiredRequests(), 2u);
+  // Another robot naming r1's request in a report of its own job retires nothing.
+  const auto other = Robot("r2");
+  idl::WorkerAnnouncement hello;
+  ASSERT_TRUE(other->Publish(hello).ok());
+  JobOrder job;
+  job.job_id = "j2";
+  ASSERT_TRUE(fleet_->Assign(job, "r2").ok());
+  acted.job_id = "j2";
+  acted.request_id = "r1/j1/2";
+  ASSERT_TRUE(other->Publish(acted).ok());
+  EXPECT_EQ(orchestrator_bus_->UnretiredRequests(), 2u);
+  // The job's result retires the rest.
+  idl::JobResult done{};
+  done.job_id = "j1";
+  done.result_json = R"({"success": true})";
+  ASSERT_TRUE(robot->Publish(done).ok());
+  EXPECT_EQ(orchestrator_bus_->UnretiredRequests(), 0u);
+  // A lost worker's too.
+  ASSERT_TRUE(other->Publish(Request("r2/j2/1", "j2")).ok());
+  ASSERT_TRUE(fleet_->Answer("r2/j2/1", "op", {true, "", 0, 0}).ok());
+  EXPECT_EQ(orchestrator_bus_->UnretiredRequests(), 1u);
+  wire_.Lose("r2");
+  EXPECT_EQ(orchestrator_bus_->UnretiredRequests(), 0u);
 }
 
 // What any participant on the domain could once send: reports for robots it is not, requests and

@@ -7,6 +7,9 @@
 // delivers its message at once, nested). Received samples pass the same checks as on the real wire
 // (idl/message_checks.h): malformed and stale ones are dropped and counted. Time stamps come from
 // the clock the wire was made with. Lose(robot_id) plays a worker's announcement losing liveliness.
+// It records the request-keyed instances it wrote and retires them as the DDS bus does
+// (idl/written_requests.h), so that tests see what the owner leaves unretired; nothing is kept for
+// a bus that joins later (there is no history).
 #pragma once
 
 #include <functional>
@@ -14,11 +17,13 @@
 #include <mutex>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include <core/clock.h>
 #include <idl/bus.h>
 #include <idl/message_checks.h>
+#include <idl/written_requests.h>
 
 namespace gf::testing {
 
@@ -79,6 +84,10 @@ class FakeBus final : public idl::Bus {
   core::Status Publish(idl::JobResult m) override { return Send(std::move(m)); }
   core::Status Publish(idl::PoseSample m) override { return Send(std::move(m)); }
 
+  void Retire(const std::string& request_id) override { (void)written_.Take(request_id); }
+  void RetireFor(const std::string& robot_id) override { (void)written_.TakeFor(robot_id); }
+  size_t UnretiredRequests() const override { return written_.size(); }
+
   // Every other bus on the wire counts as a matched reader: there is no discovery.
   int MatchedReaders(idl::Topic) const override { return 1; }
   bool WaitForReaders(idl::Topic, int, double) const override { return true; }
@@ -115,6 +124,10 @@ class FakeBus final : public idl::Bus {
     if (m.header.robot_id.empty()) m.header.robot_id = sender_;
     m.header.seq = ++next_seq_;
     m.header.stamp_ns = wire_.clock_.NowNs() + clock_skew_ns_;
+    if constexpr (std::is_same_v<T, idl::GuidanceRequest> ||
+                  std::is_same_v<T, idl::GuidanceAnswer> ||
+                  std::is_same_v<T, idl::RequestWithdrawal>)
+      written_.Add(m.request_id, m.header.robot_id, 0u);
     wire_.Deliver(*this, m);
     return core::Status::Ok();
   }
@@ -161,6 +174,7 @@ class FakeBus final : public idl::Bus {
       slots_;
   std::function<void(const std::string&)> on_lost_;
   idl::BusStats stats_;
+  idl::WrittenRequests written_;
 };
 
 inline std::unique_ptr<FakeBus> FakeWire::Join(std::string sender_id) {

@@ -156,11 +156,15 @@ core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions
 }
 
 void WorkerNode::Deliver(const std::string& request_id, Reply reply) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (outstanding_.count(request_id) == 0) return;
-  outstanding_.erase(request_id);
-  replies_[request_id] = std::move(reply);
-  changed_.notify_all();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (outstanding_.count(request_id) == 0) return;
+    outstanding_.erase(request_id);
+    replies_[request_id] = std::move(reply);
+    changed_.notify_all();
+  }
+  // Answered, so the orchestrator has the request: its history need not keep it any longer.
+  bus_->Retire(request_id);
 }
 
 void WorkerNode::PublishStatus(core::RobotState state, const std::string& phase, double used_s,
@@ -262,6 +266,7 @@ void WorkerNode::Withdraw(const std::string& request_id, const std::string& reas
   withdrawal.request_id = request_id;
   withdrawal.reason = reason;
   bus_->Publish(withdrawal);
+  bus_->Retire(request_id);  // the request and its withdrawal: still delivered, not kept
 }
 
 void WorkerNode::RunJob(const idl::JobAssignment& job) {
@@ -339,6 +344,9 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
                  result.success ? "success" : std::string(grtc::RunFailureName(result.failure)));
     publish(grtc::RunResultJson(result, scene));
   }();
+  // The job's requests are over, answered or not: none stays in the writers' history for an
+  // orchestrator that matches later (a restarted one would refuse them as not its job).
+  bus_->RetireFor(options_.robot_id);
   std::lock_guard<std::mutex> lock(mutex_);
   job_id_.clear();
   outstanding_.clear();
