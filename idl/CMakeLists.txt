@@ -17,6 +17,7 @@ add_library(gf_idl
   writer_partitions.cc
   ros2.cc
   dds_bus.cc
+  dds_robot_group.cc
   message_checks.cc
 )
 target_link_libraries(gf_idl

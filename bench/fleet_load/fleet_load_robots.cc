@@ -1,8 +1,11 @@
 // fleet-load-robots: N robots' traffic on the real wire (Cyclone DDS, loopback), for
 // bench/fleet-load. Each robot is its own DDS participant (an idl::DdsBus speaking as robot rK,
-// in its own partition, as a worker process would be) and replays recorded runs (RunTrace) in
+// in its own partition, as a worker process would be), or with --per-participant K, K robots
+// share one (idl/dds_robot_group.h: each its own writers and partition, the readers shared), and
+// replays recorded runs (RunTrace) in
 // answer to the jobs an orchestrator assigns; one thread plays every robot's clock. It stops by
 // itself after --seconds and prints what the robots did as one JSON line on stdout.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -17,6 +20,7 @@
 
 #include <CLI/CLI.hpp>
 #include <idl/dds_bus.h>
+#include <idl/dds_robot_group.h>
 
 #include "event_loop.h"
 #include "load_robot.h"
@@ -47,7 +51,11 @@ int main(int argc, char** argv) {
   uint64_t seed = 1;
   std::string published_path;
   std::string dds_config;
+  int per_participant = 1;
   app.add_option("--robots", robots, "Robots to play")->check(CLI::Range(1, 2000));
+  app.add_option("--per-participant", per_participant,
+                 "Robots behind each DDS participant (1: each its own, as worker processes are)")
+      ->check(CLI::Range(1, 2000));
   app.add_option("--first", first, "Number of the first robot (ids rFIRST, rFIRST+1, ...)")
       ->check(CLI::PositiveNumber);
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 200));
@@ -78,22 +86,29 @@ int main(int argc, char** argv) {
   gf::idl::DdsOptions options;
   options.domain_id = domain;
   options.config_file = dds_config;
-  for (int k = first; k < first + robots && !g_stop; ++k) {
-    const std::string id = "r" + std::to_string(k);
-    auto bus = gf::idl::DdsBus::Create(options, gf::idl::WireRole::kRobot, id);
-    if (!bus.ok()) {
-      std::fprintf(stderr, "fleet-load-robots: robot %s: %s\n", id.c_str(), bus.message().c_str());
+  for (int group = first; group < first + robots && !g_stop; group += per_participant) {
+    std::vector<std::string> ids;
+    for (int k = group; k < std::min(group + per_participant, first + robots); ++k)
+      ids.push_back("r" + std::to_string(k));
+    auto buses = gf::idl::CreateRobotGroup(options, ids);
+    if (!buses.ok()) {
+      std::fprintf(stderr, "fleet-load-robots: robots %s...: %s\n", ids.front().c_str(),
+                   buses.message().c_str());
       return 1;
     }
-    fleet.push_back(std::make_unique<gf::bench::LoadRobot>(
-        id, std::move(bus).value(), loop, traces.value().runs,
-        seed * 1000003ULL + static_cast<uint64_t>(k), counters));
-    if (gf::core::Status s = fleet.back()->Start(); !s.ok()) {
-      std::fprintf(stderr, "fleet-load-robots: robot %s: %s\n", id.c_str(), s.message().c_str());
-      return 1;
+    for (size_t i = 0; i < ids.size(); ++i) {
+      const int k = group + static_cast<int>(i);
+      fleet.push_back(std::make_unique<gf::bench::LoadRobot>(
+          ids[i], std::move((*buses)[i]), loop, traces.value().runs,
+          seed * 1000003ULL + static_cast<uint64_t>(k), counters));
+      if (gf::core::Status s = fleet.back()->Start(); !s.ok()) {
+        std::fprintf(stderr, "fleet-load-robots: robot %s: %s\n", ids[i].c_str(),
+                     s.message().c_str());
+        return 1;
+      }
+      if (fleet.size() % 100 == 0)
+        std::fprintf(stderr, "fleet-load-robots: %zu robots up\n", fleet.size());
     }
-    if (fleet.size() % 100 == 0)
-      std::fprintf(stderr, "fleet-load-robots: %zu robots up\n", fleet.size());
   }
   const double startup_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -111,6 +126,7 @@ int main(int argc, char** argv) {
   loop.Quit();
   nlohmann::json out = CountersJson(counters);
   out["robots"] = fleet.size();
+  out["per_participant"] = per_participant;
   out["startup_s"] = startup_s;
   out["loop_max_late_s"] = max_late_s;
   out["traces"] = traces.value().source;

@@ -3,7 +3,7 @@ add_executable(bus_peer bus_peer.cc)
 target_link_libraries(bus_peer PRIVATE gf_idl gf_warnings)
 
 gf_add_test(NAME idl_tests LABELS integration
-  SOURCES transport_test.cc
+  SOURCES transport_test.cc robot_group_test.cc
   LIBS gf_idl)
 target_compile_definitions(idl_tests PRIVATE GUIDEFLEET_BUS_PEER="$<TARGET_FILE:bus_peer>")
 add_dependencies(idl_tests bus_peer)
