@@ -267,7 +267,9 @@ void Fleet::OnResult(const idl::JobResult& m) {
     QueueChanged();
     FleetChanged();
   }
-  bus_->RetireFor(m.header.robot_id);  // the job's answers, acted on or not
+  // The job's answers, acted on or not (none of the robot's next job can be written yet: it must
+  // first be assigned, plan and ask).
+  bus_->RetireFor(m.header.robot_id);
 }
 
 void Fleet::RefuseUnannounced() {
