@@ -442,12 +442,13 @@ struct DdsBus::Impl {
     m.header.seq = ++next_seq;
     m.header.stamp_ns = core::UnixTimeNs();
     const typename Traits<T>::C c = Traits<T>::ToC(m);
+    // Recorded before it is written: its answer may come, and be retired, before dds_write returns.
+    if constexpr (kKeyedByRequest<T>)
+      written.Add(m.request_id, m.header.robot_id, static_cast<unsigned>(Index(Traits<T>::kTopic)));
     const dds_return_t rc = dds_write(writers[Index(Traits<T>::kTopic)], &c);
     if (rc < 0)
       return core::Status::Error(std::string("DDS write on ") + Traits<T>::kName + ": " +
                                  dds_strretcode(rc));
-    if constexpr (kKeyedByRequest<T>)
-      written.Add(m.request_id, m.header.robot_id, static_cast<unsigned>(Index(Traits<T>::kTopic)));
     return core::Status::Ok();
   }
 
