@@ -66,6 +66,11 @@ class Bus {
   virtual void OnWorkerLost(std::function<void(const std::string& robot_id)> handler) = 0;
 
   virtual core::Status Start() = 0;
+  // Stops delivering: once it returns no handler runs, or will (it waits for one that is
+  // running), while the bus itself, and Publish and Retire on it, stay usable until it is
+  // destroyed. For an owner whose handlers use the bus and its other members: it stops the bus
+  // before anything goes. Must not be called from a handler. Destroying a bus stops it.
+  virtual void Stop() = 0;
 
   virtual core::Status Publish(WorkerAnnouncement m) = 0;
   virtual core::Status Publish(JobAssignment m) = 0;

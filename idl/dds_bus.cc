@@ -7,7 +7,6 @@
 #include <optional>
 #include <string>
 #include <thread>
-#include <type_traits>
 #include <vector>
 
 #include <dds/dds.h>
@@ -27,13 +26,6 @@ namespace gf::idl {
 namespace {
 
 constexpr size_t kTopicCount = 10;
-
-// The topics keyed by request id (idl/guidefleet.idl): an instance per request, retired by its
-// writer (Bus::Retire).
-template <typename T>
-constexpr bool kKeyedByRequest =
-    std::is_same_v<T, GuidanceRequest> || std::is_same_v<T, GuidanceAnswer> ||
-    std::is_same_v<T, RequestWithdrawal>;
 
 size_t Index(Topic t) { return static_cast<size_t>(t); }
 
@@ -431,6 +423,13 @@ struct DdsBus::Impl {
     return status;
   }
 
+  // A writer for every topic this bus's role writes.
+  core::Status CreateWriters() {
+    return CreateWritersOfRole<WorkerAnnouncement, JobAssignment, JobCancel, RobotStatus,
+                               GuidanceRequest, GuidanceAnswer, RequestWithdrawal, ActionReport,
+                               JobResult, PoseSample>();
+  }
+
   template <typename T>
   core::Status Publish(T m) {
     if (WriterOf(Traits<T>::kTopic) != role) {
@@ -606,10 +605,7 @@ core::Result<std::unique_ptr<Bus>> DdsBus::Create(const DdsOptions& options, Wir
   impl->participant = *participant;
   std::unique_ptr<DdsBus> bus(new DdsBus(std::move(impl)));
   Impl& i = *bus->impl_;
-  const core::Status made =
-      i.CreateWritersOfRole<WorkerAnnouncement, JobAssignment, JobCancel, RobotStatus,
-                            GuidanceRequest, GuidanceAnswer, RequestWithdrawal, ActionReport,
-                            JobResult, PoseSample>();
+  const core::Status made = i.CreateWriters();
   if (!made.ok()) return made;
   return std::unique_ptr<Bus>(std::move(bus));
 }
@@ -632,10 +628,7 @@ core::Result<std::unique_ptr<Bus>> DdsBus::CreateSharing(const Bus& host, std::s
   impl->topics = h.topics;  // the host's: they belong to the participant
   impl->next_seq = MicrosSinceEpoch();
   std::unique_ptr<DdsBus> bus(new DdsBus(std::move(impl)));
-  const core::Status made =
-      bus->impl_->CreateWritersOfRole<WorkerAnnouncement, JobAssignment, JobCancel, RobotStatus,
-                                      GuidanceRequest, GuidanceAnswer, RequestWithdrawal,
-                                      ActionReport, JobResult, PoseSample>();
+  const core::Status made = bus->impl_->CreateWriters();
   if (!made.ok()) return made;
   return std::unique_ptr<Bus>(std::move(bus));
 }
@@ -646,9 +639,7 @@ DdsBus::~DdsBus() {
       if (writer > 0) dds_delete(writer);
     return;
   }
-  impl_->stopping = true;
-  if (impl_->guard != 0) dds_set_guardcondition(impl_->guard, true);
-  if (impl_->thread.joinable()) impl_->thread.join();
+  Stop();
   DeleteParticipant(impl_->participant, impl_->domain_id);  // and its topics, readers, ...
 }
 
@@ -666,6 +657,12 @@ void DdsBus::Subscribe(Handler<JobResult> h) { AddReader(*impl_, std::move(h)); 
 void DdsBus::Subscribe(Handler<PoseSample> h) { AddReader(*impl_, std::move(h)); }
 void DdsBus::OnWorkerLost(std::function<void(const std::string&)> h) {
   impl_->on_lost = std::move(h);
+}
+
+void DdsBus::Stop() {
+  impl_->stopping = true;
+  if (impl_->guard != 0) dds_set_guardcondition(impl_->guard, true);
+  if (impl_->thread.joinable()) impl_->thread.join();
 }
 
 core::Status DdsBus::Start() {

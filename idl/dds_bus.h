@@ -72,6 +72,7 @@ class DdsBus final : public Bus {
   void OnWorkerLost(std::function<void(const std::string& robot_id)> handler) override;
 
   core::Status Start() override;
+  void Stop() override;
 
   core::Status Publish(WorkerAnnouncement m) override;
   core::Status Publish(JobAssignment m) override;

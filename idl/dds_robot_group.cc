@@ -1,12 +1,14 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <string_view>
 #include <tuple>
 #include <utility>
 
 #include <spdlog/spdlog.h>
 
 #include <idl/dds_robot_group.h>
+#include <idl/wire_roles.h>
 
 namespace gf::idl {
 namespace {
@@ -74,15 +76,20 @@ class Member final : public Bus {
   void Subscribe(Handler<JobAssignment> h) override { shared_->Set(id_, std::move(h)); }
   void Subscribe(Handler<JobCancel> h) override { shared_->Set(id_, std::move(h)); }
   void Subscribe(Handler<GuidanceAnswer> h) override { shared_->Set(id_, std::move(h)); }
-  void Subscribe(Handler<WorkerAnnouncement>) override { Refuse("gf_worker_announcement"); }
-  void Subscribe(Handler<RobotStatus>) override { Refuse("gf_robot_status"); }
-  void Subscribe(Handler<GuidanceRequest>) override { Refuse("gf_guidance_request"); }
-  void Subscribe(Handler<RequestWithdrawal>) override { Refuse("gf_request_withdrawal"); }
-  void Subscribe(Handler<ActionReport>) override { Refuse("gf_action_report"); }
-  void Subscribe(Handler<JobResult>) override { Refuse("gf_job_result"); }
-  void Subscribe(Handler<PoseSample>) override { Refuse("gf_pose_sample"); }
+  void Subscribe(Handler<WorkerAnnouncement>) override {
+    Refuse(TopicName(Topic::kWorkerAnnouncement));
+  }
+  void Subscribe(Handler<RobotStatus>) override { Refuse(TopicName(Topic::kRobotStatus)); }
+  void Subscribe(Handler<GuidanceRequest>) override { Refuse(TopicName(Topic::kGuidanceRequest)); }
+  void Subscribe(Handler<RequestWithdrawal>) override {
+    Refuse(TopicName(Topic::kRequestWithdrawal));
+  }
+  void Subscribe(Handler<ActionReport>) override { Refuse(TopicName(Topic::kActionReport)); }
+  void Subscribe(Handler<JobResult>) override { Refuse(TopicName(Topic::kJobResult)); }
+  void Subscribe(Handler<PoseSample>) override { Refuse(TopicName(Topic::kPoseSample)); }
   void OnWorkerLost(std::function<void(const std::string&)>) override { Refuse("worker losses"); }
   core::Status Start() override { return core::Status::Ok(); }
+  void Stop() override { shared_->Forget(id_); }  // its handlers only: the group reads on
 
   core::Status Publish(WorkerAnnouncement m) override { return writer().Publish(std::move(m)); }
   core::Status Publish(JobAssignment m) override { return writer().Publish(std::move(m)); }
@@ -107,7 +114,7 @@ class Member final : public Bus {
 
  private:
   Bus& writer() const { return *own_; }
-  void Refuse(const char* what) const {
+  void Refuse(std::string_view what) const {
     spdlog::error(
         "robot {} of a robot group reads only what the orchestrator writes: its "
         "subscription to {} is ignored",

@@ -11,10 +11,20 @@
 #include <mutex>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include <idl/messages.h>
+
 namespace gf::idl {
+
+// The messages keyed by request id (idl/guidefleet.idl): an instance per request, which a bus
+// records here when it writes one.
+template <typename T>
+constexpr bool kKeyedByRequest =
+    std::is_same_v<T, GuidanceRequest> || std::is_same_v<T, GuidanceAnswer> ||
+    std::is_same_v<T, RequestWithdrawal>;
 
 class WrittenRequests {
  public:

@@ -36,8 +36,11 @@ core::Result<std::unique_ptr<Fleet>> Fleet::Create(std::unique_ptr<idl::Bus> bus
   return fleet;
 }
 
-// The bus goes first: its thread runs the handlers, which use the members declared after it.
-Fleet::~Fleet() { bus_.reset(); }
+// The bus stops first: its thread runs the handlers, which use the bus and the members declared
+// after it.
+Fleet::~Fleet() {
+  if (bus_) bus_->Stop();
+}
 
 void Fleet::SetExperiment(int64_t experiment_id) {
   std::lock_guard<std::mutex> lock(mutex_);

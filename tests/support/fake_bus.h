@@ -17,7 +17,6 @@
 #include <mutex>
 #include <string>
 #include <tuple>
-#include <type_traits>
 #include <vector>
 
 #include <core/clock.h>
@@ -68,6 +67,10 @@ class FakeBus final : public idl::Bus {
   void Subscribe(Handler<idl::PoseSample> h) override { Set(std::move(h)); }
   void OnWorkerLost(std::function<void(const std::string&)> h) override { on_lost_ = std::move(h); }
 
+  void Stop() override {
+    std::lock_guard<std::recursive_mutex> lock(wire_.mutex_);  // held for a whole delivery
+    started_ = false;
+  }
   core::Status Start() override {
     started_ = true;
     return core::Status::Ok();
@@ -124,10 +127,7 @@ class FakeBus final : public idl::Bus {
     if (m.header.robot_id.empty()) m.header.robot_id = sender_;
     m.header.seq = ++next_seq_;
     m.header.stamp_ns = wire_.clock_.NowNs() + clock_skew_ns_;
-    if constexpr (std::is_same_v<T, idl::GuidanceRequest> ||
-                  std::is_same_v<T, idl::GuidanceAnswer> ||
-                  std::is_same_v<T, idl::RequestWithdrawal>)
-      written_.Add(m.request_id, m.header.robot_id, 0u);
+    if constexpr (idl::kKeyedByRequest<T>) written_.Add(m.request_id, m.header.robot_id, 0u);
     wire_.Deliver(*this, m);
     return core::Status::Ok();
   }

@@ -97,11 +97,11 @@ idl::RobotStatus WithHealth(idl::RobotStatus status, const RobotHealth& health) 
 
 }  // namespace
 
-// The bus goes first: its thread runs the handlers, which use the members declared after it and so
-// destroyed before it.
+// The bus stops first: its thread runs the handlers, which use the bus and the members declared
+// after it and so destroyed before it.
 WorkerNode::~WorkerNode() {
   if (health_thread_.joinable()) health_thread_.join();
-  bus_.reset();
+  if (bus_) bus_->Stop();
 }
 
 std::string_view WorkerNode::backend() const {
