@@ -64,6 +64,10 @@ core::Result<std::unique_ptr<Database>> Database::Open(const std::filesystem::pa
          {"ALTER TABLE conditions ADD COLUMN physics TEXT NOT NULL DEFAULT 'fast'",
           "ALTER TABLE submissions ADD COLUMN physics TEXT NOT NULL DEFAULT 'fast'"}},
         {"3", "4", {"ALTER TABLE workers ADD COLUMN clock_offset_s REAL"}},
+        {"4",
+         "5",
+         {"CREATE INDEX IF NOT EXISTS submissions_queued ON submissions (id) "
+          "WHERE status = 'queued'"}},
     };
     for (const Upgrade& upgrade : upgrades) {
       if (found != upgrade.from) continue;

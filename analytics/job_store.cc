@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <cstdint>
+
 #include <analytics/job_store.h>
 
 namespace gf::analytics {
@@ -168,11 +171,13 @@ core::Status JobStore::Submit(const SubmissionRecord& r) {
        r.push_time_limit_s, r.budget_clock, Signed(r.seed), r.physics});
 }
 
-core::Result<std::vector<SubmissionRecord>> JobStore::QueuedSubmissions() {
+core::Result<std::vector<SubmissionRecord>> JobStore::QueuedSubmissions(size_t limit) {
+  if (limit == 0) return std::vector<SubmissionRecord>{};
   auto rows = db_->Query(
       "SELECT id, submitted_ns, scene_name, scene_json, guidance, planner, time_limit_s, "
       "push_time_limit_s, budget_clock, seed, physics FROM submissions WHERE status = 'queued' "
-      "ORDER BY id");
+      "ORDER BY id LIMIT ?",
+      {static_cast<int64_t>(std::min<size_t>(limit, INT64_MAX))});
   if (!rows.ok()) return rows.status();
   std::vector<SubmissionRecord> out;
   for (const Row& row : *rows) {

@@ -152,7 +152,8 @@ class JobStore {
   core::Status EndOpenMemberships(int64_t before_ns, int64_t at_ns);
 
   core::Status Submit(const SubmissionRecord& r);
-  core::Result<std::vector<SubmissionRecord>> QueuedSubmissions();
+  // The first `limit` queued submissions, oldest first.
+  core::Result<std::vector<SubmissionRecord>> QueuedSubmissions(size_t limit);
   // The submission will not run (status "refused").
   core::Status RefuseSubmission(int64_t submission_id);
   // The submission becomes `job` (added pending), in one transaction.

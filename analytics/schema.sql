@@ -136,3 +136,6 @@ CREATE TABLE IF NOT EXISTS submissions (
   status TEXT NOT NULL,           -- queued, taken, refused
   physics TEXT NOT NULL DEFAULT 'fast',  -- core::kPhysicsNames (schema 3)
   job_id TEXT);
+-- The queued submissions alone, which `serve` reads every half second: without it, each read
+-- walks every submission ever made and its scene (schema 5).
+CREATE INDEX IF NOT EXISTS submissions_queued ON submissions (id) WHERE status = 'queued';

@@ -35,6 +35,7 @@ class Dispatcher {
   void CancelAll(const std::string& reason);
 
   bool idle() const { return pending_.empty() && running_.empty(); }
+  size_t pending() const { return pending_.size(); }
   int done() const { return done_; }
   int interrupted() const { return interrupted_; }
 

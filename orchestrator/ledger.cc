@@ -220,9 +220,9 @@ core::Result<int64_t> Ledger::BeginService(const std::string& name) {
   return experiment_id_;
 }
 
-core::Status Ledger::TakeSubmissions(std::vector<JobSpec>& jobs,
-                                     std::vector<JobSettings>& settings) {
-  auto queued = store_->QueuedSubmissions();
+core::Status Ledger::TakeSubmissions(std::vector<JobSpec>& jobs, std::vector<JobSettings>& settings,
+                                     size_t limit) {
+  auto queued = store_->QueuedSubmissions(limit);
   if (!queued.ok()) return queued.status();
   for (const analytics::SubmissionRecord& submission : *queued) {
     // Submissions are written by `guidefleet submit` with known names; one that is not (an older

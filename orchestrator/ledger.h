@@ -65,9 +65,11 @@ class Ledger {
 
   // `guidefleet serve`: one experiment row for the session, and jobs taken from `submissions`.
   core::Result<int64_t> BeginService(const std::string& name);
-  // Takes every queued submission, turning each into a pending job of the service; `settings` gets
-  // what the workers need to run them.
-  core::Status TakeSubmissions(std::vector<JobSpec>& jobs, std::vector<JobSettings>& settings);
+  // Takes the first `limit` queued submissions (oldest first), turning each into a pending job of
+  // the service; `settings` gets what the workers need to run them. The others stay queued, in the
+  // database, until asked for.
+  core::Status TakeSubmissions(std::vector<JobSpec>& jobs, std::vector<JobSettings>& settings,
+                               size_t limit);
 
   analytics::JobStore& store() { return *store_; }
 

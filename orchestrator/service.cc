@@ -21,9 +21,12 @@ core::Result<ServiceReport> RunService(Fleet& fleet, Ledger& ledger, const std::
   while (!stop) {
     if (core::WallSeconds() - last_poll >= 0.5) {
       last_poll = core::WallSeconds();
+      const size_t wanted = fleet.IdleWorkers().size() + kJobsAhead;
       std::vector<JobSpec> jobs;
       std::vector<JobSettings> settings;
-      if (core::Status s = ledger.TakeSubmissions(jobs, settings); !s.ok())
+      if (core::Status s = ledger.TakeSubmissions(
+              jobs, settings, wanted > dispatcher.pending() ? wanted - dispatcher.pending() : 0);
+          !s.ok())
         spdlog::error("{}", s.message());
       for (size_t i = 0; i < jobs.size(); ++i) {
         sim::SceneParse scene = sim::ParseSceneJson(jobs[i].scene_json);

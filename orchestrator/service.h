@@ -1,7 +1,9 @@
 // RunService: `guidefleet serve`, the long-running fleet for daily use. Jobs arrive as submissions
 // in the database (`guidefleet submit`) and run, one per worker, as workers free up; the operator
 // serves their requests through the queue. Runs until `stop`; running jobs are then cancelled and
-// recorded as interrupted, and nothing recorded is lost.
+// recorded as interrupted, and nothing recorded is lost. It takes submissions as workers can use
+// them (the idle workers, and kJobsAhead more), so a backlog of any length waits in the database,
+// not in memory.
 #pragma once
 
 #include <atomic>
@@ -29,6 +31,10 @@ struct ServedJobOptions {
   double fallback_after_s = 0.0;  // > 0: with suggest, follow the suggestion after this long
   std::optional<core::ExecutionPace> execution;  // none: as submitted (fast)
 };
+
+// Jobs taken beyond the idle workers: what finishes within a poll (half a second) at a thousand
+// robots, taken before it is needed.
+inline constexpr size_t kJobsAhead = 64;
 
 core::Result<ServiceReport> RunService(Fleet& fleet, Ledger& ledger, const std::atomic<bool>& stop,
                                        const std::function<void(const std::string&)>& progress,

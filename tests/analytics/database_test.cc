@@ -33,7 +33,7 @@ TEST_F(DatabaseTest, OpeningCreatesTheSchemaInWalModeAndReopens) {
     ASSERT_TRUE(mode.ok());
     EXPECT_EQ(AsText((*mode)[0][0]), "wal");
     auto version = (*db)->Query("SELECT value FROM meta WHERE key = 'schema_version'");
-    EXPECT_EQ(AsText((*version)[0][0]), "4");
+    EXPECT_EQ(AsText((*version)[0][0]), "5");
     ASSERT_TRUE((*db)
                     ->Execute("INSERT INTO events (at_ns, kind, detail) VALUES (?, ?, ?)",
                               {int64_t{5}, std::string("test"), nullptr})
@@ -56,7 +56,7 @@ TEST_F(DatabaseTest, AnotherSchemaVersionIsRefused) {
   auto db = Database::Open(dir_ / "old.db");
   ASSERT_FALSE(db.ok());
   EXPECT_THAT(db.message(),
-              ::testing::HasSubstr("schema version 99; this guidefleet reads version 4"));
+              ::testing::HasSubstr("schema version 99; this guidefleet reads version 5"));
   EXPECT_FALSE(Database::Open("/nonexistent/dir/x.db").ok());
 }
 
@@ -86,7 +86,7 @@ TEST_F(DatabaseTest, AVersionOneFileIsUpgradedInPlaceStepByStepAndKeepsItsRows) 
   auto db = Database::Open(dir_ / "v1.db");
   ASSERT_TRUE(db.ok()) << db.message();
   auto version = (*db)->Query("SELECT value FROM meta WHERE key = 'schema_version'");
-  EXPECT_EQ(AsText((*version)[0][0]), "4");
+  EXPECT_EQ(AsText((*version)[0][0]), "5");
   auto rows = (*db)->Query("SELECT request_id, created_ns, drawn_ns FROM guidance_requests");
   ASSERT_TRUE(rows.ok()) << rows.message();
   ASSERT_EQ(rows->size(), 1u);

@@ -2,8 +2,10 @@
 // refuses, and what RunReader reads back, field by field.
 #include <filesystem>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <analytics/database.h>
 #include <analytics/job_store.h>
 #include <analytics/recorder.h>
 #include <analytics/run_reader.h>
@@ -130,7 +132,8 @@ TEST_F(StoresTest, ASubmissionBecomesAJobOnce) {
   s.budget_clock = "wall";
   s.seed = 11;
   ASSERT_TRUE((*store)->Submit(s).ok());
-  auto queued = (*store)->QueuedSubmissions();
+  EXPECT_TRUE((*store)->QueuedSubmissions(0)->empty());
+  auto queued = (*store)->QueuedSubmissions(10);
   ASSERT_TRUE(queued.ok() && queued->size() == 1);
   EXPECT_EQ((*queued)[0].scene_name, "paper-s2");
   EXPECT_EQ((*queued)[0].seed, 11u);
@@ -138,11 +141,46 @@ TEST_F(StoresTest, ASubmissionBecomesAJobOnce) {
       (*store)
           ->TakeSubmission((*queued)[0].id, {"j2", experiment, 1, 0, 0, "paper-s2", "{}", 11})
           .ok());
-  EXPECT_TRUE((*store)->QueuedSubmissions()->empty());
+  EXPECT_TRUE((*store)->QueuedSubmissions(10)->empty());
   // Taken again under a job id already used: refused, and the submission stays taken.
   EXPECT_FALSE(
       (*store)->TakeSubmission((*queued)[0].id, {"j2", experiment, 1, 0, 0, "x", "{}", 1}).ok());
   EXPECT_EQ((*store)->JobStates(experiment)->size(), 2u);
+}
+
+TEST_F(StoresTest, QueuedSubmissionsComeOldestFirstAtMostAsManyAsAskedThroughTheirIndex) {
+  auto store = JobStore::Open(db());
+  ASSERT_TRUE(store.ok());
+  const int64_t experiment = OneJob(**store);
+  SubmissionRecord s;
+  s.scene_json = "{}";
+  s.guidance = "none";
+  s.planner = "rrt";
+  s.budget_clock = "wall";
+  for (int i = 0; i < 5; ++i) {
+    s.scene_name = "s" + std::to_string(i);
+    ASSERT_TRUE((*store)->Submit(s).ok());
+  }
+  auto first = (*store)->QueuedSubmissions(2);
+  ASSERT_TRUE(first.ok()) << first.message();
+  ASSERT_EQ(first->size(), 2u);
+  EXPECT_EQ((*first)[0].scene_name, "s0");
+  EXPECT_EQ((*first)[1].scene_name, "s1");
+  ASSERT_TRUE(
+      (*store)->TakeSubmission((*first)[0].id, {"j-s0", experiment, 1, 0, 0, "s0", "{}", 0}).ok());
+  auto next = (*store)->QueuedSubmissions(3);
+  ASSERT_TRUE(next.ok());
+  ASSERT_EQ(next->size(), 3u);
+  EXPECT_EQ((*next)[0].scene_name, "s1");
+  EXPECT_EQ((*next)[2].scene_name, "s3");
+  // The read visits the queued submissions only, not every one ever made with its scene.
+  auto plan = (*Database::Open(db()))
+                  ->Query(
+                      "EXPLAIN QUERY PLAN SELECT id FROM submissions WHERE status = 'queued' "
+                      "ORDER BY id LIMIT 3");
+  ASSERT_TRUE(plan.ok()) << plan.message();
+  ASSERT_FALSE(plan->empty());
+  EXPECT_THAT(AsText(plan->back().back()), ::testing::HasSubstr("submissions_queued"));
 }
 
 }  // namespace
