@@ -245,7 +245,8 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
                             {"implausible", wire.ahead},
                             {"misattributed", wire.misattributed},
                             {"handler_errors", wire.handler_errors}}},
-                          {"refused", fleet->refusals()}};
+                          {"refused", fleet->refusals()},
+                          {"dispatcher", {{"events_waiting", fleet->events_waiting()}}}};
   };
   auto terminal = LaunchTerminal(op.terminal, op.kind == "human", std::move(options),
                                  *session->fleet, *session->fleet);

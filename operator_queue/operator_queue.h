@@ -81,6 +81,9 @@ class OperatorQueue {
 
   // Known requests: open ones, and closed ones for `kKeepClosed_ns` after they ended.
   std::optional<Request> Find(const std::string& request_id) const;
+  // Whether the request is open (pending, shown or claimed) as of the latest call that took a time,
+  // as Find says, without copying it.
+  bool IsOpen(const std::string& request_id) const { return open_.count(request_id) != 0; }
   size_t open() const;
 
   static constexpr int64_t kKeepClosed_ns = 600'000'000'000;

@@ -290,6 +290,11 @@ std::map<std::string, uint64_t> Fleet::refusals() {
   return refused_.counts();
 }
 
+size_t Fleet::events_waiting() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return events_.size();
+}
+
 std::vector<WorkerInfo> Fleet::Workers() {
   std::lock_guard<std::mutex> lock(mutex_);
   return workers_.All();
@@ -423,8 +428,7 @@ core::Status Fleet::Answer(const std::string& request_id, const std::string& ope
 
 bool Fleet::IsOpen(const std::string& request_id) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const auto r = router_.Find(request_id);
-  return r && r->open();
+  return router_.IsOpen(request_id);  // polled by thinking synthetic operators: copies nothing
 }
 
 operator_queue::QueueView Fleet::Queue(const operator_queue::QueueQuery& query) {

@@ -102,6 +102,9 @@ class Fleet : public OperatorClient, public FleetView {
   idl::BusStats bus_stats() const { return bus_->stats(); }
   // What was refused from the wire so far, by kind (orchestrator/refusals.h).
   std::map<std::string, uint64_t> refusals();
+  // Finished jobs and lost workers not yet taken by NextEvent: a number that keeps growing says
+  // the loop turning NextEvent (the dispatcher) falls behind the fleet.
+  size_t events_waiting();
 
  private:
   Fleet(analytics::FleetLog& log, const core::Clock& clock,

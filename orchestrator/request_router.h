@@ -27,6 +27,7 @@ class RequestRouter {
   std::optional<operator_queue::Request> Head(int64_t now_ns);
   operator_queue::QueueView View(int64_t now_ns, const operator_queue::QueueQuery& query);
   std::optional<operator_queue::Request> Find(const std::string& request_id) const;
+  bool IsOpen(const std::string& request_id) const { return queue_.IsOpen(request_id); }
 
   // A page drew the request (recorded the first time; not a change of the queue's order).
   void MarkDrawn(const std::string& request_id, int64_t now_ns);

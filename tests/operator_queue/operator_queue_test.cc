@@ -115,10 +115,16 @@ TEST(OperatorQueueTest, WithdrawnRequestsLeaveEveryViewWithTheirReason) {
   EXPECT_THAT(claim.message(), ::testing::HasSubstr("withdrawn: worker lost"));
   EXPECT_EQ(q.Find("a")->state, RequestState::kWithdrawn);
   EXPECT_EQ(q.Find("a")->end_reason, "worker lost");
+  EXPECT_FALSE(q.IsOpen("a"));
+  EXPECT_FALSE(q.IsOpen("b"));
+  EXPECT_TRUE(q.IsOpen("c"));
+  EXPECT_FALSE(q.IsOpen("zzz"));
   EXPECT_FALSE(q.Withdraw("zzz", "?", 6));
   EXPECT_FALSE(q.Withdraw("a", "twice", 6));
   ASSERT_TRUE(q.Claim("c", "op1", 6).ok());
+  EXPECT_TRUE(q.IsOpen("c"));  // claimed is open
   ASSERT_TRUE(q.Answer("c", "op1", 7).ok());
+  EXPECT_FALSE(q.IsOpen("c"));
   EXPECT_FALSE(q.Withdraw("c", "too late", 8));  // answered requests stay answered
   EXPECT_EQ(q.Find("c")->state, RequestState::kAnswered);
 }
@@ -133,6 +139,7 @@ TEST(OperatorQueueTest, RequestsPastTheRobotsDeadlineExpire) {
   ASSERT_TRUE(q.Claim("a", "op1", 10 * kSecond).ok());
   EXPECT_TRUE(q.TakeExpired().empty());
   EXPECT_EQ(Ids(q.Open(30 * kSecond)), std::vector<std::string>{"b"});
+  EXPECT_FALSE(q.IsOpen("a"));
   EXPECT_EQ(q.TakeExpired(), std::vector<std::string>{"a"});
   EXPECT_TRUE(q.TakeExpired().empty());  // reported once
   const auto late = q.Answer("a", "op1", 31 * kSecond);
