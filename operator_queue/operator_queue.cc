@@ -129,7 +129,9 @@ QueueView OperatorQueue::View(int64_t now_ns, const QueueQuery& query) {
     } else {
       ++view.counts.claimed;
     }
-    const bool chosen = r->claimable() ? head++ < query.head : claimed++ < query.claimed;
+    const bool chosen =
+        r->claimable() ? head++ < query.head
+                       : claimed++ < query.claimed || query.claimed_by.count(r->operator_id) != 0;
     if (chosen || r->request_id == query.include) view.requests.push_back(*r);
     if (query.arrived_since && r->arrival > *query.arrived_since)
       view.arrived.push_back(r->request_id);

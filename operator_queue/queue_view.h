@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct QueueCounts {
 struct QueueQuery {
   size_t head = 12;                           // claimable requests, the first in the policy's order
   size_t claimed = 64;                        // claimed requests, the first in the policy's order
+  std::set<std::string> claimed_by;           // and every one these operators hold
   size_t closed = 20;                         // the latest closed requests ...
   int64_t closed_window_ns = 30'000'000'000;  // ... that ended this recently
   // The ids of the open requests added after the first `arrived_since` (QueueView::arrivals of an

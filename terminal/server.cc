@@ -45,6 +45,9 @@ constexpr auto kFleetFrame = std::chrono::milliseconds(100);  // fleet-only chan
 constexpr auto kQueueFrame = std::chrono::milliseconds(25);   // queue changes, at most 40 Hz
 constexpr double kViewPoll_s = 0.05;  // how soon a page's new view (or a new page) gets its frame
 constexpr size_t kHttpHead = 50;      // claimable requests in GET /api/snapshot, unless ?head=
+// Requests being answered that a page's frames carry beyond its own operator's: the page lists the
+// first three (terminal.js, THEIRS_LISTED) and counts the rest.
+constexpr size_t kOthersClaimsShown = 3;
 constexpr size_t kMaxHttpHead = 500;
 constexpr size_t kMaxViewBytes = 1024;   // a view message is never longer
 constexpr size_t kMaxQueuedFrames = 32;  // a page that reads slower than this misses frames
@@ -119,6 +122,7 @@ struct PageState {
   std::atomic<bool> resync{false};
   // It connected, or its view changed: it gets a frame at once.
   std::atomic<bool> wants_frame{true};
+  std::string operator_id;  // whose page it is: its frames carry every request this one holds
   std::weak_ptr<PageSession> session;
 };
 
@@ -211,12 +215,15 @@ class Server final : public TerminalServer {
   void RunIo();
   // Pushes a snapshot to every page whenever the fleet's version moves past `sent`, the version
   // read before any page could connect (so no change a page has not seen can be mistaken for one
-  // it has): a queue change within kQueueFrame, a fleet-only change within kFleetFrame, a page's
-  // new view within kViewPoll_s. Each page gets its own frame (its robots, what it holds).
+  // it has): a queue change within kQueueFrame, a fleet change within kFleetFrame, a page's new
+  // view within kViewPoll_s. Each page gets its own frame (its robots, what it holds). The robots
+  // go at most every kFleetFrame: a frame between leaves them out (the page keeps its tiles), so
+  // the queue's frames stay small and the tiles are not redrawn at the queue's rate.
   void BroadcastLoop(orchestrator::FleetVersion sent);
-  // Makes one frame of `queue` for `page` and sends it (nothing reaches a page that is gone).
-  void SendFrame(PageState& page, const operator_queue::QueueView& queue,
-                 const std::string& policy);
+  // Makes one frame of `queue` for `page`, with its robots if `with_robots` (or the page must be
+  // sent everything again), and sends it (nothing reaches a page that is gone).
+  void SendFrame(PageState& page, const operator_queue::QueueView& queue, const std::string& policy,
+                 bool with_robots);
 
   orchestrator::OperatorClient& client_;
   orchestrator::FleetView& view_;
@@ -252,7 +259,9 @@ class WsSession : public PageSession, public std::enable_shared_from_this<WsSess
         server_(server),
         slot_(std::move(slot)),
         operator_id_(std::move(operator_id)),
-        watch_(watch) {}
+        watch_(watch) {
+    state_->operator_id = operator_id_;
+  }
   void Run(http::request<http::string_body> request);
   void Send(std::shared_ptr<const std::string> frame) override;
 
@@ -628,6 +637,10 @@ void Server::Accept() {
 
 void Server::Serve(tcp::socket socket) {
   auto slot = std::make_shared<ConnectionSlot>(connections_);
+  // A snapshot is written the moment it is made: with Nagle's algorithm a frame waited for the
+  // page's acknowledgement of the one before, which a browser delays by up to 40 ms.
+  beast::error_code ignored;
+  socket.set_option(tcp::no_delay(true), ignored);
   if (tls_) {
     std::make_shared<HttpSession<TlsStream>>(TlsStream(std::move(socket), *tls_), *this,
                                              std::move(slot))
@@ -663,16 +676,20 @@ void Server::Refused(const std::string& kind, const std::string& detail) {
 }
 
 void Server::SendFrame(PageState& page, const operator_queue::QueueView& queue,
-                       const std::string& policy) {
+                       const std::string& policy, bool with_robots) {
   orchestrator::RobotQuery query;
   {
     std::lock_guard<std::mutex> lock(page.mutex);
     query = page.robots;
   }
-  if (page.resync.exchange(false)) page.memory.Forget();
-  const orchestrator::RobotPage robots = view_.Page(query);
-  auto frame = std::make_shared<const std::string>(
-      JsonText(Snapshot({queue, robots, query, policy, core::UnixTimeNs()}, &page.memory)));
+  if (page.resync.exchange(false)) {
+    page.memory.Forget();
+    with_robots = true;
+  }
+  std::optional<orchestrator::RobotPage> robots;
+  if (with_robots) robots = view_.Page(query);
+  auto frame = std::make_shared<const std::string>(JsonText(Snapshot(
+      {queue, robots ? &*robots : nullptr, query, policy, core::UnixTimeNs()}, &page.memory)));
   ++frames_sent_;
   for (uint64_t seen = frame_bytes_max_.load();
        frame->size() > seen && !frame_bytes_max_.compare_exchange_weak(seen, frame->size());) {
@@ -684,10 +701,10 @@ void Server::SendFrame(PageState& page, const operator_queue::QueueView& queue,
 
 void Server::BroadcastLoop(orchestrator::FleetVersion sent) {
   using Clock = std::chrono::steady_clock;
-  Clock::time_point last = Clock::now();
+  Clock::time_point last_frame = Clock::now(), last_robots = last_frame;
+  orchestrator::FleetVersion seen = sent;  // the latest version looked at
   std::optional<uint64_t> arrivals;  // the queue's arrivals when the previous frames were made
   while (!stop_) {
-    orchestrator::FleetVersion now = view_.WaitForChange(sent, kViewPoll_s);
     std::vector<std::shared_ptr<PageState>> pages;
     {
       std::lock_guard<std::mutex> lock(pages_mutex_);
@@ -695,28 +712,46 @@ void Server::BroadcastLoop(orchestrator::FleetVersion sent) {
     }
     const bool asked = std::any_of(pages.begin(), pages.end(),
                                    [](const auto& p) { return p->wants_frame.load(); });
-    if (now == sent && !asked) continue;
-    // A queue change waits for the next queue frame, a fleet-only change for the next fleet
-    // frame; a page that asked goes at once.
-    while (!stop_ && !asked) {
-      const auto frame = now.queue != sent.queue ? kQueueFrame : kFleetFrame;
-      const auto due = last + std::chrono::duration_cast<Clock::duration>(frame);
-      if (Clock::now() >= due) break;
-      now = view_.WaitForChange(now, std::chrono::duration<double>(due - Clock::now()).count());
+    // When the next frame is due: a queue change kQueueFrame after the previous frame, a fleet
+    // change kFleetFrame after the robots last went (and never sooner than a queue change); a
+    // page that asked, at once.
+    const Clock::time_point now = Clock::now();
+    std::optional<Clock::time_point> due;
+    if (seen.queue != sent.queue) due = last_frame + kQueueFrame;
+    if (seen.fleet != sent.fleet) {
+      const Clock::time_point fleet_due =
+          std::max(last_frame + kQueueFrame, last_robots + kFleetFrame);
+      due = due ? std::min(*due, fleet_due) : fleet_due;
     }
-    sent = now;
-    last = Clock::now();
+    if (!asked && (!due || now < *due)) {
+      const double wait_s =
+          due ? std::min(kViewPoll_s, std::chrono::duration<double>(*due - now).count())
+              : kViewPoll_s;
+      seen = view_.WaitForChange(seen, wait_s);
+      continue;
+    }
+    const bool robots_due = seen.fleet != sent.fleet && now >= last_robots + kFleetFrame;
+    sent.queue = seen.queue;
+    if (robots_due) {
+      sent.fleet = seen.fleet;
+      last_robots = now;
+    }
+    last_frame = now;
     // The thread's top level: a frame that cannot be made is logged and skipped; the pages get
     // the next one.
     try {
+      // One view of the queue for every page: its head, the first few being answered, and all
+      // that these pages' operators hold.
       operator_queue::QueueQuery query;
       query.arrived_since = arrivals;
+      query.claimed = kOthersClaimsShown;
+      for (const auto& page : pages) query.claimed_by.insert(page->operator_id);
       const operator_queue::QueueView queue = client_.Queue(query);
       arrivals = queue.arrivals;
       const std::string policy = client_.policy();
       for (const auto& page : pages) {
-        page->wants_frame = false;
-        SendFrame(*page, queue, policy);
+        const bool asked_for_it = page->wants_frame.exchange(false);
+        SendFrame(*page, queue, policy, asked_for_it || robots_due);
       }
     } catch (const std::exception& e) {
       spdlog::error("terminal: a snapshot for the pages failed: {}", e.what());
@@ -744,7 +779,7 @@ std::string Server::HttpSnapshot(std::string_view target) {
   const operator_queue::QueueView queue = client_.Queue(query);
   const orchestrator::RobotPage page = view_.Page(robot_query);
   return JsonText(
-      Snapshot({queue, page, robot_query, client_.policy(), core::UnixTimeNs()}, nullptr));
+      Snapshot({queue, &page, robot_query, client_.policy(), core::UnixTimeNs()}, nullptr));
 }
 
 std::string Server::Health() {

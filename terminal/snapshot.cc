@@ -9,6 +9,9 @@ using nlohmann::json;
 
 double Ms(int64_t ns) { return static_cast<double>(ns) * 1e-6; }
 
+// PageMemory's keys: "o REQUEST" for an observation, "s ROBOT JOB" for a scene.
+constexpr char kSceneKey[] = "s ";
+
 // A document embedded as text; null when empty or unreadable.
 json Embedded(const std::string& text) {
   if (text.empty()) return nullptr;
@@ -114,15 +117,7 @@ json Snapshot(const SnapshotParts& parts, PageMemory* memory) {
               {"queue", QueueCountsJson(parts.queue.counts)},
               {"requests", json::array()},
               {"arrived", parts.queue.arrived},
-              {"closed", json::array()},
-              {"fleet", SummaryJson(parts.robots.summary)},
-              {"view",
-               {{"show", std::string(orchestrator::kRobotShowNames.Name(parts.robot_query.show))},
-                {"robot", parts.robot_query.id_contains},
-                {"first", parts.robots.first},
-                {"count", parts.robot_query.count},
-                {"matching", parts.robots.matching}}},
-              {"robots", json::array()}};
+              {"closed", json::array()}};
   for (const auto& r : parts.queue.requests) {
     json row = RequestJson(r, parts.now_ns);
     Once(row, "observation", "o " + r.request_id, r.observation_json, held, now);
@@ -136,10 +131,25 @@ json Snapshot(const SnapshotParts& parts, PageMemory* memory) {
                              {"reason", r.end_reason},
                              {"ended_ms", Ms(r.ended_ns)}});
   }
-  for (const auto& v : parts.robots.robots) {
-    json tile = RobotJson(v);
-    Once(tile, "scene", "s " + v.worker.robot_id + " " + v.worker.job_id, v.scene_json, held, now);
-    out["robots"].push_back(std::move(tile));
+  if (const orchestrator::RobotPage* robots = parts.robots; robots != nullptr) {
+    out["fleet"] = SummaryJson(robots->summary);
+    out["view"] = {
+        {"show", std::string(orchestrator::kRobotShowNames.Name(parts.robot_query.show))},
+        {"robot", parts.robot_query.id_contains},
+        {"first", robots->first},
+        {"count", parts.robot_query.count},
+        {"matching", robots->matching}};
+    out["robots"] = json::array();
+    for (const auto& v : robots->robots) {
+      json tile = RobotJson(v);
+      Once(tile, "scene", kSceneKey + v.worker.robot_id + " " + v.worker.job_id, v.scene_json, held,
+           now);
+      out["robots"].push_back(std::move(tile));
+    }
+  } else if (held != nullptr) {
+    // The page keeps its tiles, and with them their scenes.
+    for (const std::string& key : *held)
+      if (key.starts_with(kSceneKey)) now_held.insert(key);
   }
   if (memory != nullptr) memory->held_ = std::move(now_held);
   return out;

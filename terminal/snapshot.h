@@ -6,7 +6,9 @@
 // (operator_queue/queue_view.h), the fleet's summary and one page of robots (FleetView::Page).
 // What is large and does not change - a request's observation, a running job's scene - goes to a
 // page once: given the page's PageMemory, a snapshot leaves out what the page's previous snapshot
-// carried or the page already had, and the page keeps it.
+// carried or the page already had, and the page keeps it. A snapshot may also leave out the fleet's
+// part (`fleet`, `view`, `robots`: the page keeps the last it had), so that a queue that changes
+// forty times a second does not redraw the robots' tiles as often.
 #pragma once
 
 #include <cstdint>
@@ -23,8 +25,9 @@ namespace gf::terminal {
 struct SnapshotParts;
 
 // What one page holds from its previous snapshot: the observations (by request id) and scenes (by
-// robot and job) it was sent or kept. A page keeps exactly what its latest snapshot names, so
-// this is always the set the latest snapshot named. Forget() when a snapshot did not reach it.
+// robot and job) it was sent or kept. A page keeps exactly what its latest snapshot names (and the
+// scenes of the tiles it keeps when a snapshot has no robots), so this is always that set.
+// Forget() when a snapshot did not reach it.
 class PageMemory {
  public:
   void Forget() { held_.clear(); }
@@ -37,8 +40,10 @@ class PageMemory {
 
 struct SnapshotParts {
   const operator_queue::QueueView& queue;
-  const orchestrator::RobotPage& robots;
-  const orchestrator::RobotQuery& robot_query;  // what the page asked to see (echoed)
+  // The fleet's part: its summary and the page of robots `robot_query` asked for (echoed). Null:
+  // left out, the page keeps what it has.
+  const orchestrator::RobotPage* robots;
+  const orchestrator::RobotQuery& robot_query;
   const std::string& policy;
   int64_t now_ns = 0;  // wall clock (Unix epoch)
 };

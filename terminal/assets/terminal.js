@@ -28,6 +28,7 @@ const state = {
   socket: null,
   snapshot: null,
   receivedAt: 0,      // performance.now() when the snapshot arrived
+  messageAt: 0,       // performance.now() when the latest message arrived, before parsing
   focusedId: null,
   selected: null,     // object name
   target: null,       // {x, y}
@@ -44,9 +45,12 @@ const state = {
   view: { show: "all", robot: "", first: 0, count: 24 },  // what the fleet panel asks to see
   viewSent: "",             // the last view sent, as JSON
   viewTimer: null,
-  tiles: new Map(),         // robot id -> {tile, svg, drawn}: the tiles on screen
-  // When the page first showed each request, counted or listed (ms since the epoch; the latest
-  // ARRIVALS_KEPT): what bench/fleet-load reads as "shown".
+  tiles: new Map(),         // robot id -> {tile, svg, drawn, said}: the tiles on screen
+  queueKey: null,           // what the queue panel's rows say now (renderQueue)
+  fleetKey: null,           // what the fleet's summary says now (renderFleetSummary)
+  // When the page first showed each request, counted or listed (the latest ARRIVALS_KEPT): what
+  // bench/fleet-load reads as "shown". Each is [on screen, snapshot made, snapshot received], ms
+  // since the epoch (made by the orchestrator's clock, the others by the page's).
   arrivals: new Map(),
   drawnPending: [], drawnTimer: null, drawnLast: 0,
 };
@@ -97,6 +101,7 @@ function connect() {
     setTimeout(connect, 1000);
   };
   socket.onmessage = (event) => {
+    state.messageAt = performance.now();
     const message = JSON.parse(event.data);
     if (message.type === "hello") onHello(message);
     else if (message.type === "snapshot") onSnapshot(message);
@@ -142,8 +147,15 @@ function robotOf(requestId) {
 
 // ---- snapshot and focus -----------------------------------------------------------------
 
-// What the snapshot left out the page holds from before; it keeps what this snapshot names.
+// What the snapshot left out the page holds from before; it keeps what this snapshot names. A
+// snapshot without the fleet's part (sent between the fleet's frames) keeps the last one's.
 function resolveHeld(snapshot) {
+  if (!("robots" in snapshot)) {
+    const last = state.snapshot;
+    snapshot.robots = last ? last.robots : [];
+    if (last && last.view) snapshot.view = last.view;
+    if (last && last.fleet) snapshot.fleet = last.fleet;
+  }
   const observations = new Map(), scenes = new Map();
   for (const r of snapshot.requests) {
     if (!("observation" in r)) r.observation = state.observations.get(r.request_id) ?? null;
@@ -171,6 +183,7 @@ function onSnapshot(snapshot) {
   alertIfNew(snapshot);
   state.snapshot = snapshot;
   state.receivedAt = performance.now();
+  const received = performance.timeOrigin + state.messageAt;  // before it was parsed
   // A refused claim stands while another operator holds the request; once it is claimed or gone,
   // forget it, so that a request whose claim lapsed can be taken again.
   for (const id of [...state.claimRefused]) {
@@ -184,7 +197,7 @@ function onSnapshot(snapshot) {
     const at = performance.timeOrigin + performance.now();
     for (const id of [...(snapshot.arrived || []), ...snapshot.requests.map((r) => r.request_id)]) {
       if (state.arrivals.has(id)) continue;
-      state.arrivals.set(id, at);
+      state.arrivals.set(id, [at, snapshot.now_ms, received]);
       if (state.arrivals.size > ARRIVALS_KEPT) state.arrivals.delete(state.arrivals.keys().next().value);
     }
     const fresh = snapshot.requests.map((r) => r.request_id).filter((id) => !state.reported.has(id));
@@ -439,44 +452,60 @@ function listedRequests() {
   });
 }
 
+// Sets an element's text, class or style only when it differs: the page draws dozens of
+// snapshots a second, and an unchanged write still costs the browser a style pass.
+function setText(node, text) { if (node.textContent !== text) node.textContent = text; }
+function setClass(node, cls) { if (node.className !== cls) node.className = cls; }
+function setStyle(node, name, value) { if (node.style[name] !== value) node.style[name] = value; }
+
+// The queue panel: its counts and its rows, rebuilt only when what they say changed.
 function renderQueue() {
   const list = $("queue");
   const snapshot = state.snapshot;
   const requests = snapshot?.requests || [];
   const counts = snapshot?.queue || { open: requests.length, claimable: 0, claimed: 0, deferred: 0, ahead: 0 };
-  $("queue-count").textContent = counts.open ? `(${counts.open})` : "";
+  setText($("queue-count"), counts.open ? `(${counts.open})` : "");
   const parts = [];
   if (counts.claimable) parts.push(`${counts.claimable} waiting for an operator`);
   if (counts.claimed) parts.push(`${counts.claimed} being answered`);
   if (counts.deferred) parts.push(`${counts.deferred} put off`);
   if (counts.ahead) parts.push(`${counts.ahead} asking ahead`);
-  $("queue-summary").textContent = parts.join(" · ");
+  setText($("queue-summary"), parts.join(" · "));
+  // What each row says, then the rows, if that differs from what is on screen.
+  const dt = elapsed();
+  const rows = listedRequests().map((r) => {
+    const theirs = r.state === "claimed" && r.operator !== operatorName;
+    const wait = r.waiting_s + dt;
+    const left = r.time_left_s - (r.budget_runs_while_waiting ? dt : 0);
+    const notes = [[`${fmt(Math.max(0, left), 0)} s of budget left · ${r.actions_so_far} actions` +
+      (r.last_outcome ? ` · last: ${r.last_outcome}` : ""), "meta"]];
+    if (r.observation && r.observation.expected_after)
+      notes.push([`asks ahead: after ${r.observation.expected_after}`, "meta ahead"]);
+    if (r.observation && r.observation.replaces) notes.push([r.observation.replaces, "meta"]);
+    if (theirs) notes.push([`being answered by ${r.operator}`, "meta"]);
+    else if (r.deferred) notes.push(["deferred (later)", "meta"]);
+    return {
+      id: r.request_id, robot: r.robot_id, theirs, mine: r.state === "claimed" && !theirs,
+      claimable: r.state !== "claimed", cls: (r.request_id === state.focusedId ? "focused" : "") + (theirs ? " theirs" : ""),
+      wait: `waiting ${fmt(wait, 0)} s`, long: wait > 30, notes,
+    };
+  });
+  const moreTheirs = counts.claimed - rows.filter((r) => r.theirs).length - rows.filter((r) => r.mine).length;
+  const moreWaiting = counts.claimable - rows.filter((r) => r.claimable).length;
+  const key = JSON.stringify([requests.length === 0, rows, moreTheirs, moreWaiting]);
+  if (key === state.queueKey) return;
+  state.queueKey = key;
   list.replaceChildren();
   if (requests.length === 0) { html("li", "empty", "No robot is waiting.", list); return; }
-  const dt = elapsed();
-  const rows = listedRequests();
-  for (const r of rows) {
-    const theirs = r.state === "claimed" && r.operator !== operatorName;
-    const li = html("li", (r.request_id === state.focusedId ? "focused" : "") + (theirs ? " theirs" : ""), undefined, list);
-    li.dataset.id = r.request_id;
-    li.onclick = () => take(r.request_id);
+  for (const row of rows) {
+    const li = html("li", row.cls, undefined, list);
+    li.dataset.id = row.id;
+    li.onclick = () => take(row.id);
     const top = html("div", "top", undefined, li);
-    html("span", "robot", r.robot_id, top);
-    const wait = r.waiting_s + dt;
-    html("span", "wait" + (wait > 30 ? " long" : ""), `waiting ${fmt(wait, 0)} s`, top);
-    const left = r.time_left_s - (r.budget_runs_while_waiting ? dt : 0);
-    html("div", "meta", `${fmt(Math.max(0, left), 0)} s of budget left · ${r.actions_so_far} actions` +
-      (r.last_outcome ? ` · last: ${r.last_outcome}` : ""), li);
-    if (r.observation && r.observation.expected_after)
-      html("div", "meta ahead", `asks ahead: after ${r.observation.expected_after}`, li);
-    if (r.observation && r.observation.replaces) html("div", "meta", r.observation.replaces, li);
-    if (theirs) html("div", "meta", `being answered by ${r.operator}`, li);
-    else if (r.deferred) html("div", "meta", "deferred (later)", li);
+    html("span", "robot", row.robot, top);
+    html("span", "wait" + (row.long ? " long" : ""), row.wait, top);
+    for (const [text, cls] of row.notes) html("div", cls, text, li);
   }
-  const listedTheirs = rows.filter((r) => r.state === "claimed" && r.operator !== operatorName).length;
-  const mineClaimed = rows.filter((r) => r.state === "claimed" && r.operator === operatorName).length;
-  const moreTheirs = counts.claimed - listedTheirs - mineClaimed;
-  const moreWaiting = counts.claimable - rows.filter((r) => r.state !== "claimed").length;
   if (moreWaiting > 0) html("li", "more", `… and ${moreWaiting} more waiting`, list);
   if (moreTheirs > 0) html("li", "more", `… and ${moreTheirs} more being answered by others`, list);
 }
@@ -547,6 +576,10 @@ function renderFleet() {
 
 function renderFleetSummary(snapshot) {
   const f = snapshot.fleet || { robots: snapshot.robots.length, lost: 0, faulted: 0, waiting: 0, by_state: {} };
+  const v = snapshot.view || { first: 0, matching: snapshot.robots.length };
+  const key = JSON.stringify([f, v, snapshot.robots.length, state.view.show, state.view.robot]);
+  if (key === state.fleetKey) return;  // as drawn
+  state.fleetKey = key;
   $("fleet-count").textContent = f.robots ? `(${f.robots})` : "";
   const summary = $("fleet-summary");
   summary.replaceChildren();
@@ -563,7 +596,6 @@ function renderFleetSummary(snapshot) {
     b.textContent = `${b.dataset.show} (${counts[b.dataset.show] ?? 0})`;
     b.classList.toggle("active", b.dataset.show === state.view.show);
   }
-  const v = snapshot.view || { first: 0, matching: snapshot.robots.length };
   const shown = snapshot.robots.length;
   const what = state.view.show === "all" ? "" : ` ${state.view.show}`;
   const of = state.view.robot ? ` matching "${state.view.robot}"` : "";
@@ -578,7 +610,7 @@ function tileWidth() {
 function renderTiles(snapshot) {
   const fleet = $("fleet");
   const v = snapshot.view || { first: 0, matching: snapshot.robots.length };
-  fleet.style.height = `${Math.ceil(v.matching / 2) * ROW_H}px`;
+  setStyle(fleet, "height", `${Math.ceil(v.matching / 2) * ROW_H}px`);
   const waiting = {};
   for (const r of snapshot.requests) waiting[r.robot_id] = r;
   const focus = focused();
@@ -591,57 +623,71 @@ function renderTiles(snapshot) {
     if (!t) {
       const tile = html("div", "tile", undefined, fleet);
       tile.dataset.robot = robot.robot_id;
-      t = { tile, text: html("div", "", undefined, tile), svg: el("svg", { "data-robot": robot.robot_id }), foot: null, drawn: "" };
+      t = { tile, text: html("div", "", undefined, tile), svg: el("svg", { "data-robot": robot.robot_id }), foot: null, drawn: "", said: "" };
       tile.appendChild(t.svg);
       t.foot = html("div", "", undefined, tile);
       state.tiles.set(robot.robot_id, t);
     }
     const at = v.first + i;
-    t.tile.style.top = `${Math.floor(at / 2) * ROW_H}px`;
-    t.tile.style.left = at % 2 ? `${width + TILE_GAP}px` : "0px";
-    t.tile.style.width = `${width}px`;
-    t.tile.className = "tile" + (waiting[robot.robot_id] || robot.state === "waiting" ? " asking" : "") +
+    setStyle(t.tile, "top", `${Math.floor(at / 2) * ROW_H}px`);
+    setStyle(t.tile, "left", at % 2 ? `${width + TILE_GAP}px` : "0px");
+    setStyle(t.tile, "width", `${width}px`);
+    setClass(t.tile, "tile" + (waiting[robot.robot_id] || robot.state === "waiting" ? " asking" : "") +
       (focus && focus.robot_id === robot.robot_id ? " focused" : "") + (robot.alive ? "" : " lost") +
-      (robot.fault ? " faulted" : "");
+      (robot.fault ? " faulted" : ""));
     // While it waits, a robot reports nothing: its time used comes from its request.
     const request = waiting[robot.robot_id];
     const usedS = request && request.budget_runs_while_waiting
       ? robot.budget_s - (request.time_left_s - dt) : robot.used_s;
-    t.text.replaceChildren();
-    html("span", "name", robot.robot_id + (robot.backend && robot.backend !== "sim" ? ` (${robot.backend})` : ""), t.text);
-    html("span", "state", robot.alive ? (robot.state + (robot.phase ? ": " + robot.phase : "")) : "lost", t.text);
-    // A real robot's fault (stale motion capture, emergency stop): what the operator must fix.
-    if (robot.fault) html("div", "fault", robot.fault, t.text);
-    t.foot.replaceChildren();
-    const bar = html("div", "bar", undefined, t.foot);
-    const used = robot.budget_s > 0 ? Math.min(1, usedS / robot.budget_s) : 0;
-    html("div", "", undefined, bar).style.width = `${fmt(100 * used, 1)}%`;
-    html("div", "meta", `${fmt(usedS, 0)} / ${fmt(robot.budget_s, 0)} s used · ${robot.actions} actions`, t.foot);
-    const last = robot.last_action;
-    if (last) {
-      const outcome = last.outcome || "";
-      const what = last.object ? `${last.object} → (${fmt(last.x)}, ${fmt(last.y)})` : "reach";
-      // A reach has no outcome of its own: the run's result says how it ended.
-      html("div", "meta " + (outcome === "succeeded" ? "outcome-succeeded" : outcome ? "outcome-failed" : ""),
-        `last: ${what}` + (outcome ? `: ${outcome}` : ""), t.foot);
+    // The words are rewritten only when what they say changed (the time used, in whole seconds).
+    const said = JSON.stringify([robot.robot_id, robot.backend, robot.alive, robot.state, robot.phase,
+      robot.fault, fmt(usedS, 0), robot.budget_s, robot.actions, robot.last_action]);
+    if (said !== t.said) {
+      t.said = said;
+      sayTile(t, robot, usedS);
     }
-    // The picture is redrawn only when what it shows changed.
-    const svgWidth = width - 14;
-    const drawn = JSON.stringify([robot.job_id, robot.pose ? robot.pose.at_ms : 0, !!robot.scene, svgWidth]);
-    if (drawn === t.drawn) return;
-    t.drawn = drawn;
-    if (!robot.scene) { t.svg.replaceChildren(); return; }
-    const poses = {};
-    if (robot.pose) robot.scene.objects.forEach((o, k) => {
-      const xy = robot.pose.objects[k];
-      if (xy) poses[o.name] = { x: xy[0], y: xy[1], yaw: o.yaw };
-    });
-    drawScene(t.svg, robot.scene, poses, robot.pose ? robot.pose.robot : robot.scene.robot,
-      { small: true, width: svgWidth, height: 150 });
+    drawTile(t, robot, width - 14);
   });
   for (const [id, t] of state.tiles) {
     if (!keep.has(id)) { t.tile.remove(); state.tiles.delete(id); }
   }
+}
+
+// A tile's words: the robot, its state, its fault, its time used and its latest action.
+function sayTile(t, robot, usedS) {
+  t.text.replaceChildren();
+  html("span", "name", robot.robot_id + (robot.backend && robot.backend !== "sim" ? ` (${robot.backend})` : ""), t.text);
+  html("span", "state", robot.alive ? (robot.state + (robot.phase ? ": " + robot.phase : "")) : "lost", t.text);
+  // A real robot's fault (stale motion capture, emergency stop): what the operator must fix.
+  if (robot.fault) html("div", "fault", robot.fault, t.text);
+  t.foot.replaceChildren();
+  const bar = html("div", "bar", undefined, t.foot);
+  const used = robot.budget_s > 0 ? Math.min(1, usedS / robot.budget_s) : 0;
+  html("div", "", undefined, bar).style.width = `${fmt(100 * used, 1)}%`;
+  html("div", "meta", `${fmt(usedS, 0)} / ${fmt(robot.budget_s, 0)} s used · ${robot.actions} actions`, t.foot);
+  const last = robot.last_action;
+  if (last) {
+    const outcome = last.outcome || "";
+    const what = last.object ? `${last.object} → (${fmt(last.x)}, ${fmt(last.y)})` : "reach";
+    // A reach has no outcome of its own: the run's result says how it ended.
+    html("div", "meta " + (outcome === "succeeded" ? "outcome-succeeded" : outcome ? "outcome-failed" : ""),
+      `last: ${what}` + (outcome ? `: ${outcome}` : ""), t.foot);
+  }
+}
+
+// A tile's picture, redrawn only when what it shows changed.
+function drawTile(t, robot, svgWidth) {
+  const drawn = JSON.stringify([robot.job_id, robot.pose ? robot.pose.at_ms : 0, !!robot.scene, svgWidth]);
+  if (drawn === t.drawn) return;
+  t.drawn = drawn;
+  if (!robot.scene) { t.svg.replaceChildren(); return; }
+  const poses = {};
+  if (robot.pose) robot.scene.objects.forEach((o, k) => {
+    const xy = robot.pose.objects[k];
+    if (xy) poses[o.name] = { x: xy[0], y: xy[1], yaw: o.yaw };
+  });
+  drawScene(t.svg, robot.scene, poses, robot.pose ? robot.pose.robot : robot.scene.robot,
+    { small: true, width: svgWidth, height: 150 });
 }
 
 // Asks for the robots the fleet list shows now (after the scroll settles, or at once).

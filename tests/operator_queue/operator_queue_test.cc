@@ -296,6 +296,13 @@ TEST(OperatorQueueViewTest, CountsEverythingAndSelectsABoundedPartInServiceOrder
   EXPECT_THAT(v.arrived, ::testing::ElementsAre("q198", "q199"));
   ASSERT_EQ(v.closed.size(), 1u);
   EXPECT_EQ(v.closed[0].request_id, "q101");
+  // Every request the named operators hold comes too, beyond the first `claimed`.
+  ASSERT_TRUE(q.Claim("q180", "alice", t + 3).ok());
+  query.claimed = 1;
+  query.claimed_by = {"alice"};
+  query.include.clear();
+  EXPECT_THAT(Ids(q.View(300 * kSecond, query).requests),
+              ::testing::ElementsAre("q102", "q106", "q107", "q108", "q180"));
 }
 
 }  // namespace

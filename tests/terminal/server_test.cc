@@ -159,6 +159,45 @@ TEST_F(TerminalServerTest, PagesGetSnapshotsPushedAndRepliesToCommands) {
   ws.Close();
 }
 
+// The queue's frames go without the robots; the robots go when the fleet changes, at the fleet's
+// rate, even while the queue keeps changing.
+TEST_F(TerminalServerTest, AQueueChangeAloneSendsTheQueueAndAFleetChangeSendsTheRobots) {
+  orchestrator::RobotView robot;
+  robot.worker.robot_id = "r1";
+  robot.worker.alive = true;
+  fleet.SetRobots({robot});
+  BoundedWebSocket ws;
+  ASSERT_TRUE(ws.Connect(server->port(), "/ws", 10.0, kAliceUpgrade));
+  ASSERT_TRUE(ws.Read().has_value());  // hello
+  const auto first = ws.Read();
+  ASSERT_TRUE(first.has_value());
+  ASSERT_EQ((*first)["robots"].size(), 1u) << "a page's first frame carries its robots";
+  // The queue alone changes: a frame with the new request and without the robots.
+  fleet.AddRequest(MakeRequest("b", "r2", 2));
+  std::optional<json> queued;
+  for (int i = 0; i < 20 && !queued; ++i) {
+    const auto m = ws.Read(5.0);
+    if (!m) break;
+    if ((*m)["type"] == "snapshot" && (*m)["requests"].size() == 2) queued = m;
+  }
+  ASSERT_TRUE(queued.has_value()) << "the new request was never pushed";
+  EXPECT_FALSE(queued->contains("robots"));
+  EXPECT_FALSE(queued->contains("fleet"));
+  // The fleet changes while requests keep coming: the robots still go.
+  robot.worker.actions = 3;
+  fleet.SetRobots({robot});
+  bool robots_came = false;
+  for (int i = 0; i < 40 && !robots_came; ++i) {
+    fleet.AddRequest(MakeRequest("c" + std::to_string(i), "r3", 3 + i));
+    const auto m = ws.Read(5.0);
+    if (!m) break;
+    robots_came =
+        m->contains("robots") && (*m)["robots"].size() == 1 && (*m)["robots"][0]["actions"] == 3;
+  }
+  EXPECT_TRUE(robots_came) << "the fleet's change never reached the page";
+  ws.Close();
+}
+
 // The race behind an old intermittent hang: a change made after a page's first snapshot but
 // before the broadcaster thread first ran was never pushed. A server started and connected to at
 // once, with the change made at once, must still push it; repeated to give the race its chances.

@@ -29,7 +29,7 @@ json Snap(const std::vector<operator_queue::Request>& open,
   page.robots = robots;
   page.matching = robots.size();
   const orchestrator::RobotQuery query;
-  return Snapshot({queue, page, query, policy, now_ns}, memory);
+  return Snapshot({queue, &page, query, policy, now_ns}, memory);
 }
 
 TEST(SnapshotTest, ListsRequestsInTheGivenOrderWithLiveTimes) {
@@ -119,6 +119,36 @@ TEST(SnapshotTest, APageGetsEachObservationAndSceneOnceWhileItHoldsThem) {
   EXPECT_TRUE(s["requests"][0]["observation"].is_object());
 }
 
+// Between the fleet's frames a snapshot carries the queue alone; the page keeps its tiles and
+// their scenes, so the next frame with robots does not send the scenes again.
+TEST(SnapshotTest, ASnapshotWithoutTheFleetLeavesItOutAndThePageKeepsItsScenes) {
+  const operator_queue::Request a = MakeRequest("a", "r1", 1 * kSecond);
+  orchestrator::RobotView tile;
+  tile.worker.robot_id = "r1";
+  tile.worker.alive = true;
+  tile.worker.job_id = "j1";
+  tile.scene_json = R"({"name": "paper-s1"})";
+  PageMemory page;
+  json s = Snap({a}, {}, {tile}, "fifo", 2 * kSecond, &page);
+  EXPECT_EQ(s["robots"][0]["scene"]["name"], "paper-s1");
+  operator_queue::QueueView queue;
+  queue.requests = {a};
+  const orchestrator::RobotQuery query;
+  s = Snapshot({queue, nullptr, query, "fifo", 3 * kSecond}, &page);
+  EXPECT_FALSE(s.contains("robots"));
+  EXPECT_FALSE(s.contains("fleet"));
+  EXPECT_FALSE(s.contains("view"));
+  EXPECT_EQ(s["requests"].size(), 1u);
+  EXPECT_FALSE(s["requests"][0].contains("observation"));  // still held
+  EXPECT_EQ(page.size(), 2u);                              // the observation and the scene
+  s = Snap({a}, {}, {tile}, "fifo", 4 * kSecond, &page);
+  EXPECT_FALSE(s["robots"][0].contains("scene"));  // kept with the tile
+  // Without memory, nothing is left out but the fleet's part itself.
+  s = Snapshot({queue, nullptr, query, "fifo", 5 * kSecond}, nullptr);
+  EXPECT_FALSE(s.contains("robots"));
+  EXPECT_TRUE(s["requests"][0]["observation"].is_object());
+}
+
 TEST(SnapshotTest, CarriesTheQueuesCountsArrivalsAndTheFleetsSummary) {
   operator_queue::QueueView queue;
   queue.counts = {.open = 300, .claimable = 250, .claimed = 50, .deferred = 2, .ahead = 7};
@@ -134,7 +164,7 @@ TEST(SnapshotTest, CarriesTheQueuesCountsArrivalsAndTheFleetsSummary) {
   orchestrator::RobotQuery query;
   query.show = orchestrator::RobotShow::kWaiting;
   query.first = 24;
-  const json s = Snapshot({queue, page, query, "fifo", 0}, nullptr);
+  const json s = Snapshot({queue, &page, query, "fifo", 0}, nullptr);
   EXPECT_EQ(s["queue"]["open"], 300);
   EXPECT_EQ(s["queue"]["claimed"], 50);
   EXPECT_EQ(s["arrived"], json::parse(R"(["x", "y"])"));
