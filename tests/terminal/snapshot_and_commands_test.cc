@@ -87,15 +87,21 @@ TEST(SnapshotTest, RobotsCarryTheirSceneAndLatestPoses) {
   EXPECT_TRUE(s["robots"][1]["scene"].is_null());
 }
 
-// What is large and unchanging goes to a page once; what its previous frame did not name, again.
-TEST(SnapshotTest, APageGetsEachObservationAndSceneOnceWhileItHoldsThem) {
-  const operator_queue::Request a = MakeRequest("a", "r1", 1 * kSecond);
-  const operator_queue::Request b = MakeRequest("b", "r2", 2 * kSecond);
+// Robot r1's tile while it runs job j1 on paper-s1.
+orchestrator::RobotView RunningTile() {
   orchestrator::RobotView tile;
   tile.worker.robot_id = "r1";
   tile.worker.alive = true;
   tile.worker.job_id = "j1";
   tile.scene_json = R"({"name": "paper-s1"})";
+  return tile;
+}
+
+// What is large and unchanging goes to a page once; what its previous frame did not name, again.
+TEST(SnapshotTest, APageGetsEachObservationAndSceneOnceWhileItHoldsThem) {
+  const operator_queue::Request a = MakeRequest("a", "r1", 1 * kSecond);
+  const operator_queue::Request b = MakeRequest("b", "r2", 2 * kSecond);
+  orchestrator::RobotView tile = RunningTile();
   PageMemory page;
   json s = Snap({a}, {}, {tile}, "fifo", 3 * kSecond, &page);
   EXPECT_EQ(s["requests"][0]["observation"]["scene"]["name"], "s");
@@ -123,11 +129,7 @@ TEST(SnapshotTest, APageGetsEachObservationAndSceneOnceWhileItHoldsThem) {
 // their scenes, so the next frame with robots does not send the scenes again.
 TEST(SnapshotTest, ASnapshotWithoutTheFleetLeavesItOutAndThePageKeepsItsScenes) {
   const operator_queue::Request a = MakeRequest("a", "r1", 1 * kSecond);
-  orchestrator::RobotView tile;
-  tile.worker.robot_id = "r1";
-  tile.worker.alive = true;
-  tile.worker.job_id = "j1";
-  tile.scene_json = R"({"name": "paper-s1"})";
+  const orchestrator::RobotView tile = RunningTile();
   PageMemory page;
   json s = Snap({a}, {}, {tile}, "fifo", 2 * kSecond, &page);
   EXPECT_EQ(s["robots"][0]["scene"]["name"], "paper-s1");
