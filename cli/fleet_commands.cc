@@ -20,6 +20,7 @@
 #include <cli/report_source.h>
 #include <cli/stop_signal.h>
 #include <cli/terminal_launch.h>
+#include <core/heap_usage.h>
 #include <core/statistics.h>
 #include <hardware/ros_access.h>
 #include <operator_queue/policy.h>
@@ -233,6 +234,7 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
   options.health = [recorder = session->recorder.get(), fleet = session->fleet.get()] {
     const analytics::Recorder::Backlog backlog = recorder->TakeBacklog();
     const idl::BusStats wire = fleet->bus_stats();
+    const core::HeapUsage heap = core::ReadHeapUsage();
     return nlohmann::json{{"recorder",
                            {{"committed", recorder->committed()},
                             {"failures", recorder->failures()},
@@ -246,7 +248,11 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
                             {"misattributed", wire.misattributed},
                             {"handler_errors", wire.handler_errors}}},
                           {"refused", fleet->refusals()},
-                          {"dispatcher", {{"events_waiting", fleet->events_waiting()}}}};
+                          {"dispatcher", {{"events_waiting", fleet->events_waiting()}}},
+                          {"heap",
+                           {{"in_use_bytes", heap.in_use_bytes},
+                            {"free_held_bytes", heap.free_held_bytes},
+                            {"from_system_bytes", heap.from_system_bytes}}}};
   };
   auto terminal = LaunchTerminal(op.terminal, op.kind == "human", std::move(options),
                                  *session->fleet, *session->fleet);

@@ -7,6 +7,7 @@ add_library(gf_core
   clock.cc
   format.cc
   geometry2d.cc
+  heap_usage.cc
   high_level_action.cc
   pose2.cc
   random.cc
