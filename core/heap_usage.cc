@@ -13,6 +13,4 @@ HeapUsage ReadHeapUsage() {
   return u;
 }
 
-void ReturnFreedHeap() { malloc_trim(0); }
-
 }  // namespace gf::core

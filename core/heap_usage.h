@@ -17,9 +17,4 @@ struct HeapUsage {
 // Takes each arena's lock in turn: for a health report every few seconds, not a hot loop.
 HeapUsage ReadHeapUsage();
 
-// Gives the pages of freed memory back to the system, in every arena (glibc's malloc_trim): what
-// a process that runs for days calls now and then, since glibc returns freed memory only from the
-// top of its main heap by itself. Takes each arena's lock in turn; a few milliseconds.
-void ReturnFreedHeap();
-
 }  // namespace gf::core

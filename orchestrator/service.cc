@@ -2,7 +2,6 @@
 #include <spdlog/spdlog.h>
 
 #include <core/clock.h>
-#include <core/heap_usage.h>
 #include <orchestrator/dispatcher.h>
 #include <orchestrator/service.h>
 #include <sim/scene_json.h>
@@ -18,14 +17,8 @@ core::Result<ServiceReport> RunService(Fleet& fleet, Ledger& ledger, const std::
   ServiceReport report;
   report.experiment_id = *id;
   Dispatcher dispatcher(fleet, ledger, /*rerun_on_loss=*/true, progress);
-  double last_poll = 0.0, last_trim = core::WallSeconds();
+  double last_poll = 0.0;
   while (!stop) {
-    // A service runs for days: the freed heap of its many threads' arenas goes back to the system
-    // once a minute instead of staying held (at 1000 robots it grew by MiBs a minute).
-    if (core::WallSeconds() - last_trim >= 60.0) {
-      last_trim = core::WallSeconds();
-      core::ReturnFreedHeap();
-    }
     if (core::WallSeconds() - last_poll >= 0.5) {
       last_poll = core::WallSeconds();
       const size_t wanted = fleet.IdleWorkers().size() + kJobsAhead;
