@@ -250,7 +250,8 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
                           {"refused", fleet->refusals()},
                           {"dispatcher", {{"events_waiting", fleet->events_waiting()}}},
                           {"heap",
-                           {{"in_use_bytes", heap.in_use_bytes},
+                           {{"allocator", heap.allocator},
+                            {"in_use_bytes", heap.in_use_bytes},
                             {"free_held_bytes", heap.free_held_bytes},
                             {"from_system_bytes", heap.from_system_bytes}}}};
   };

@@ -10,3 +10,9 @@ pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
 if(GUIDEFLEET_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
+# jemalloc, the allocator of the guidefleet executable: at 1000 robots glibc's per-thread arenas
+# kept growing with memory freed in pieces (docs/benchmarks.md, "Where the time and the memory
+# went"). Not under a sanitizer, whose allocator replaces every other.
+if(NOT GUIDEFLEET_SANITIZE AND NOT GUIDEFLEET_FUZZ)
+  pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
+endif()

@@ -1,20 +1,25 @@
 // HeapUsage: what the process's allocator holds, for health reports - to tell memory in use
 // (which grows with what the program keeps) from memory freed but held (which grows with
-// fragmentation across glibc's arenas). Read from glibc's mallinfo2 over every arena; under a
-// sanitizer, whose allocator replaces glibc's, it reports glibc's idle arenas only.
+// fragmentation). The allocator is found at run time: jemalloc when the process has it (linked,
+// as `guidefleet` is in a normal build, or preloaded), read through its statistics (mallctl);
+// otherwise glibc's, read from mallinfo2 over every arena. Under a sanitizer, whose allocator
+// replaces both, it reports glibc's idle arenas only.
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 namespace gf::core {
 
 struct HeapUsage {
-  size_t in_use_bytes = 0;       // allocated and not freed (arenas and mmapped blocks)
-  size_t free_held_bytes = 0;    // freed, but still held from the system by the arenas
-  size_t from_system_bytes = 0;  // what the arenas and mmapped blocks took from the system
+  std::string allocator;         // "jemalloc" or "glibc"
+  size_t in_use_bytes = 0;       // allocated and not freed
+  size_t free_held_bytes = 0;    // freed, but still held from the system (resident)
+  size_t from_system_bytes = 0;  // what the allocator holds resident from the system
 };
 
-// Takes each arena's lock in turn: for a health report every few seconds, not a hot loop.
+// Takes the allocator's locks (each arena's in turn): for a health report every few seconds, not
+// a hot loop.
 HeapUsage ReadHeapUsage();
 
 }  // namespace gf::core

@@ -12,6 +12,7 @@ packages=(
   libompl-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   cyclonedds-dev cyclonedds-tools
   libsqlite3-dev sqlite3
+  libjemalloc-dev
   libssl-dev
   libspdlog-dev nlohmann-json3-dev libcli11-dev libtomlplusplus-dev
   librsvg2-dev fonts-dejavu-core

@@ -1,4 +1,5 @@
-// HeapUsage reads the real allocator: what is allocated counts as in use until it is freed.
+// HeapUsage reads the real allocator: what is allocated counts as in use until it is freed. Built
+// twice: on glibc's allocator (core_tests) and on jemalloc (heap_usage_jemalloc_tests).
 #include <memory>
 #include <vector>
 
@@ -8,6 +9,10 @@
 
 namespace gf::core {
 namespace {
+
+#ifndef GF_EXPECTED_ALLOCATOR
+#define GF_EXPECTED_ALLOCATOR "glibc"
+#endif
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define GF_OTHER_ALLOCATOR 1
@@ -23,10 +28,12 @@ TEST(HeapUsageTest, WhatIsAllocatedIsInUseUntilFreed) {
 #endif
   constexpr size_t kBlocks = 8192, kBlockBytes = 4096;  // 32 MiB in blocks the arenas serve
   const HeapUsage before = ReadHeapUsage();
+  EXPECT_EQ(before.allocator, GF_EXPECTED_ALLOCATOR);
   auto blocks = std::make_unique<std::vector<std::unique_ptr<char[]>>>();
   for (size_t i = 0; i < kBlocks; ++i) blocks->push_back(std::make_unique<char[]>(kBlockBytes));
   const HeapUsage held = ReadHeapUsage();
-  EXPECT_GE(held.in_use_bytes, before.in_use_bytes + kBlocks * kBlockBytes);
+  // Within 1%: an allocator's per-thread cache may have served a few blocks it counted before.
+  EXPECT_GE(held.in_use_bytes, before.in_use_bytes + kBlocks * kBlockBytes * 99 / 100);
   EXPECT_GE(held.from_system_bytes, held.in_use_bytes);
   blocks.reset();
   const HeapUsage after = ReadHeapUsage();
