@@ -394,6 +394,14 @@ Difference RateDiff(const std::vector<const Run*>& a, const std::vector<const Ru
   return {"success_rate", pa, pb, pa - pb, core::ProportionDifferenceInterval(sa, na, sb, nb)};
 }
 
+std::vector<const Run*> WithTimeSplit(const std::vector<const Run*>& runs) {
+  std::vector<const Run*> split;
+  for (const Run* r : runs) {
+    if (r->has_time_split) split.push_back(r);
+  }
+  return split;
+}
+
 core::Result<Comparison> Compare(const std::vector<Run>& runs, const std::string& a_name,
                                  const std::string& b_name) {
   std::vector<const Run*> a, b;
@@ -415,6 +423,18 @@ core::Result<Comparison> Compare(const std::vector<Run>& runs, const std::string
       Diff("idle_s", Column(a, &Run::idle_s), Column(b, &Run::idle_s)),
       Diff("actions_proposed", Column(a, &Run::proposed), Column(b, &Run::proposed)),
       Diff("actions_successful", Column(a, &Run::successful), Column(b, &Run::successful))};
+  // Where the robots' time went, over the runs whose records split it (both sides need some): the
+  // paper's idle time (waiting while the operator served others) and the idle time with nothing
+  // to compute (docs/metrics.md).
+  const std::vector<const Run*> split_a = WithTimeSplit(a), split_b = WithTimeSplit(b);
+  if (!split_a.empty() && !split_b.empty()) {
+    c.overall.push_back(Diff("paper_idle_s", Column(split_a, &Run::paper_idle_s),
+                             Column(split_b, &Run::paper_idle_s)));
+    c.overall.push_back(
+        Diff("no_work_s", Column(split_a, &Run::no_work_s), Column(split_b, &Run::no_work_s)));
+    c.overall.push_back(Diff("speculating_s", Column(split_a, &Run::speculating_s),
+                             Column(split_b, &Run::speculating_s)));
+  }
   std::map<std::string, std::pair<std::vector<const Run*>, std::vector<const Run*>>> scenes;
   for (const Run* r : a) scenes[r->scene].first.push_back(r);
   for (const Run* r : b) scenes[r->scene].second.push_back(r);

@@ -280,6 +280,42 @@ TEST_F(ReportTest, CompareGivesDifferencesWithIntervals) {
   EXPECT_NEAR(overall[2]["ci95"][1].get<double>(), -20.0 + 4.303 * 7.0711, 1e-2);
   ASSERT_EQ(j["comparison"]["scenes"].size(), 2u);
   EXPECT_TRUE(j["comparison"]["scenes"][0]["planning_s"]["ci95"][0].is_null());
+  EXPECT_EQ(overall.size(), 6u);  // no record here splits its time: no idle rows
+}
+
+// Where both sides' records split their time, the comparison has the paper's idle time and the
+// idle time with nothing to compute.
+TEST_F(ReportTest, CompareGivesThePapersIdleTimeWhereTheRecordsSplitTheTime) {
+  const auto split = [this](const char* job, double paper_idle_s, double idle_s) {
+    Exec("UPDATE job_results SET result_json = ? WHERE job_id = ?",
+         {nlohmann::json{{"time_split",
+                          {{"planning_s", 20},
+                           {"executing_s", 2},
+                           {"waiting_s", 6},
+                           {"speculating_s", 0},
+                           {"idle_s", idle_s},
+                           {"paper_idle_s", paper_idle_s},
+                           {"operator_s", 3}}}}
+              .dump(),
+          std::string(job)});
+  };
+  split("j1", 3, 1);
+  split("j2", 5, 2);
+  split("j3", 0, 0);
+  split("j4", 0, 1);
+  ReportQuery q;
+  q.compare_a = "parallel";
+  q.compare_b = "individual";
+  const nlohmann::ordered_json j = ReportJson(Build(q));
+  const auto& overall = j["comparison"]["overall"];
+  ASSERT_EQ(overall.size(), 9u);
+  EXPECT_EQ(overall[6]["metric"], "paper_idle_s");
+  EXPECT_NEAR(overall[6]["a"].get<double>(), 4.0, kMs);
+  EXPECT_NEAR(overall[6]["b"].get<double>(), 0.0, kMs);
+  EXPECT_NEAR(overall[6]["difference"].get<double>(), 4.0, kMs);
+  EXPECT_EQ(overall[7]["metric"], "no_work_s");
+  EXPECT_NEAR(overall[7]["difference"].get<double>(), 1.0, kMs);
+  EXPECT_EQ(overall[8]["metric"], "speculating_s");
 }
 
 TEST_F(ReportTest, FiltersAndReadableRefusals) {
