@@ -118,14 +118,37 @@ TEST(SyntheticOperatorTest, AfterAFailureAnotherTargetOrObject) {
   Observation obs = Observe(scene);
   const Decision first = op.Next(obs);
   obs.last_outcome = core::ActionOutcome::kApproachFailed;
+  obs.actions_so_far = 1;
   const Decision second = op.Next(obs);
   ASSERT_FALSE(second.action.is_reach());
   EXPECT_TRUE(second.action.object != first.action.object ||
               (second.action.target - first.action.target).norm() >= 0.05);
   // Two failures on o2: it moves on to the next blocker, o1.
+  obs.actions_so_far = 2;
   const Decision third = op.Next(obs);
   ASSERT_FALSE(third.action.is_reach());
   EXPECT_EQ(third.action.object, 1u);
+}
+
+// One operator serves a robot's runs one after another (the fleet keeps one per robot): a new
+// run's first request forgets the failures of the runs before.
+TEST(SyntheticOperatorTest, ANewRunForgetsTheFailuresOfTheRunsBefore) {
+  const core::Scene scene =
+      testing::Cylinders({{1.70, 0.0}, {1.60, -0.04}, {1.45, -0.10}, {1.45, 0.15}});
+  SyntheticOperator op(5);
+  Observation obs = Observe(scene);
+  const Decision first = op.Next(obs);
+  ASSERT_FALSE(first.action.is_reach());
+  EXPECT_EQ(first.action.object, 2u);
+  obs.last_outcome = core::ActionOutcome::kApproachFailed;
+  obs.actions_so_far = 1;
+  (void)op.Next(obs);
+  obs.actions_so_far = 2;
+  EXPECT_EQ(op.Next(obs).action.object, 1u);  // o2 failed twice: the next blocker
+  const Decision next_run = op.Next(Observe(scene));
+  ASSERT_FALSE(next_run.action.is_reach());
+  EXPECT_EQ(next_run.action.object, 2u);
+  EXPECT_LT((next_run.action.target - first.action.target).norm(), 1e-9);
 }
 
 TEST(SyntheticOperatorTest, DecisionTimesMatchThePaperCalibration) {

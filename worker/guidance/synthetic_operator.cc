@@ -114,6 +114,14 @@ Decision SyntheticOperator::Decide(const Observation& obs, double time) {
   // Learn from the previous action's outcome: the observation says which push it was (with
   // look-ahead requests, the last one this operator decided may be a later one); older
   // observations do not, and then it is the last one decided.
+  // A run's first request (no action done yet) starts afresh: what failed in the robot's earlier
+  // runs, on other scenes, says nothing about this one.
+  if (obs.actions_so_far == 0) {
+    failures_.clear();
+    failed_targets_.clear();
+    last_object_.reset();
+    last_target_.reset();
+  }
   std::optional<core::HighLevelAction> previous = obs.last_action;
   if (!previous && last_object_ && last_target_)
     previous = core::HighLevelAction::Push(*last_object_, *last_target_);

@@ -8,7 +8,8 @@
 // the object `clearance_m` clear of the corridor, touching nothing, wholly on the shelf; the
 // shortest such push wins. After a failed action, the next best target for that object (targets
 // within 5 cm of a failed one are not proposed again); after `tries_per_object` failures, the next
-// blocker; when every blocker has failed that often, reach. And like a person watching the
+// blocker; when every blocker has failed that often, reach. A run's first request (no action done
+// yet) forgets the failures of the robot's earlier runs. And like a person watching the
 // robot's clock, reach once less than `reach_budget_fraction` of the run's budget would be left
 // after deciding, cleared or not: the reach planner pushes through what remains, and a run still
 // clearing when its time runs out has certainly failed. The budget is the time left it saw at the
