@@ -349,8 +349,13 @@ int RunExperiment(const RunArgs& args) {
              experiment->name, report->done, report->jobs, report->wall_s, report->interrupted,
              report->stopped ? ", stopped" : "", args.db);
   for (const auto& o : session->synthetic) {
-    fmt::print("operator {}: {} answers, busy {:.1f} s of {:.1f} s\n", o->id(), o->answered(),
+    fmt::print("operator {}: {} answers, busy {:.1f} s of {:.1f} s", o->id(), o->answered(),
                o->busy_s(), report->wall_s);
+    if (o->given_back() > 0) {
+      fmt::print(" ({} look-aheads given back to serve a robot that waited, after {:.1f} s)",
+                 o->given_back(), o->given_back_s());
+    }
+    fmt::print("\n");
   }
   PrintSummary(session->ledger->store(), report->experiment_id);
   fmt::print("\nmore: guidefleet report {} --experiment {} [--format html --out report.html]\n",

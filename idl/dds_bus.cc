@@ -225,11 +225,13 @@ struct Traits<GuidanceRequest> : TraitsBase {
     c.actions_so_far = m.actions_so_far;
     c.last_outcome = Str(m.last_outcome);
     c.ahead = m.ahead;
+    c.replaces = Str(m.replaces);
     return c;
   }
   static GuidanceRequest FromC(const C& c) {
-    return {HeaderFromC(c), Str(c.request_id), Str(c.job_id),       Str(c.observation_json),
-            c.time_left_s,  c.actions_so_far,  Str(c.last_outcome), c.ahead};
+    return {HeaderFromC(c),          Str(c.request_id), Str(c.job_id),
+            Str(c.observation_json), c.time_left_s,     c.actions_so_far,
+            Str(c.last_outcome),     c.ahead,           Str(c.replaces)};
   }
 };
 

@@ -139,7 +139,7 @@ bool WellFormed(const RobotStatus& m) {
 }
 
 bool WellFormed(const GuidanceRequest& m) {
-  return HeaderOk(m.header) && IdOk(m.request_id) &&
+  return HeaderOk(m.header) && IdOk(m.request_id) && (m.replaces.empty() || IdOk(m.replaces)) &&
          Text({&m.job_id, &m.observation_json, &m.last_outcome}) &&
          JsonShapeOk(m.observation_json) && Finite({m.time_left_s});
 }

@@ -79,6 +79,9 @@ struct GuidanceRequest {
   uint32_t actions_so_far = 0;
   std::string last_outcome;
   bool ahead = false;  // a look-ahead request (the robot still busy with its current action)
+  // Empty, or the id of this robot's look-ahead that this request replaces (shown a scene that did
+  // not come to be): the new request takes its place in the queue.
+  std::string replaces;
 };
 
 struct GuidanceAnswer {

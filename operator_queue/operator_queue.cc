@@ -192,6 +192,16 @@ core::Result<Request> OperatorQueue::Claim(const std::string& request_id,
 
 core::Status OperatorQueue::Defer(const std::string& request_id, const std::string& operator_id,
                                   int64_t now_ns) {
+  return Unclaim(request_id, operator_id, now_ns, /*put_off=*/true);
+}
+
+core::Status OperatorQueue::GiveBack(const std::string& request_id, const std::string& operator_id,
+                                     int64_t now_ns) {
+  return Unclaim(request_id, operator_id, now_ns, /*put_off=*/false);
+}
+
+core::Status OperatorQueue::Unclaim(const std::string& request_id, const std::string& operator_id,
+                                    int64_t now_ns, bool put_off) {
   Advance(now_ns);
   auto it = requests_.find(request_id);
   if (it == requests_.end()) return core::Status::Error("no request " + request_id);
@@ -199,7 +209,7 @@ core::Status OperatorQueue::Defer(const std::string& request_id, const std::stri
   const bool mine = r.state == RequestState::kClaimed && r.operator_id == operator_id;
   if (!mine && !r.claimable()) return Refusal(r);
   Release(r);
-  r.deferred = true;
+  if (put_off) r.deferred = true;
   return core::Status::Ok();
 }
 

@@ -60,6 +60,10 @@ class OperatorQueue {
                               int64_t now_ns);
   // The claiming operator gives it back ("later"): offered again, after the requests not deferred.
   core::Status Defer(const std::string& request_id, const std::string& operator_id, int64_t now_ns);
+  // The claiming operator gives it back as it is (called away to another): offered again in its
+  // place in the policy's order, not put off. Refused as Defer is.
+  core::Status GiveBack(const std::string& request_id, const std::string& operator_id,
+                        int64_t now_ns);
   // The claiming operator answers: the request leaves the queue. Refused if it is not claimed by
   // that operator (someone else has it, it was answered, withdrawn, expired or is unknown).
   core::Result<Request> Answer(const std::string& request_id, const std::string& operator_id,
@@ -95,6 +99,9 @@ class OperatorQueue {
   void Close(Request& r, RequestState state, std::string reason, int64_t now_ns);
   // Back to the queue, unclaimed (pending, or shown if it was ever drawn).
   static void Release(Request& r);
+  // Defer or GiveBack: the claiming operator (or anyone, for a claimable one) releases it.
+  core::Status Unclaim(const std::string& request_id, const std::string& operator_id,
+                       int64_t now_ns, bool put_off);
   core::Status Refusal(const Request& r) const;
   PolicyContext Context(int64_t now_ns) const;
 

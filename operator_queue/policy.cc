@@ -19,7 +19,8 @@ constexpr std::pair<Policy, std::string_view> kNames[] = {
 };
 
 bool Older(const Request& a, const Request& b) {
-  return std::tie(a.created_ns, a.request_id) < std::tie(b.created_ns, b.request_id);
+  const int64_t pa = a.place_ns(), pb = b.place_ns();
+  return std::tie(pa, a.request_id) < std::tie(pb, b.request_id);
 }
 bool OlderPtr(const Request* a, const Request* b) { return Older(*a, *b); }
 

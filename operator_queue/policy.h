@@ -1,5 +1,5 @@
 // Priority policies: the order in which the operator queue offers open requests.
-//   fifo              oldest request first
+//   fifo              oldest request first (by place_ns, below)
 //   least-slack       least of the robot's budget left first
 //   shortest-service  the request expected to take the operator least time first (the robot's
 //                     mean claim-to-answer time so far; the queue's overall mean for a robot not
@@ -7,8 +7,9 @@
 //   robot-rr          round robin over robots, starting after the robot served last; each robot's
 //                     requests oldest first
 // Look-ahead requests (Request::ahead) come after the requests whose robots wait, and deferred
-// requests after all others, each group in the same policy's order. Every tie breaks by
-// creation time, then request id, so an order is a pure function of the queue's state and the
+// requests after all others, each group in the same policy's order. Every tie breaks by age
+// (Request::place_ns: the creation time, or for a request that replaces its robot's look-ahead,
+// the look-ahead's), then request id, so an order is a pure function of the queue's state and the
 // time.
 #pragma once
 

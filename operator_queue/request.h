@@ -25,6 +25,9 @@ struct Request {
   uint32_t actions_so_far = 0;
   std::string last_outcome;
   int64_t created_ns = 0;
+  // A request that replaces its robot's look-ahead (shown a scene that did not come to be) takes
+  // that look-ahead's place in age order: its creation time here; 0 for a request of its own.
+  int64_t replaced_created_ns = 0;
   uint64_t arrival = 0;  // the queue's count of requests added, this one included (set by Add)
   // When the robot's budget runs out on the queue's clock (wall-clock budgets); 0: no deadline
   // (a CPU-time budget does not run while the robot waits).
@@ -49,6 +52,8 @@ struct Request {
   bool claimable() const {
     return state == RequestState::kPending || state == RequestState::kShown;
   }
+  // Its place in age order (the policies' tie-break, and the whole of first-in first-out).
+  int64_t place_ns() const { return replaced_created_ns != 0 ? replaced_created_ns : created_ns; }
   // Seconds of budget left at `now_ns`.
   double slack_s(int64_t now_ns) const {
     return deadline_ns == 0 ? time_left_s : static_cast<double>(deadline_ns - now_ns) * 1e-9;

@@ -190,6 +190,15 @@ void Fleet::OnRequest(const idl::GuidanceRequest& m) {
     if (__builtin_add_overflow(r.created_ns, static_cast<int64_t>(left_s * 1e9), &r.deadline_ns))
       r.deadline_ns = std::numeric_limits<int64_t>::max();
   }
+  // A request that replaces this robot's look-ahead in the same job takes its place (the robot
+  // waits since then, or was to be served by then); any other `replaces` is ignored.
+  if (!m.replaces.empty()) {
+    const std::optional<operator_queue::Request> replaced = router_.Find(m.replaces);
+    if (replaced && replaced->robot_id == r.robot_id && replaced->job_id == r.job_id &&
+        replaced->place_ns() < r.created_ns) {
+      r.replaced_created_ns = replaced->place_ns();
+    }
+  }
   if (core::Status s = router_.Add(r); !s.ok()) {
     spdlog::warn("{}", s.message());
     return;
@@ -446,6 +455,13 @@ void Fleet::MarkDrawn(const std::string& request_id, const std::string& operator
 core::Status Fleet::Defer(const std::string& request_id, const std::string& operator_id) {
   std::lock_guard<std::mutex> lock(mutex_);
   core::Status s = router_.Defer(request_id, operator_id, clock_.NowNs());
+  if (s.ok()) QueueChanged();
+  return s;
+}
+
+core::Status Fleet::GiveBack(const std::string& request_id, const std::string& operator_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  core::Status s = router_.GiveBack(request_id, operator_id, clock_.NowNs());
   if (s.ok()) QueueChanged();
   return s;
 }

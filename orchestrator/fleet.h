@@ -91,6 +91,7 @@ class Fleet : public OperatorClient, public FleetView {
   operator_queue::QueueView Queue(const operator_queue::QueueQuery& query) override;
   void MarkDrawn(const std::string& request_id, const std::string& operator_id) override;
   core::Status Defer(const std::string& request_id, const std::string& operator_id) override;
+  core::Status GiveBack(const std::string& request_id, const std::string& operator_id) override;
   core::Status SetPolicy(const std::string& name) override;
   std::string policy() override;
 

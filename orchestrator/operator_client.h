@@ -37,6 +37,8 @@ class OperatorClient {
   virtual core::Status Claim(const std::string& request_id, const std::string& operator_id) = 0;
   // "Later": gives the request back, to be offered after the others.
   virtual core::Status Defer(const std::string& request_id, const std::string& operator_id) = 0;
+  // Gives the request back as it is, in its place (an operator called away to a robot that waits).
+  virtual core::Status GiveBack(const std::string& request_id, const std::string& operator_id) = 0;
   // Answers a request this operator holds, or one nobody holds (claiming it on the way). Refused
   // (with the reason, and nothing claimed) when another operator holds it, it is no longer open,
   // or the action is invalid for the robot's scene (unknown or goal object for a push, target off

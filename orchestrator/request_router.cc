@@ -57,6 +57,13 @@ core::Status RequestRouter::Defer(const std::string& request_id, const std::stri
   return s;
 }
 
+core::Status RequestRouter::GiveBack(const std::string& request_id, const std::string& operator_id,
+                                     int64_t now_ns) {
+  core::Status s = queue_.GiveBack(request_id, operator_id, now_ns);
+  RecordExpired(now_ns);
+  return s;
+}
+
 core::Result<Request> RequestRouter::Answer(const std::string& request_id,
                                             const std::string& operator_id,
                                             const std::string& answer_json, int64_t now_ns) {

@@ -33,6 +33,8 @@ class RequestRouter {
   void MarkDrawn(const std::string& request_id, int64_t now_ns);
   core::Status Claim(const std::string& request_id, const std::string& operator_id, int64_t now_ns);
   core::Status Defer(const std::string& request_id, const std::string& operator_id, int64_t now_ns);
+  core::Status GiveBack(const std::string& request_id, const std::string& operator_id,
+                        int64_t now_ns);
   // Answers for `operator_id`, taking the request on the way when nobody holds it (one step for
   // scripts) and renewing the claim when this operator holds it; refused when another operator
   // holds it or it is closed. Records the answer (`answer_json`); returns the answered request.

@@ -201,6 +201,24 @@ TEST(OperatorQueueTest, LaterSendsARequestBehindTheOthersUntilItIsClaimedAgain) 
   EXPECT_THAT(theirs.message(), ::testing::HasSubstr("being answered by op2"));
 }
 
+// Giving a request back (an operator called away) puts it back where the policy has it, not behind
+// the others; only its holder can give it back.
+TEST(OperatorQueueTest, AGivenBackRequestKeepsItsPlace) {
+  OperatorQueue q;
+  ASSERT_TRUE(q.Add(Make("a", "r1", 0)).ok());
+  ASSERT_TRUE(q.Add(Make("b", "r2", 1)).ok());
+  ASSERT_TRUE(q.Claim("a", "op1", 3).ok());
+  EXPECT_EQ(Ids(q.Claimable(4)), (std::vector<std::string>{"b"}));
+  const auto theirs = q.GiveBack("a", "op2", 4);
+  ASSERT_FALSE(theirs.ok());
+  EXPECT_THAT(theirs.message(), ::testing::HasSubstr("being answered by op1"));
+  ASSERT_TRUE(q.GiveBack("a", "op1", 5).ok());
+  EXPECT_EQ(Ids(q.Claimable(6)), (std::vector<std::string>{"a", "b"}));
+  EXPECT_FALSE(q.Find("a")->deferred);
+  EXPECT_EQ(q.Find("a")->state, RequestState::kPending);
+  EXPECT_TRUE(q.Claim("a", "op2", 7).ok());  // anyone may take it now
+}
+
 // Two operators racing for the head: whatever the interleaving, each request is answered once,
 // and by the operator holding the claim.
 TEST(OperatorQueueTest, TwoOperatorsRacingNeverAnswerTheSameRequestTwice) {

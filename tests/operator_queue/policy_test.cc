@@ -105,6 +105,15 @@ TEST(PolicyTest, LookAheadsComeAfterWaitingRobotsAndBeforeDeferredOnes) {
   }
 }
 
+// A request that replaces its robot's look-ahead is as old as the look-ahead it replaces.
+TEST(PolicyTest, AReplacementTakesThePlaceOfTheLookAheadItReplaces) {
+  Request a = Make("a", "r1", 5, 100), b = Make("b", "r2", 3, 100);
+  EXPECT_EQ(Ordered(Policy::kFifo, PolicyContext{}, {a, b}), (Ids{"b", "a"}));
+  a.replaced_created_ns = 1 * kSecond;
+  EXPECT_EQ(a.place_ns(), 1 * kSecond);
+  EXPECT_EQ(Ordered(Policy::kFifo, PolicyContext{}, {a, b}), (Ids{"a", "b"}));
+}
+
 TEST(PolicyTest, OrdersAreTheSameWhateverTheInputOrder) {
   std::vector<Request> requests = {Make("a", "r1", 0, 50), Make("b", "r2", 0, 50),
                                    Make("c", "r1", 0, 50), Make("d", "r3", 0, 50)};

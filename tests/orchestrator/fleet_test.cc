@@ -56,6 +56,20 @@ class FleetTest : public ::testing::Test {
     return ::testing::AssertionSuccess();
   }
 
+  // Announces `robot` as `robot_id` (a sim worker, beside those already there) and gives it job
+  // `job_id` (default settings).
+  ::testing::AssertionResult JoinAnotherWithJob(idl::Bus& robot, const std::string& robot_id,
+                                                const std::string& job_id) {
+    idl::WorkerAnnouncement hello;
+    hello.backend = "sim";
+    if (!robot.Publish(hello).ok()) return ::testing::AssertionFailure() << "cannot announce";
+    JobOrder job;
+    job.job_id = job_id;
+    if (core::Status s = fleet_->Assign(job, robot_id); !s.ok())
+      return ::testing::AssertionFailure() << s.message();
+    return ::testing::AssertionSuccess();
+  }
+
   idl::GuidanceRequest Request(const std::string& request_id, const std::string& job_id,
                                double time_left_s = 100.0) {
     idl::GuidanceRequest r{};
@@ -465,6 +479,104 @@ TEST_F(FleetTest, TwoOperatorsSharingTheQueueAnswerEachRequestOnce) {
   std::lock_guard<std::mutex> lock(mutex);
   EXPECT_EQ(answers.size(), 12u);
   for (const auto& [id, n] : answers) EXPECT_EQ(n, 1) << id;
+}
+
+// A request that replaces its robot's look-ahead (in the same job) takes the look-ahead's place in
+// the queue; one that names another robot's request keeps its own.
+TEST_F(FleetTest, AReplacementTakesItsLookAheadsPlaceInTheQueue) {
+  auto r1 = Robot("r1");
+  auto r2 = Robot("r2");
+  ASSERT_TRUE(JoinWithJob(*r1, "j1"));
+  ASSERT_TRUE(JoinAnotherWithJob(*r2, "r2", "j2"));
+  idl::GuidanceRequest ahead = Request("r1/j1/1", "j1");
+  ahead.ahead = true;
+  ASSERT_TRUE(r1->Publish(ahead).ok());
+  clock_.Advance(1.0);
+  ASSERT_TRUE(r2->Publish(Request("r2/j2/1", "j2")).ok());
+  clock_.Advance(1.0);
+  idl::RequestWithdrawal withdrawal;
+  withdrawal.request_id = "r1/j1/1";
+  withdrawal.reason = "replaced";
+  ASSERT_TRUE(r1->Publish(withdrawal).ok());
+  idl::GuidanceRequest replacement = Request("r1/j1/2", "j1");
+  replacement.replaces = "r1/j1/1";
+  ASSERT_TRUE(r1->Publish(replacement).ok());
+  idl::GuidanceRequest pretender = Request("r2/j2/2", "j2");
+  pretender.replaces = "r1/j1/1";  // not its own: no place taken
+  ASSERT_TRUE(r2->Publish(pretender).ok());
+  std::vector<std::string> order;
+  for (const auto& r : gf::testing::OpenRequests(*fleet_)) order.push_back(r.request_id);
+  EXPECT_EQ(order, (std::vector<std::string>{"r1/j1/2", "r2/j2/1", "r2/j2/2"}));
+  // Its own time is still when it was asked: the record's waits do not grow.
+  const auto replaced = gf::testing::OpenRequests(*fleet_).front();
+  EXPECT_EQ(replaced.created_ns - replaced.replaced_created_ns, 2'000'000'000);
+}
+
+// An operator thinking on a look-ahead gives it back when another robot comes to wait, serves
+// that robot, and then finishes the look-ahead on the decision it had, thinking only the rest.
+TEST_F(FleetTest, AnAutomaticOperatorGivesALookAheadBackForARobotThatWaits) {
+  std::mutex mutex;
+  std::vector<std::string> answered_in_order;
+  auto watch = [&](idl::Bus& robot, const std::string& robot_id) {
+    robot.Subscribe([&, robot_id](const idl::GuidanceAnswer& a) {
+      if (a.header.robot_id != robot_id) return;  // every robot hears every answer
+      std::lock_guard<std::mutex> lock(mutex);
+      answered_in_order.push_back(a.request_id);
+    });
+  };
+  auto r1 = wire_.Join("r1");
+  auto r2 = wire_.Join("r2");
+  watch(*r1, "r1");
+  watch(*r2, "r2");
+  ASSERT_TRUE(r1->Start().ok());
+  ASSERT_TRUE(r2->Start().ok());
+  ASSERT_TRUE(JoinWithJob(*r1, "j1"));
+  ASSERT_TRUE(JoinAnotherWithJob(*r2, "r2", "j2"));
+
+  constexpr double kLookAheadThink_s = 1.5;
+  std::atomic<int> decisions{0};
+  auto decide = [&](const operator_queue::Request& r) -> core::Result<AutomaticDecision> {
+    ++decisions;
+    return AutomaticDecision{OperatorAnswer{true, "", 0, 0}, r.ahead ? kLookAheadThink_s : 0.05};
+  };
+  auto answered = [&](size_t n) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (std::chrono::steady_clock::now() < deadline) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (answered_in_order.size() >= n) return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  };
+  {
+    AutomaticOperator op(*fleet_, "op", decide, 0.0);
+    idl::GuidanceRequest ahead = Request("r1/j1/1", "j1");
+    ahead.ahead = true;
+    ASSERT_TRUE(r1->Publish(ahead).ok());
+    const auto claimed_by = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (fleet_->Queue({}).counts.claimed == 0 && std::chrono::steady_clock::now() < claimed_by) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ASSERT_EQ(fleet_->Queue({}).counts.claimed, 1u);
+    const auto claimed_at = std::chrono::steady_clock::now();
+    // Two thirds into the look-ahead's thinking, the other robot comes to wait.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    ASSERT_TRUE(r2->Publish(Request("r2/j2/1", "j2")).ok());
+    ASSERT_TRUE(answered(2));
+    const double lookahead_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - claimed_at).count();
+    EXPECT_EQ(op.given_back(), 1);
+    EXPECT_EQ(op.answered(), 2);
+    // Taken up again, the look-ahead took the rest of its thinking (about 1.65 s from the claim
+    // in all), not all of it once more (2.65 s).
+    EXPECT_LT(lookahead_s, kLookAheadThink_s + 0.7);
+    EXPECT_GE(op.given_back_s(), 0.9);
+  }
+  EXPECT_EQ(decisions.load(), 2);  // one decision a request: the look-ahead's was kept
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_EQ(answered_in_order, (std::vector<std::string>{"r2/j2/1", "r1/j1/1"}));
 }
 
 // A decision that throws (on an observation from the wire, say) is answered as one that cannot

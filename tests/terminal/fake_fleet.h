@@ -68,6 +68,11 @@ class FakeFleet : public orchestrator::OperatorClient, public orchestrator::Flee
     Bump();
     return queue_.Defer(id, op, now_ns);
   }
+  core::Status GiveBack(const std::string& id, const std::string& op) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Bump();
+    return queue_.GiveBack(id, op, now_ns);
+  }
   core::Status Answer(const std::string& id, const std::string& op,
                       const orchestrator::OperatorAnswer& a) override {
     std::lock_guard<std::mutex> lock(mutex_);

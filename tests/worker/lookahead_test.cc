@@ -112,6 +112,22 @@ TEST(LookaheadTest, AnAnswerStandsUnlessItsObjectMovedOrSomethingMovedIntoItsTar
   EXPECT_FALSE(StaleAnswer(shown, moved_away, next));
 }
 
+// An unanswered look-ahead is asked again when an object other than the one pushed ended more than
+// a push promises from where it was shown; the pushed object may land anywhere in its region.
+TEST(LookaheadTest, AnUnansweredLookAheadIsAskedAgainWhenTheSceneDrifted) {
+  const Observation now = Observe(Scene());
+  const auto push = core::HighLevelAction::Push(1, {1.55, 0.25});
+  const Observation shown = ExpectedAfter(now, push, 250.0);
+  Observation real = After(now, push, {1.49, 0.17}, core::ActionOutcome::kSucceeded);
+  EXPECT_FALSE(DriftedScene(shown, real));  // o1 10 cm from its target's centre: as expected
+  real.objects[2].y += 0.09;
+  EXPECT_FALSE(DriftedScene(shown, real));  // o2 nudged 9 cm: within what a push promises
+  real.objects[2].y += 0.03;
+  const auto drifted = DriftedScene(shown, real);
+  ASSERT_TRUE(drifted);
+  EXPECT_EQ(*drifted, "o2 ended 0.120 m from where it was shown");
+}
+
 // A channel whose operators answer as scripted: by request number (1, 2, ...), at once or after a
 // delay; requests without a script stay unanswered until Wait's `not_needed` or timeout.
 class ScriptedChannel : public GuidanceChannel {
@@ -243,7 +259,44 @@ TEST(RemoteGuidanceTest, AStaleAnswerIsNotExecutedAndTheRobotAsksAgain) {
   ASSERT_EQ(channel.sent.size(), 3u);
   EXPECT_THAT(channel.sent[2].replaces,
               HasSubstr("the answer to look-ahead r1/j/2 was not used: o2, the object to push"));
+  EXPECT_EQ(channel.sent[2].replaces_request, "r1/j/2");  // it takes the look-ahead's place
   EXPECT_EQ(remote.Waiting().lookaheads_discarded, 1);
+}
+
+// Unanswered when the robot needs it, on a scene that drifted from what it showed: withdrawn and
+// asked again on the real scene at once, in its place, instead of answered on the wrong one.
+TEST(RemoteGuidanceTest, AnUnansweredLookAheadOnADriftedSceneIsAskedAgainInItsPlace) {
+  ScriptedChannel channel;
+  channel.scripts[1] = {Push("o1", {1.55, 0.25}, 0.0), 0.0};
+  channel.scripts[3] = {Reach(0.0), 0.0};
+  RemoteGuidance remote(channel, core::BudgetClock::kWall);
+  const Observation now = Observe(Scene());
+  const Decision first = remote.Next(now);
+  remote.LookAhead(ExpectedAfter(now, first.action, 250.0));
+  Observation real = After(now, first.action, {1.56, 0.21}, core::ActionOutcome::kSucceeded);
+  real.objects[2].y += 0.12;  // the push shoved o2
+  const Decision second = remote.Next(real);
+  ASSERT_EQ(channel.withdrawn.size(), 1u);
+  EXPECT_EQ(channel.withdrawn[0].first, "r1/j/2");
+  EXPECT_EQ(channel.withdrawn[0].second,
+            "replaced by a request on the real scene: o2 ended 0.120 m from where it was shown");
+  ASSERT_EQ(channel.sent.size(), 3u);
+  EXPECT_TRUE(channel.sent[2].expected_after.empty());
+  EXPECT_EQ(channel.sent[2].replaces_request, "r1/j/2");
+  EXPECT_TRUE(second.action.is_reach());
+  EXPECT_EQ(remote.Waiting().lookaheads_replaced, 1);
+  // The same look-ahead on a scene that did not drift is waited for as before.
+  ScriptedChannel steady;
+  steady.scripts[1] = {Push("o1", {1.55, 0.25}, 0.0), 0.0};
+  steady.scripts[2] = {Reach(0.0), 0.05};
+  RemoteGuidance patient(steady, core::BudgetClock::kWall);
+  const Decision one = patient.Next(now);
+  patient.LookAhead(ExpectedAfter(now, one.action, 250.0));
+  const Decision two =
+      patient.Next(After(now, one.action, {1.56, 0.21}, core::ActionOutcome::kSucceeded));
+  EXPECT_EQ(two.request_id, "r1/j/2");
+  EXPECT_TRUE(steady.withdrawn.empty());
+  EXPECT_EQ(patient.Waiting().lookaheads_used, 1);
 }
 
 TEST(RemoteGuidanceTest, ThePlannedPushKeepsAQuestionAndReasksAnAnswerThatWillNotStand) {
@@ -268,6 +321,7 @@ TEST(RemoteGuidanceTest, ThePlannedPushKeepsAQuestionAndReasksAnAnswerThatWillNo
   remote.LookAhead(PredictedAfter(now, first.action, now.robot, planned, 240.0));
   ASSERT_EQ(channel.sent.size(), 3u);
   EXPECT_EQ(channel.sent[2].expected_after, "push o1 -> (1.550, 0.250) as planned");
+  EXPECT_EQ(channel.sent[2].replaces_request, "r1/j/2");
   EXPECT_THAT(channel.sent[2].replaces,
               HasSubstr("the answer to look-ahead r1/j/2 was not used: o2, the object to push"));
   Observation real = After(now, first.action, {1.55, 0.16}, core::ActionOutcome::kSucceeded);

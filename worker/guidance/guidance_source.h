@@ -31,6 +31,9 @@ struct Observation {
   // answer to r1/j1/3 was not used: o4, the object to push, ended 0.071 m from where it was
   // shown").
   std::string replaces;
+  // With `replaces`: the id of the look-ahead request replaced; the new request takes its place in
+  // the operators' queue (the robot has been waiting since then, or was to be served by then).
+  std::string replaces_request;
   // A suggested action, staged for the operator (the paper's heuristic, Algorithm 3), and why;
   // none when the robot offers none.
   std::optional<core::HighLevelAction> suggestion;

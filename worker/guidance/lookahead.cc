@@ -51,6 +51,24 @@ std::optional<std::string> FailedExpectation(const Observation& shown, const Obs
   return std::nullopt;
 }
 
+std::optional<std::string> DriftedScene(const Observation& shown, const Observation& now,
+                                        double object_tolerance_m) {
+  if (shown.objects.size() != now.objects.size()) return "the scene has other objects";
+  // The object just pushed, or none (past every index).
+  const size_t pushed = shown.last_action && !shown.last_action->is_reach()
+                            ? shown.last_action->object
+                            : now.objects.size();
+  for (size_t i = 0; i < now.objects.size(); ++i) {
+    if (i == pushed) continue;
+    const double m = (now.objects[i].position() - shown.objects[i].position()).norm();
+    if (m > object_tolerance_m) {
+      return fmt::format("{} ended {:.3f} m from where it was shown", now.scene->objects[i].name,
+                         m);
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> StaleAnswer(const Observation& shown, const Observation& now,
                                        const core::HighLevelAction& answer,
                                        double object_tolerance_m, double moved_m,

@@ -5,7 +5,9 @@
 // again at once on the planned scene; an unanswered look-ahead stays as it is. When the action is
 // over, the answer stands only if the scene turned out as the operator was shown it; otherwise the
 // look-ahead request is withdrawn with the reason and replaced by a request on the real scene, and
-// its answer is never executed.
+// its answer is never executed. A look-ahead still unanswered then is replaced at once if the scene
+// drifted from what it showed (DriftedScene). A replacement takes the look-ahead's place in the
+// operators' queue (Observation::replaces_request).
 #pragma once
 
 #include <optional>
@@ -44,6 +46,15 @@ Observation PredictedAfter(const Observation& now, const core::HighLevelAction& 
 // Why the look-ahead request shown as `shown` (an ExpectedAfter) cannot stand whatever its answer,
 // or none: the push it assumed did not succeed on the real scene `now`.
 std::optional<std::string> FailedExpectation(const Observation& shown, const Observation& now);
+
+// Why the look-ahead shown as `shown`, still unanswered when its robot comes to need it, is better
+// asked again on the real scene `now`, or none: an object other than the one just pushed ended
+// farther than `object_tolerance_m` from where it was shown, so that an answer pushing it would
+// not stand (StaleAnswer) and the operator would be deciding on a scene that is not there. (The
+// pushed object lands anywhere in its target region, as expected; an answer pushing it again is
+// still checked when it comes.)
+std::optional<std::string> DriftedScene(const Observation& shown, const Observation& now,
+                                        double object_tolerance_m = kLookaheadObjectTolerance_m);
 
 // Why `answer`, given on `shown`, does not stand on the real scene `now`, or none. A reach stands.
 // A push stands when its object is within `object_tolerance_m` of where the operator saw it, and

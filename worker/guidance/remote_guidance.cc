@@ -25,16 +25,18 @@ std::string RemoteGuidance::Ask(Observation observation) {
   return channel_.Send(observation, ObservationToJson(observation));
 }
 
+void RemoteGuidance::TakeEarlyReply(Pending& pending) {
+  if (pending.reply) return;
+  GuidanceChannel::Reply early = channel_.Wait(pending.request_id, 0.0, nullptr);
+  if (early.outcome != GuidanceChannel::Outcome::kAnswered) return;
+  account_.operator_s += early.decision_s;  // the robot did not wait for it
+  CountBasis(early.basis);
+  pending.reply = early;
+}
+
 void RemoteGuidance::Refine(const Observation& expected) {
   Pending& pending = *lookahead_;
-  if (!pending.reply) {
-    GuidanceChannel::Reply early = channel_.Wait(pending.request_id, 0.0, nullptr);
-    if (early.outcome == GuidanceChannel::Outcome::kAnswered) {
-      account_.operator_s += early.decision_s;  // the robot did not wait for it
-      CountBasis(early.basis);
-      pending.reply = early;
-    }
-  }
+  TakeEarlyReply(pending);
   // Unanswered, the question stands: replacing it would throw away the operator's thinking so far,
   // and its answer is checked against the real scene anyway.
   if (!pending.reply) return;
@@ -50,6 +52,7 @@ void RemoteGuidance::Refine(const Observation& expected) {
   ++account_.lookaheads_discarded;
   Observation asked = expected;
   asked.replaces = "the answer to look-ahead " + pending.request_id + " was not used: " + *stale;
+  asked.replaces_request = pending.request_id;
   lookahead_ = Pending{Ask(asked), expected, {}};
 }
 
@@ -116,14 +119,27 @@ Decision RemoteGuidance::Decide(const std::string& request_id, const GuidanceCha
 }
 
 std::optional<Decision> RemoteGuidance::FromLookAhead(const Observation& observation,
-                                                      std::string& replaces) {
-  const Pending pending = std::move(*lookahead_);
+                                                      std::string& replaces,
+                                                      std::string& replaced_id) {
+  Pending pending = std::move(*lookahead_);
   lookahead_.reset();
+  replaced_id = pending.request_id;  // what a request asked instead replaces
   if (const std::optional<std::string> failed = FailedExpectation(pending.shown, observation)) {
     channel_.Withdraw(pending.request_id, "replaced by a request on the real scene: " + *failed);
     ++account_.lookaheads_replaced;
     replaces = "look-ahead " + pending.request_id + " was withdrawn: " + *failed;
     return std::nullopt;
+  }
+  TakeEarlyReply(pending);
+  // Still unanswered and shown a scene that is not there: asked again on the real one, in its
+  // place, rather than answered on the wrong one and asked again after.
+  if (!pending.reply) {
+    if (const std::optional<std::string> drifted = DriftedScene(pending.shown, observation)) {
+      channel_.Withdraw(pending.request_id, "replaced by a request on the real scene: " + *drifted);
+      ++account_.lookaheads_replaced;
+      replaces = "look-ahead " + pending.request_id + " was withdrawn: " + *drifted;
+      return std::nullopt;
+    }
   }
   const GuidanceChannel::Reply reply =
       pending.reply ? *pending.reply : Await(pending.request_id, observation);
@@ -163,12 +179,13 @@ Decision RemoteGuidance::AwaitOrFallBack(const std::string& request_id,
 
 Decision RemoteGuidance::Next(const Observation& observation) {
   const double started = core::WallSeconds();
-  std::string replaces;
+  std::string replaces, replaced_id;
   std::optional<Decision> decided;
-  if (lookahead_) decided = FromLookAhead(observation, replaces);
+  if (lookahead_) decided = FromLookAhead(observation, replaces, replaced_id);
   if (!decided) {
     Observation asked = observation;
     asked.replaces = replaces;
+    if (!replaces.empty()) asked.replaces_request = replaced_id;
     const std::string request_id = Ask(asked);
     decided = AwaitOrFallBack(request_id, observation);
     if (!replaces.empty()) decided->note += " (" + replaces + ")";

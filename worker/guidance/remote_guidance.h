@@ -81,14 +81,18 @@ class RemoteGuidance : public GuidanceSource {
   Decision Decide(const std::string& request_id, const GuidanceChannel::Reply& reply,
                   const Observation& observation);
   // The pending look-ahead's decision if it stands on `observation`; none (with `replaces` set to
-  // why, for the request that replaces it) if it does not.
-  std::optional<Decision> FromLookAhead(const Observation& observation, std::string& replaces);
+  // why, and `replaced_id` to the look-ahead's id, for the request that replaces it) if it does
+  // not.
+  std::optional<Decision> FromLookAhead(const Observation& observation, std::string& replaces,
+                                        std::string& replaced_id);
 
   struct Pending {
     std::string request_id;
     Observation shown;
-    std::optional<GuidanceChannel::Reply> reply;  // taken early, when a prediction refined it
+    std::optional<GuidanceChannel::Reply> reply;  // taken early, before its robot needed it
   };
+  // Takes the look-ahead's answer if it has arrived (the robot did not wait for it).
+  void TakeEarlyReply(Pending& pending);
   // A newer expectation for the pending look-ahead (the push's plan predicts the scene): keeps it
   // if it still stands, else replaces it.
   void Refine(const Observation& expected);

@@ -219,6 +219,7 @@ std::string WorkerNode::Send(const guidance::Observation& observation,
                              ? std::string(core::ActionOutcomeName(*observation.last_outcome))
                              : "";
   request.ahead = !observation.expected_after.empty();
+  request.replaces = observation.replaces_request;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     outstanding_.insert(request.request_id);
