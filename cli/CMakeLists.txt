@@ -20,8 +20,5 @@ add_executable(guidefleet
 )
 target_include_directories(guidefleet PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(guidefleet PRIVATE gf_terminal gf_security gf_capacity gf_reports gf_orchestrator gf_hardware gf_worker gf_analytics gf_idl gf_sim gf_core gf_warnings CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
-if(TARGET PkgConfig::JEMALLOC)
-  target_link_libraries(guidefleet PRIVATE PkgConfig::JEMALLOC)
-endif()
 # The quick-start scripts and the tests expect build/guidefleet.
 set_target_properties(guidefleet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

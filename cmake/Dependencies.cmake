@@ -10,9 +10,11 @@ pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
 if(GUIDEFLEET_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
-# jemalloc, the allocator of the guidefleet executable: at 1000 robots glibc's per-thread arenas
-# kept growing with memory freed in pieces (docs/benchmarks.md, "Where the time and the memory
-# went"). Not under a sanitizer, whose allocator replaces every other.
+# jemalloc, the allocator a large fleet's `guidefleet serve` runs with, preloaded (docs/deployment.md:
+# at 1000 robots glibc's per-thread arenas kept growing with memory freed in pieces), and which
+# heap_usage_jemalloc_tests links. Not linked into guidefleet itself: libfaketime, which runs the
+# workers of the clock-skew test, cannot start under it. Not under a sanitizer, whose allocator
+# replaces every other.
 if(NOT GUIDEFLEET_SANITIZE AND NOT GUIDEFLEET_FUZZ)
   pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
 endif()

@@ -1,7 +1,8 @@
 // HeapUsage: what the process's allocator holds, for health reports - to tell memory in use
 // (which grows with what the program keeps) from memory freed but held (which grows with
-// fragmentation). The allocator is found at run time: jemalloc when the process has it (linked,
-// as `guidefleet` is in a normal build, or preloaded), read through its statistics (mallctl);
+// fragmentation). The allocator is found at run time: jemalloc when the process has it (preloaded,
+// as a large fleet's `serve` is, docs/deployment.md, or linked), read through its statistics
+// (mallctl);
 // otherwise glibc's, read from mallinfo2 over every arena. Under a sanitizer, whose allocator
 // replaces both, it reports glibc's idle arenas only.
 #pragma once
