@@ -69,7 +69,7 @@ struct Decision {
 struct WaitAccount {
   int requests = 0;              // asked, look-aheads included
   int lookaheads_used = 0;       // look-ahead answers executed
-  int lookaheads_replaced = 0;   // withdrawn unanswered: the push they assumed did not succeed
+  int lookaheads_replaced = 0;   // withdrawn unanswered: the push failed, or the scene drifted
   int lookaheads_discarded = 0;  // answered, but the scene turned out otherwise (lookahead.h)
   int withdrawn_solved = 0;      // requests withdrawn because the robot solved the reach itself
   int suggestions_taken = 0;     // answers that were the suggestion, changed it, or ignored it
