@@ -2,9 +2,8 @@
 // (which grows with what the program keeps) from memory freed but held (which grows with
 // fragmentation). The allocator is found at run time: jemalloc when the process has it (preloaded,
 // as a large fleet's `serve` is, docs/deployment.md, or linked), read through its statistics
-// (mallctl);
-// otherwise glibc's, read from mallinfo2 over every arena. Under a sanitizer, whose allocator
-// replaces both, it reports glibc's idle arenas only.
+// (mallctl); otherwise glibc's, read from mallinfo2 over every arena. Under a sanitizer, whose
+// allocator replaces both, it reports glibc's idle arenas only.
 #pragma once
 
 #include <cstddef>

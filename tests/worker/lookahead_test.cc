@@ -187,6 +187,14 @@ GuidanceChannel::Reply Reach(double decision_s) {
   return r;
 }
 
+// The robot's first request on `now`, answered as its channel scripts it, and the look-ahead it
+// then asks on the scene expected after that action; returns the first decision.
+Decision FirstActionAndItsLookAhead(RemoteGuidance& remote, const Observation& now) {
+  const Decision first = remote.Next(now);
+  remote.LookAhead(ExpectedAfter(now, first.action, 250.0));
+  return first;
+}
+
 TEST(RemoteGuidanceTest, ALookAheadAnswerThatStandsIsUsedWithoutWaitingForIt) {
   ScriptedChannel channel;
   channel.scripts[1] = {Push("o1", {1.55, 0.25}, 0.05), 0.05};
@@ -224,8 +232,7 @@ TEST(RemoteGuidanceTest, AFailedPushWithdrawsTheLookAheadAndAsksOnTheRealScene) 
   channel.scripts[3] = {Reach(0.0), 0.0};
   RemoteGuidance remote(channel, core::BudgetClock::kWall);
   const Observation now = Observe(Scene());
-  const Decision first = remote.Next(now);
-  remote.LookAhead(ExpectedAfter(now, first.action, 250.0));
+  const Decision first = FirstActionAndItsLookAhead(remote, now);
   const Decision second =
       remote.Next(After(now, first.action, {1.55, 0.02}, core::ActionOutcome::kApproachFailed));
   ASSERT_EQ(channel.withdrawn.size(), 1u);
@@ -248,8 +255,7 @@ TEST(RemoteGuidanceTest, AStaleAnswerIsNotExecutedAndTheRobotAsksAgain) {
   channel.scripts[3] = {Push("o2", {1.75, 0.28}, 0.0), 0.0};
   RemoteGuidance remote(channel, core::BudgetClock::kWall);
   const Observation now = Observe(Scene());
-  const Decision first = remote.Next(now);
-  remote.LookAhead(ExpectedAfter(now, first.action, 250.0));
+  const Decision first = FirstActionAndItsLookAhead(remote, now);
   Observation real = After(now, first.action, {1.56, 0.21}, core::ActionOutcome::kSucceeded);
   real.objects[2].y += 0.12;  // the push shoved o2, the look-ahead's object
   const Decision second = remote.Next(real);
@@ -271,8 +277,7 @@ TEST(RemoteGuidanceTest, AnUnansweredLookAheadOnADriftedSceneIsAskedAgainInItsPl
   channel.scripts[3] = {Reach(0.0), 0.0};
   RemoteGuidance remote(channel, core::BudgetClock::kWall);
   const Observation now = Observe(Scene());
-  const Decision first = remote.Next(now);
-  remote.LookAhead(ExpectedAfter(now, first.action, 250.0));
+  const Decision first = FirstActionAndItsLookAhead(remote, now);
   Observation real = After(now, first.action, {1.56, 0.21}, core::ActionOutcome::kSucceeded);
   real.objects[2].y += 0.12;  // the push shoved o2
   const Decision second = remote.Next(real);
@@ -290,8 +295,7 @@ TEST(RemoteGuidanceTest, AnUnansweredLookAheadOnADriftedSceneIsAskedAgainInItsPl
   steady.scripts[1] = {Push("o1", {1.55, 0.25}, 0.0), 0.0};
   steady.scripts[2] = {Reach(0.0), 0.05};
   RemoteGuidance patient(steady, core::BudgetClock::kWall);
-  const Decision one = patient.Next(now);
-  patient.LookAhead(ExpectedAfter(now, one.action, 250.0));
+  const Decision one = FirstActionAndItsLookAhead(patient, now);
   const Decision two =
       patient.Next(After(now, one.action, {1.56, 0.21}, core::ActionOutcome::kSucceeded));
   EXPECT_EQ(two.request_id, "r1/j/2");
@@ -305,8 +309,7 @@ TEST(RemoteGuidanceTest, ThePlannedPushKeepsAQuestionAndReasksAnAnswerThatWillNo
   channel.scripts[3] = {Reach(0.0), 0.0};
   RemoteGuidance remote(channel, core::BudgetClock::kWall);
   const Observation now = Observe(Scene());
-  const Decision first = remote.Next(now);
-  remote.LookAhead(ExpectedAfter(now, first.action, 250.0));
+  const Decision first = FirstActionAndItsLookAhead(remote, now);
   std::vector<core::Pose2> planned = now.objects;
   planned[1] = {1.55, 0.16, 0.0};  // 9 cm short of the target's centre
   planned[2] = {1.60, 0.24, 0.0};  // o2 shoved 12 cm
