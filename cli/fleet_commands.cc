@@ -14,6 +14,7 @@
 
 #include <analytics/recorder.h>
 #include <analytics/sqlite_fleet_log.h>
+#include <cli/allocator_restart.h>
 #include <cli/commands.h>
 #include <cli/dds_args.h>
 #include <cli/positive.h>
@@ -372,9 +373,16 @@ struct ServeArgs {
   std::string db = "guidefleet.db";
   DdsArgs dds;
   std::string log_level = "warn";
+  std::string allocator = "auto";  // cli/allocator_restart.h
 };
 
-int RunServe(const ServeArgs& args) {
+int RunServe(const ServeArgs& args, char** argv) {
+  // Before any thread starts (the restart replaces the process).
+  if (auto restart = RestartOnJemallocIfChosen(*kAllocatorChoiceNames.Parse(args.allocator), argv);
+      !restart.ok()) {
+    fmt::print(stderr, "guidefleet serve: {}\n", restart.message());
+    return 2;
+  }
   CatchStopSignals();
   int exit_code = 0;
   OperatorArgs op = args.op;
@@ -474,7 +482,7 @@ int RunSubmit(const SubmitArgs& args) {
 
 }  // namespace
 
-void RegisterFleetCommands(CLI::App& root, int& exit_code) {
+void RegisterFleetCommands(CLI::App& root, int& exit_code, char** argv) {
   auto run_args = std::make_shared<RunArgs>();
   CLI::App* run = root.add_subcommand("run",
                                       "Run an experiment on the fleet (default: the built-in one: "
@@ -557,7 +565,14 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code) {
   serve_args->dds.Register(*serve, "DDS domain id", /*secured=*/true);
   serve_args->op.Register(*serve,
                           "Who answers the robots: human at the terminal (default) or synthetic");
-  serve->callback([serve_args, &exit_code] { exit_code = RunServe(*serve_args); });
+  serve
+      ->add_option("--allocator", serve_args->allocator,
+                   "The allocator to run on: auto restarts serve on jemalloc when it is installed "
+                   "and nothing else is preloaded (a large fleet's memory stays flat on it; "
+                   "docs/deployment.md), jemalloc insists, glibc runs as started")
+      ->check(CLI::IsMember(kAllocatorChoiceNames.Names()))
+      ->capture_default_str();
+  serve->callback([serve_args, &exit_code, argv] { exit_code = RunServe(*serve_args, argv); });
 
   auto submit_args = std::make_shared<SubmitArgs>();
   CLI::App* submit = root.add_subcommand(

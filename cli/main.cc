@@ -7,11 +7,13 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <cli/allocator_restart.h>
 #include <cli/commands.h>
 #include <cli/version.h>
 #include <sim/mujoco_log.h>
 
 int main(int argc, char** argv) {
+  gf::cli::RestorePreloadAfterRestart();  // before anything could start a process
   CLI::App app{
       "guidefleet: one operator guiding a fleet of robots that reach through clutter.\n"
       "Every command takes --help."};
@@ -32,7 +34,7 @@ int main(int argc, char** argv) {
   gf::cli::RegisterSimCommands(app, exit_code);
   gf::cli::RegisterPlanCommand(app, exit_code);
   gf::cli::RegisterBenchCommands(app, exit_code);
-  gf::cli::RegisterFleetCommands(app, exit_code);
+  gf::cli::RegisterFleetCommands(app, exit_code, argv);
   gf::cli::RegisterRobotCommands(app, exit_code);
   gf::cli::RegisterQueueCommands(app, exit_code);
   gf::cli::RegisterReportCommand(app, exit_code);

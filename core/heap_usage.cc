@@ -26,6 +26,8 @@ size_t JemallocStat(Mallctl mallctl, const char* name) {
 
 }  // namespace
 
+bool HeapIsJemalloc() { return FindMallctl() != nullptr; }
+
 HeapUsage ReadHeapUsage() {
   HeapUsage u;
   if (const Mallctl mallctl = FindMallctl(); mallctl != nullptr) {

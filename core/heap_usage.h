@@ -22,4 +22,7 @@ struct HeapUsage {
 // a hot loop.
 HeapUsage ReadHeapUsage();
 
+// Whether the process allocates with jemalloc (cheap: one symbol lookup, made once).
+bool HeapIsJemalloc();
+
 }  // namespace gf::core

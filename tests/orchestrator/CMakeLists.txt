@@ -10,6 +10,14 @@ gf_add_test(NAME fleet_process_tests LABELS integration slow
   LIBS gf_analytics gf_reports)
 add_dependencies(fleet_process_tests guidefleet)
 
+# `serve --allocator`: the restart on jemalloc, seen from /proc (real processes).
+gf_add_test(NAME serve_allocator_tests LABELS integration
+  SOURCES serve_allocator_test.cc)
+add_dependencies(serve_allocator_tests guidefleet)
+if(JEMALLOC_FOUND)
+  target_compile_definitions(serve_allocator_tests PRIVATE GF_SERVE_RESTARTS_ON_JEMALLOC)
+endif()
+
 # SIGTERM in every phase of `run`, `serve` and `report`: a clean exit within seconds.
 gf_add_test(NAME stop_tests LABELS integration
   SOURCES stop_test.cc
