@@ -26,3 +26,8 @@ add_executable(bench_fleet_load_robots fleet_load/fleet_load_robots.cc fleet_loa
 target_link_libraries(bench_fleet_load_robots PRIVATE gf_idl gf_core gf_warnings CLI11::CLI11
                                               spdlog::spdlog nlohmann_json::nlohmann_json)
 set_target_properties(bench_fleet_load_robots PROPERTIES OUTPUT_NAME fleet-load-robots)
+
+# wire-instances: what a request leaves behind in memory once it is over (docs/benchmarks.md).
+add_executable(bench_wire_instances wire_instances_bench.cc)
+target_link_libraries(bench_wire_instances PRIVATE gf_idl gf_core gf_warnings spdlog::spdlog)
+set_target_properties(bench_wire_instances PROPERTIES OUTPUT_NAME wire-instances)

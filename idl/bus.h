@@ -83,9 +83,10 @@ class Bus {
   virtual core::Status Publish(JobResult m) = 0;
   virtual core::Status Publish(PoseSample m) = 0;
 
-  // Requests, answers and withdrawals are keyed by request id: each request is an instance of its
-  // own, which the writer's history keeps for readers that match later (a restarted
-  // orchestrator) and readers keep too, until the writer unregisters it. Retire(id) unregisters
+  // Requests, answers and withdrawals are about one request each: each open request is an
+  // instance of its own (keyed by its robot and a slot the writing bus lends it, docs/wire.md),
+  // which the writer's history keeps for readers that match later (a restarted orchestrator) and
+  // readers keep too, until the writer unregisters it. Retire(id) unregisters
   // the instances this bus wrote for request `id`; RetireFor(robot) those of every request about
   // `robot`. What was written before is still delivered to the readers matched now; a reader
   // matched later no longer receives it. Ids this bus did not write, or retired already, are

@@ -442,10 +442,12 @@ struct DdsBus::Impl {
     if (m.header.robot_id.empty()) m.header.robot_id = sender;
     m.header.seq = ++next_seq;
     m.header.stamp_ns = core::UnixTimeNs();
-    const typename Traits<T>::C c = Traits<T>::ToC(m);
+    typename Traits<T>::C c = Traits<T>::ToC(m);
     // Recorded before it is written: its answer may come, and be retired, before dds_write returns.
+    // Its instance is the slot it is given (idl/written_requests.h).
     if constexpr (kKeyedByRequest<T>)
-      written.Add(m.request_id, m.header.robot_id, static_cast<unsigned>(Index(Traits<T>::kTopic)));
+      c.slot = written.Add(m.request_id, m.header.robot_id,
+                           static_cast<unsigned>(Index(Traits<T>::kTopic)));
     const dds_return_t rc = dds_write(writers[Index(Traits<T>::kTopic)], &c);
     if (rc < 0)
       return core::Status::Error(std::string("DDS write on ") + Traits<T>::kName + ": " +
@@ -453,16 +455,17 @@ struct DdsBus::Impl {
     return core::Status::Ok();
   }
 
-  // Unregisters the instance of request `request_id` on the writers of the topics in `mask` (a
-  // WrittenRequests mask).
-  void Unregister(const std::string& request_id, uint32_t mask) {
+  // Unregisters the instances of request `request_id`: (its robot, its slot) on the topics it
+  // was written on (`w`).
+  void Unregister(const std::string& request_id, const Written& w) {
     auto one = [&](auto kind) {
       using T = decltype(kind);
       const size_t i = Index(Traits<T>::kTopic);
-      if ((mask & (1u << i)) == 0 || writers[i] == 0) return;
+      if ((w.topics & (1u << i)) == 0 || writers[i] == 0) return;
       T key{};
-      key.request_id = request_id;
-      const typename Traits<T>::C c = Traits<T>::ToC(key);
+      key.header.robot_id = w.robot_id;
+      typename Traits<T>::C c = Traits<T>::ToC(key);
+      c.slot = w.slot;
       const dds_return_t rc = dds_unregister_instance(writers[i], &c);
       if (rc < 0)
         spdlog::debug("unregistering {} on {}: {}", Printable(request_id), Traits<T>::kName,
@@ -706,13 +709,13 @@ core::Status DdsBus::Publish(JobResult m) { return impl_->Publish(std::move(m));
 core::Status DdsBus::Publish(PoseSample m) { return impl_->Publish(std::move(m)); }
 
 void DdsBus::Retire(const std::string& request_id) {
-  if (const uint32_t mask = impl_->written.Take(request_id); mask != 0)
-    impl_->Unregister(request_id, mask);
+  if (const Written w = impl_->written.Take(request_id); w.topics != 0)
+    impl_->Unregister(request_id, w);
 }
 
 void DdsBus::RetireFor(const std::string& robot_id) {
-  for (const auto& [request_id, mask] : impl_->written.TakeFor(robot_id))
-    impl_->Unregister(request_id, mask);
+  for (const auto& [request_id, w] : impl_->written.TakeFor(robot_id))
+    impl_->Unregister(request_id, w);
 }
 
 size_t DdsBus::UnretiredRequests() const { return impl_->written.size(); }

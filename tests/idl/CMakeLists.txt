@@ -24,5 +24,5 @@ gf_add_test(NAME idl_ros2_tests LABELS integration
 
 # What every received message must satisfy: pure logic, no DDS.
 gf_add_test(NAME idl_unit_tests LABELS unit
-  SOURCES message_checks_test.cc
+  SOURCES message_checks_test.cc written_requests_test.cc
   LIBS gf_idl)

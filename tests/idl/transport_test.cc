@@ -113,6 +113,45 @@ TEST(TransportTest, ARetiredRequestIsDeliveredButNotKeptForAReaderThatMatchesLat
   EXPECT_EQ(worker->UnretiredRequests(), 0u);
 }
 
+// A robot's requests go round 16 slots (idl/written_requests.h): many more requests than slots,
+// three open at a time, each retired once heard (as when its answer comes), all arrive once and in
+// order, and a reader that matches afterwards is handed only the one still open.
+TEST(TransportTest, RequestsGoRoundTheirRobotsSlotsAndEveryOneArrivesOnce) {
+  const uint32_t domain = TestDomain();
+  auto orchestrator = MakeBus(domain, "orchestrator");
+  auto worker = MakeBus(domain, "r1");
+  Inbox<GuidanceRequest> heard;
+  orchestrator->Subscribe(heard.Handler());
+  ASSERT_TRUE(orchestrator->Start().ok());
+  ASSERT_TRUE(worker->Start().ok());
+  ASSERT_TRUE(worker->WaitForReaders(Topic::kGuidanceRequest, 1, 10.0));
+  constexpr int kRequests = 3 * 16 + 4;
+  GuidanceRequest r;
+  r.job_id = "j1";
+  for (int i = 0; i < kRequests; ++i) {
+    r.request_id = "r1/j1/" + std::to_string(i);
+    ASSERT_TRUE(worker->Publish(r).ok());
+    if (i % 3 == 2 && i + 1 < kRequests) {
+      ASSERT_TRUE(heard.WaitFor(static_cast<size_t>(i + 1), 10.0)) << i;
+      for (int k = i - 2; k <= i; ++k) worker->Retire("r1/j1/" + std::to_string(k));
+    }
+  }
+  ASSERT_TRUE(heard.WaitFor(kRequests, 10.0));
+  const std::vector<GuidanceRequest> got = heard.Items();
+  ASSERT_EQ(got.size(), static_cast<size_t>(kRequests));
+  for (int i = 0; i < kRequests; ++i) EXPECT_EQ(got[i].request_id, "r1/j1/" + std::to_string(i));
+  EXPECT_EQ(worker->UnretiredRequests(), 1u);  // the last one
+
+  auto later = MakeBus(domain, "orchestrator");
+  Inbox<GuidanceRequest> heard_later;
+  later->Subscribe(heard_later.Handler());
+  ASSERT_TRUE(later->Start().ok());
+  ASSERT_TRUE(heard_later.WaitFor(1, 10.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // nothing else comes
+  ASSERT_EQ(heard_later.Items().size(), 1u);
+  EXPECT_EQ(heard_later.Items()[0].request_id, "r1/j1/" + std::to_string(kRequests - 1));
+}
+
 TEST(TransportTest, MalformedSamplesAreDroppedAndCounted) {
   const uint32_t domain = TestDomain();
   auto a = MakeBus(domain, "orchestrator");
