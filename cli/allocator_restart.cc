@@ -20,6 +20,15 @@ constexpr const char* kPreloadBefore = "GUIDEFLEET_PRELOAD_BEFORE_RESTART";
 // restarts again, even if the preload did not take (the loader ignores a library it cannot load).
 bool restarted = false;
 
+// LD_PRELOAD set to `value`, or unset when it is empty.
+void SetPreload(const std::string& value) {
+  if (value.empty()) {
+    unsetenv("LD_PRELOAD");
+  } else {
+    setenv("LD_PRELOAD", value.c_str(), 1);
+  }
+}
+
 }  // namespace
 
 std::string JemallocLibrary() {
@@ -33,11 +42,7 @@ void RestorePreloadAfterRestart() {
   const char* before = std::getenv(kPreloadBefore);
   if (before == nullptr) return;
   restarted = true;
-  if (*before == '\0') {
-    unsetenv("LD_PRELOAD");
-  } else {
-    setenv("LD_PRELOAD", before, 1);
-  }
+  SetPreload(before);
   unsetenv(kPreloadBefore);
 }
 
@@ -59,17 +64,13 @@ core::Status RestartOnJemallocIfChosen(AllocatorChoice choice, char** argv) {
   if (!before.empty() && !required) return decline("LD_PRELOAD is already set (" + before + ")");
   const std::string with_jemalloc = before.empty() ? library : library + ":" + before;
   setenv(kPreloadBefore, before.c_str(), 1);
-  setenv("LD_PRELOAD", with_jemalloc.c_str(), 1);
+  SetPreload(with_jemalloc);
   std::fflush(nullptr);
   execv("/proc/self/exe", argv);
   // Only a failed exec gets here: put the environment back and go on as started.
   const std::string error = std::strerror(errno);
   unsetenv(kPreloadBefore);
-  if (before.empty()) {
-    unsetenv("LD_PRELOAD");
-  } else {
-    setenv("LD_PRELOAD", before.c_str(), 1);
-  }
+  SetPreload(before);
   if (required) return core::Status::Error("--allocator jemalloc: could not restart: " + error);
   spdlog::warn("could not restart on jemalloc ({}); staying on glibc's allocator", error);
   return core::Status::Ok();

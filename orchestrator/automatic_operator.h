@@ -11,7 +11,8 @@
 // would. It keeps what it decided and how long it thought: taking that look-ahead again, it thinks
 // only the rest (plus the switching cost, as for any other robot). The queue records each claim's
 // time alone (the row's claim is the last one), so a look-ahead's recorded operator time leaves out
-// what was thought before it was given back; given_back_s() is that time, and busy_s() has it.
+// what was thought before it was given back; given_back_s() has that time (with the switching
+// costs), and so does busy_s().
 #pragma once
 
 #include <atomic>
@@ -41,7 +42,8 @@ class AutomaticOperator {
   // Busy time: from each claim to its answer or give-back, summed (s).
   double busy_s() const { return static_cast<double>(busy_ns_.load()) * 1e-9; }
   int answered() const { return answered_.load(); }
-  // Look-aheads given back to serve a robot that waited, and the time thought on them before (s).
+  // Look-aheads given back to serve a robot that waited, and the time they were held before (s,
+  // switching costs included).
   int given_back() const { return given_back_.load(); }
   double given_back_s() const { return static_cast<double>(given_back_ns_.load()) * 1e-9; }
 

@@ -1,19 +1,17 @@
 // `guidefleet serve --allocator`: serve restarts itself on jemalloc (the same process id), its
 // local workers do not inherit the preload, and it leaves a preload someone else chose alone
 // (cli/allocator_restart.h). What a process runs on is read from /proc/PID/maps.
-#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "../support/dds_domain.h"
@@ -24,7 +22,6 @@ namespace gf {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 // Whether `pid` has a shared library whose path contains `name` mapped.
 bool Maps(pid_t pid, const std::string& name) {
@@ -97,16 +94,7 @@ class ServeAllocatorTest : public ::testing::Test {
 
   // Polls until `condition` holds (bounded); false on timeout or when serve ended first.
   bool WaitFor(const std::function<bool()>& condition, double timeout_s) {
-    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
-    while (Clock::now() < deadline) {
-      if (condition()) return true;
-      if (waitpid(pid_, nullptr, WNOHANG) == pid_) {
-        pid_ = 0;
-        return false;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    return false;
+    return testing::WaitWhileRunning(pid_, condition, timeout_s);
   }
 
   // Starts serve waiting for one external worker and waits until it says so.

@@ -50,16 +50,7 @@ class StopTest : public ::testing::Test {
 
   // Polls until `condition` holds (bounded); false on timeout or when the process ended first.
   bool WaitFor(const std::function<bool()>& condition, double timeout_s) {
-    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
-    while (Clock::now() < deadline) {
-      if (condition()) return true;
-      if (waitpid(pid_, nullptr, WNOHANG) == pid_) {
-        pid_ = 0;
-        return false;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    return false;
+    return testing::WaitWhileRunning(pid_, condition, timeout_s);
   }
 
   bool Logged(const std::string& text) const { return Err().find(text) != std::string::npos; }

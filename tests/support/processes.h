@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -46,6 +47,21 @@ inline int WaitExit(pid_t pid, double timeout_s) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return -1;
+}
+
+// Polls `condition` every 100 ms until it holds (true), `timeout_s` passes or process `pid` ends
+// (false; an ended `pid` is reaped and set to 0).
+inline bool WaitWhileRunning(pid_t& pid, const std::function<bool()>& condition, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (condition()) return true;
+    if (waitpid(pid, nullptr, WNOHANG) == pid) {
+      pid = 0;
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return false;
 }
 
 // SIGTERM, then SIGKILL after `grace_s`.

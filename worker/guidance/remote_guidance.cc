@@ -124,22 +124,19 @@ std::optional<Decision> RemoteGuidance::FromLookAhead(const Observation& observa
   Pending pending = std::move(*lookahead_);
   lookahead_.reset();
   replaced_id = pending.request_id;  // what a request asked instead replaces
-  if (const std::optional<std::string> failed = FailedExpectation(pending.shown, observation)) {
-    channel_.Withdraw(pending.request_id, "replaced by a request on the real scene: " + *failed);
-    ++account_.lookaheads_replaced;
-    replaces = "look-ahead " + pending.request_id + " was withdrawn: " + *failed;
-    return std::nullopt;
+  // Withdrawn if the push it assumed failed, or if, still unanswered, it shows a scene that is not
+  // there: asked again on the real one, in its place, rather than answered on the wrong one and
+  // asked again after.
+  std::optional<std::string> withdraw = FailedExpectation(pending.shown, observation);
+  if (!withdraw) {
+    TakeEarlyReply(pending);
+    if (!pending.reply) withdraw = DriftedScene(pending.shown, observation);
   }
-  TakeEarlyReply(pending);
-  // Still unanswered and shown a scene that is not there: asked again on the real one, in its
-  // place, rather than answered on the wrong one and asked again after.
-  if (!pending.reply) {
-    if (const std::optional<std::string> drifted = DriftedScene(pending.shown, observation)) {
-      channel_.Withdraw(pending.request_id, "replaced by a request on the real scene: " + *drifted);
-      ++account_.lookaheads_replaced;
-      replaces = "look-ahead " + pending.request_id + " was withdrawn: " + *drifted;
-      return std::nullopt;
-    }
+  if (withdraw) {
+    channel_.Withdraw(pending.request_id, "replaced by a request on the real scene: " + *withdraw);
+    ++account_.lookaheads_replaced;
+    replaces = "look-ahead " + pending.request_id + " was withdrawn: " + *withdraw;
+    return std::nullopt;
   }
   const GuidanceChannel::Reply reply =
       pending.reply ? *pending.reply : Await(pending.request_id, observation);
