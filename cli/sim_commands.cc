@@ -147,10 +147,7 @@ struct FidelityArgs {
 
 int RunFidelity(const FidelityArgs& args) {
   std::vector<std::string> specs = args.scenes;
-  if (specs.empty()) {
-    for (const auto& builtin : sim::BuiltinScenes())
-      specs.push_back(std::string(sim::kBuiltinPrefix) + std::string(builtin.name));
-  }
+  if (specs.empty()) specs = sim::BuiltinSceneSpecs("paper");
   std::vector<core::Scene> scenes;
   for (const std::string& spec : specs) {
     auto scene = sim::LoadSceneSpec(spec);

@@ -1,5 +1,6 @@
 # gf_embed_scenes(OUTPUT out.cc FILES a.json b.json ...)
-# Writes a C++ source defining gf::sim::kBuiltinScenes: every file's name (without .json) and text.
+# Writes a C++ source defining gf::sim::BuiltinScenes(): every file's name (without .json), its set
+# (the name of its directory: paper, hard) and its text.
 # CMake re-runs when a listed file changes.
 function(gf_embed_scenes)
   cmake_parse_arguments(ARG "" "OUTPUT" "FILES" ${ARGN})
@@ -9,8 +10,10 @@ function(gf_embed_scenes)
   string(APPEND body "  static const std::vector<BuiltinScene> kScenes = {\n")
   foreach(file IN LISTS ARG_FILES)
     get_filename_component(name "${file}" NAME_WE)
+    get_filename_component(dir "${file}" DIRECTORY)
+    get_filename_component(set "${dir}" NAME)
     file(READ "${file}" text)
-    string(APPEND body "      {\"${name}\", R\"gfjson(${text})gfjson\"},\n")
+    string(APPEND body "      {\"${name}\", \"${set}\", R\"gfjson(${text})gfjson\"},\n")
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")
   endforeach()
   string(APPEND body "  };\n  return kScenes;\n}\n\n}  // namespace gf::sim\n")

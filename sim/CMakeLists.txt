@@ -1,12 +1,19 @@
 # gf_sim: scene files, the randomizer, rendering, MJCF generation and the MuJoCo World.
 # The only module that calls MuJoCo.
 find_package(fmt REQUIRED)
-# Natural order: paper-s1 ... paper-s10.
-set(GF_PAPER_SCENES)
+# Natural order: paper-s1 ... paper-s10, then hard-01 ... hard-20.
+set(GF_BUILTIN_SCENES)
 foreach(i RANGE 1 10)
-  list(APPEND GF_PAPER_SCENES ${PROJECT_SOURCE_DIR}/scenes/paper/paper-s${i}.json)
+  list(APPEND GF_BUILTIN_SCENES ${PROJECT_SOURCE_DIR}/scenes/paper/paper-s${i}.json)
 endforeach()
-gf_embed_scenes(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cc FILES ${GF_PAPER_SCENES})
+foreach(i RANGE 1 20)
+  string(LENGTH "${i}" digits)
+  if(digits EQUAL 1)
+    set(i "0${i}")
+  endif()
+  list(APPEND GF_BUILTIN_SCENES ${PROJECT_SOURCE_DIR}/scenes/hard/hard-${i}.json)
+endforeach()
+gf_embed_scenes(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cc FILES ${GF_BUILTIN_SCENES})
 
 add_library(gf_sim
   builtin_scenes.cc

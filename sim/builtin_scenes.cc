@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -8,6 +10,22 @@
 #include <sim/scene_json.h>
 
 namespace gf::sim {
+
+std::vector<std::string> BuiltinSceneSpecs(std::string_view set) {
+  std::vector<std::string> specs;
+  for (const BuiltinScene& scene : BuiltinScenes()) {
+    if (scene.set == set) specs.push_back(std::string(kBuiltinPrefix) + std::string(scene.name));
+  }
+  return specs;
+}
+
+std::vector<std::string> BuiltinSceneSets() {
+  std::vector<std::string> sets;
+  for (const BuiltinScene& scene : BuiltinScenes()) {
+    if (std::find(sets.begin(), sets.end(), scene.set) == sets.end()) sets.emplace_back(scene.set);
+  }
+  return sets;
+}
 
 core::Result<core::Scene> LoadSceneSpec(const std::string& spec) {
   if (!spec.starts_with(kBuiltinPrefix)) return LoadScene(spec);

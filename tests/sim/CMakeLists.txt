@@ -1,5 +1,6 @@
 gf_add_test(NAME sim_tests LABELS unit
   SOURCES
+    builtin_scenes_test.cc
     mjcf_test.cc
     scene_fuzz_test.cc
     ../support/scene_mutator.cc
