@@ -2,16 +2,21 @@
 // progress bar, then the comparison of Fig. 6 and Table I.
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cli/commands.h>
 #include <cli/run_options.h>
@@ -29,7 +34,11 @@ namespace fs = std::filesystem;
 struct Config {
   std::string guidance;
   std::string planner;
-  std::string label() const { return guidance + "+" + planner; }
+  std::optional<double> reach_first_s;  // "+reach-first=S"; none: --reach-first's
+  std::string label() const {
+    return guidance + "+" + planner +
+           (reach_first_s ? fmt::format("+reach-first={:g}", *reach_first_s) : "");
+  }
 };
 
 struct Job {
@@ -47,47 +56,80 @@ struct BenchArgs {
   RunOptions run;
 };
 
+constexpr std::string_view kReachFirstPrefix = "reach-first=";
+
+// GUIDANCE+PLANNER[+reach-first=S], e.g. synthetic+rrt or synthetic+rrt+reach-first=10.
+core::Result<Config> ParseConfig(const std::string& item) {
+  const size_t plus = item.find('+');
+  if (plus == std::string::npos) {
+    return core::Status::Error("--planners: '" + item +
+                               "' is not GUIDANCE+PLANNER (e.g. synthetic+rrt)");
+  }
+  const size_t second = item.find('+', plus + 1);
+  Config c{item.substr(0, plus), item.substr(plus + 1, second - plus - 1), std::nullopt};
+  if (!worker::planning::ParsePlanner(c.planner)) {
+    return core::Status::Error("--planners: unknown planner '" + c.planner + "' in '" + item +
+                               "'; use rrt or kpiece");
+  }
+  if (second != std::string::npos) {
+    const std::string option = item.substr(second + 1);
+    char* end = nullptr;
+    const std::string value =
+        option.starts_with(kReachFirstPrefix) ? option.substr(kReachFirstPrefix.size()) : "";
+    const double seconds = std::strtod(value.c_str(), &end);
+    if (value.empty() || end != value.c_str() + value.size() || !(seconds >= 0.0) ||
+        !std::isfinite(seconds)) {
+      return core::Status::Error("--planners: '" + option + "' in '" + item +
+                                 "' is not reach-first=SECONDS (0 or more)");
+    }
+    c.reach_first_s = seconds;
+  }
+  return c;
+}
+
 core::Result<std::vector<Config>> ParseConfigs(const std::string& list) {
   std::vector<Config> configs;
   size_t start = 0;
   while (start <= list.size()) {
     const size_t end = std::min(list.find(',', start), list.size());
-    const std::string item = list.substr(start, end - start);
-    const size_t plus = item.find('+');
-    if (plus == std::string::npos) {
-      return core::Status::Error("--planners: '" + item +
-                                 "' is not GUIDANCE+PLANNER (e.g. synthetic+rrt)");
-    }
-    Config c{item.substr(0, plus), item.substr(plus + 1)};
-    if (!worker::planning::ParsePlanner(c.planner)) {
-      return core::Status::Error("--planners: unknown planner '" + c.planner + "' in '" + item +
-                                 "'; use rrt or kpiece");
-    }
-    configs.push_back(c);
+    auto config = ParseConfig(list.substr(start, end - start));
+    if (!config.ok()) return config.status();
+    configs.push_back(std::move(config).value());
     start = end + 1;
   }
   return configs;
 }
 
-// The scenes of `where` (builtin, or a directory of scene files), with --hand's hand if given.
+// The scene files of a directory, in natural order (paper-s2 before paper-s10).
+core::Result<std::vector<std::string>> SceneFilesIn(const std::string& directory) {
+  std::vector<std::string> specs;
+  for (const auto& entry : fs::directory_iterator(directory)) {
+    if (entry.path().extension() == ".json") specs.push_back(entry.path().string());
+  }
+  std::sort(specs.begin(), specs.end(), [](const std::string& a, const std::string& b) {
+    return a.size() != b.size() ? a.size() < b.size() : a < b;
+  });
+  if (specs.empty()) return core::Status::Error("--scenes: no .json scene files in " + directory);
+  return specs;
+}
+
+// The scenes of `where` (a directory of scene files, or a built-in set: builtin is the paper's),
+// with --hand's hand if given. A directory wins over a set of the same name.
 core::Result<std::vector<core::Scene>> LoadScenes(const std::string& where,
                                                   const RunOptions& hand) {
   std::vector<std::string> specs;
-  if (where == "builtin") {
-    for (const auto& s : sim::BuiltinScenes())
-      specs.push_back(std::string(sim::kBuiltinPrefix) + std::string(s.name));
+  std::error_code ec;
+  if (fs::is_directory(where, ec)) {
+    auto files = SceneFilesIn(where);
+    if (!files.ok()) return files.status();
+    specs = std::move(files).value();
   } else {
-    std::error_code ec;
-    if (!fs::is_directory(where, ec))
-      return core::Status::Error("--scenes: " + where + " is not a directory");
-    for (const auto& entry : fs::directory_iterator(where)) {
-      if (entry.path().extension() == ".json") specs.push_back(entry.path().string());
+    specs = sim::BuiltinSceneSpecs(where == "builtin" ? "paper" : where);
+    if (specs.empty()) {
+      return core::Status::Error(fmt::format(
+          "--scenes: {} is neither a directory nor a built-in set ({}; builtin is paper)", where,
+          fmt::join(sim::BuiltinSceneSets(), ", ")));
     }
-    // Natural order: paper-s2 before paper-s10.
-    std::sort(specs.begin(), specs.end(), [](const std::string& a, const std::string& b) {
-      return a.size() != b.size() ? a.size() < b.size() : a < b;
-    });
-    if (specs.empty()) return core::Status::Error("--scenes: no .json scene files in " + where);
   }
   std::vector<core::Scene> scenes;
   for (const std::string& spec : specs) {
@@ -195,7 +237,7 @@ void WriteCsv(const std::string& path, const std::vector<core::Scene>& scenes,
   std::ofstream out(path);
   out << "scene,hand,physics,guidance,planner,run,seed,budget_clock,time_limit_s,success,failure,"
          "planning_time_s,guidance_time_s,approach_s,push_s,reach_s,actions_proposed,actions_"
-         "succeeded,reach_status,wall_time_s,propagations";
+         "succeeded,reach_status,wall_time_s,propagations,reach_first_s,solved_first";
   for (const auto& [violation, name] : sim::kViolationNames.entries()) {
     if (violation != sim::Violation::kNone) out << ",rejected_" << name;
   }
@@ -212,6 +254,7 @@ void WriteCsv(const std::string& path, const std::vector<core::Scene>& scenes,
         r.guidance_time_s, r.phases.approach_s, r.phases.push_s, r.phases.reach_s,
         r.actions_proposed, r.actions_succeeded, r.reach_status, r.wall_time_s,
         r.counts.propagations);
+    out << fmt::format(",{:g},{}", r.reach_first_s, r.solved_first ? 1 : 0);
     for (const auto& [violation, name] : sim::kViolationNames.entries()) {
       if (violation != sim::Violation::kNone) out << ',' << r.counts.Rejected(violation);
     }
@@ -261,7 +304,9 @@ int RunBench(const BenchArgs& args) {
       const uint64_t seed = args.run.seed + static_cast<uint64_t>(job.run);
       auto source = worker::guidance::MakeGuidance(config.guidance, scene, seed);
       auto model = sim::WorldModel::Create(scene, args.run.Physics());
-      results[j] = worker::grtc::RunGrtc(**model, **source, args.run.ToGrtc(config.planner, seed));
+      worker::grtc::GrtcOptions options = args.run.ToGrtc(config.planner, seed);
+      if (config.reach_first_s) options.reach_first_s = *config.reach_first_s;
+      results[j] = worker::grtc::RunGrtc(**model, **source, options);
       const size_t finished = ++done;
       const double elapsed = core::WallSeconds() - started;
       const double left =
@@ -303,7 +348,8 @@ void RegisterBenchCommands(CLI::App& root, int& exit_code) {
                             "95% intervals, planning times and actions (Fig. 6, Table I)");
   planners
       ->add_option("--scenes", args->scenes,
-                   "A directory of scene files, or builtin (the ten paper scenes)")
+                   "A directory of scene files, or a built-in set: paper (or builtin; the ten "
+                   "paper scenes), hard (twenty cluttered scenes, scenes/hard/)")
       ->capture_default_str();
   planners
       ->add_option("--runs", args->runs,
@@ -311,7 +357,9 @@ void RegisterBenchCommands(CLI::App& root, int& exit_code) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   planners
-      ->add_option("--planners", args->planners, "Comma-separated GUIDANCE+PLANNER configurations")
+      ->add_option("--planners", args->planners,
+                   "Comma-separated GUIDANCE+PLANNER configurations, each with an optional "
+                   "+reach-first=SECONDS of its own (e.g. synthetic+rrt+reach-first=10)")
       ->capture_default_str();
   planners->add_option("--jobs", args->jobs, "Runs at once (threads)")
       ->check(CLI::Range(1, 64))

@@ -61,6 +61,11 @@ void RunOptions::Register(CLI::App& app, bool with_planner) {
                  "one): " +
                      core::kHandNames.List() + "; recorded with each run")
       ->check(CLI::IsMember(core::kHandNames.Names()));
+  app.add_option("--reach-first", reach_first_s,
+                 "Seconds to try the reach from the start before asking a guidance source for "
+                 "anything (not none); an exact reach is executed at once. 0: off")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
 }
 
 sim::PhysicsSettings RunOptions::Physics() const {
@@ -94,6 +99,7 @@ worker::grtc::GrtcOptions RunOptions::ToGrtc(const std::string& planner_name,
   o.reality_gap.pose_noise_m = pose_noise_m;
   o.reality_gap.seed = run_seed;
   o.execution = core::kExecutionPaceNames.Parse(execution).value_or(core::ExecutionPace::kFast);
+  o.reach_first_s = reach_first_s;
   return o;
 }
 

@@ -31,6 +31,7 @@ struct RunOptions {
   std::string physics = "fast";
   std::string execution = "fast";  // core::kExecutionPaceNames: a simulated robot's pace
   std::string hand;                // empty: the scene's own
+  double reach_first_s = 0.0;      // GrtcOptions::reach_first_s
 
   // The physics settings the planners simulate with (--physics).
   sim::PhysicsSettings Physics() const;

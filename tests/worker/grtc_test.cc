@@ -193,6 +193,58 @@ TEST(GrtcTest, SpeculationFindsTheReachWhileTheOperatorIsSilentAndTheRunGoesOn) 
   EXPECT_NEAR(j["time_split"]["idle_s"].get<double>(), 0.0, 0.05);
 }
 
+TEST(GrtcTest, AReachFoundFirstIsExecutedWithoutAskingForGuidance) {
+  const core::Scene scene = testing::Cylinders({{1.62, 0.0}});  // nothing in the way
+  const auto model = Model(scene);
+  guidance::ScriptedGuidance script({{core::HighLevelAction::Push(0, {1.6, 0.1}), 3.0}});
+  GrtcOptions o = Quick(1);
+  o.reach_first_s = 30.0;
+  const RunResult r = RunGrtc(*model, script, o);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  EXPECT_TRUE(r.solved_first);
+  EXPECT_FALSE(r.solved_while_waiting);
+  EXPECT_EQ(r.reach_first_s, 30.0);
+  EXPECT_EQ(r.guidance_time_s, 0.0);  // the script was never asked
+  ASSERT_EQ(r.actions.size(), 1u);
+  EXPECT_EQ(r.actions[0].source, "reach_first");
+  EXPECT_TRUE(r.actions[0].action.is_reach());
+  ASSERT_EQ(r.planning_calls.size(), 1u);
+  EXPECT_EQ(r.planning_calls[0].phase, "reach_first");
+  EXPECT_EQ(r.planning_calls[0].status, "exact");
+  EXPECT_NEAR(r.planning_time_s, r.phases.reach_s, 1e-9);
+  const nlohmann::json j = nlohmann::json::parse(RunResultJson(r, scene));
+  EXPECT_EQ(j["reach_first"]["limit_s"], 30.0);
+  EXPECT_EQ(j["reach_first"]["solved"], true);
+}
+
+TEST(GrtcTest, AReachFirstThatFailsLeavesTheRestOfTheBudgetToGuidance) {
+  // S1: no plain reach within 300 iterations a call.
+  const core::Scene scene = testing::PaperScene(1);
+  const auto model = Model(scene);
+  guidance::ScriptedGuidance script({{core::HighLevelAction::Reach(), 2.0}});
+  GrtcOptions o = Quick(1);
+  o.max_iterations_per_call = 300;
+  o.reach_first_s = 10.0;
+  const RunResult r = RunGrtc(*model, script, o);
+  EXPECT_FALSE(r.solved_first);
+  ASSERT_EQ(r.planning_calls.size(), 2u);
+  EXPECT_EQ(r.planning_calls[0].phase, "reach_first");
+  EXPECT_NE(r.planning_calls[0].status, "exact");
+  EXPECT_EQ(r.planning_calls[1].phase, "reach");
+  ASSERT_EQ(r.actions.size(), 1u);  // then the script was asked, and answered "reach"
+  EXPECT_EQ(r.actions[0].source, "scripted");
+  EXPECT_GE(r.guidance_time_s, 2.0);
+  EXPECT_NEAR(r.phases.reach_s, r.planning_calls[0].duration_s + r.planning_calls[1].duration_s,
+              1e-9);
+
+  // Without guidance there is nothing to try it before: one reach, as the baselines plan it.
+  guidance::NoGuidance none;
+  const RunResult plain = RunGrtc(*model, none, o);
+  EXPECT_EQ(plain.reach_first_s, 0.0);
+  ASSERT_EQ(plain.planning_calls.size(), 1u);
+  EXPECT_EQ(plain.planning_calls[0].phase, "reach");
+}
+
 TEST(GrtcTest, LookAheadAsksOnTheExpectedSceneThenOnThePlannedOne) {
   const core::Scene scene = testing::Cylinders({{1.70, 0.0}, {1.50, 0.0}});
   const auto model = Model(scene);

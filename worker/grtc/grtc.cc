@@ -105,6 +105,10 @@ class Run {
   bool Activate(RunResult& result);
   // Appends a decided action to the run and tells the observer.
   void Log(RunResult& result, const ActionRecord& record);
+  // With `reach_first_s`, for a source that guides: plans the reach from the start for that long.
+  // An exact plan is returned in `solved` and logged as the run's one action. False when the run
+  // must end (the robot cannot be read, or the run was cancelled).
+  bool ReachFirst(RunResult& result, std::optional<PlanResult>& solved);
   // Asks the guidance source for the next high-level action from state q; its decision time counts
   // against T_overall. With `speculate`, plans the reach meanwhile: an exact one found before the
   // answer is returned in `solved` (the record is then that reach's).
@@ -282,7 +286,40 @@ RunResult Run::Describe() const {
   result.execution = std::string(core::kExecutionPaceNames.Name(o_.execution));
   result.lookahead = o_.lookahead && source_.WaitsForSomeone();
   result.speculate = o_.speculate && source_.WaitsForSomeone();
+  result.reach_first_s = source_.Name() == "none" ? 0.0 : std::max(0.0, o_.reach_first_s);
   return result;
+}
+
+bool Run::ReachFirst(RunResult& result, std::optional<PlanResult>& solved) {
+  const double budget = std::min(result.reach_first_s, Left());
+  if (budget <= 0.0) return true;
+  const std::optional<sim::WorldState> q = Read(result);
+  if (!q) return false;
+  Report("reach",
+         fmt::format("trying the reach for {:.1f} s before asking {}", budget, source_.Name()));
+  KinodynamicPlanner planner(model_, Settings(o_, o_.reach_speed, o_.reach_goal_bias, true));
+  const PlanResult reach =
+      planner.Solve(*q, planning::ReachGoal{}, Stop(budget, nullptr, "reach"), calls_++);
+  const double spent = o_.clock == core::BudgetClock::kWall ? reach.wall_s : reach.cpu_s;
+  Record("reach_first", reach);
+  used_ += spent;
+  result.phases.reach_s += spent;
+  if (reach.status == PlanStatus::kCancelled) {
+    result.failure = RunFailure::kCancelled;
+    result.failure_detail = "cancelled while trying the reach first";
+    return false;
+  }
+  if (reach.status != PlanStatus::kExact) return true;
+  ActionRecord record;
+  record.action = core::HighLevelAction::Reach();
+  record.source = "reach_first";
+  record.note =
+      fmt::format("an exact reach within the first {:.1f} s, before any guidance", budget);
+  record.planning_time_s = spent;
+  Log(result, record);
+  result.solved_first = true;
+  solved = reach;
+  return true;
 }
 
 bool Run::Activate(RunResult& result) {
@@ -527,8 +564,9 @@ RunResult Run::Go() {
   bool aborted = !Activate(result);  // the run ends early, its failure already set
   std::optional<core::ActionOutcome> last;
   std::optional<core::HighLevelAction> last_action;
-  std::optional<PlanResult> solved;  // an exact reach found while waiting
-  while (!aborted) {
+  std::optional<PlanResult> solved;  // an exact reach found first or while waiting
+  if (!aborted) aborted = !ReachFirst(result, solved);
+  while (!aborted && !solved) {
     if (Left() <= 0.0 || Cancelled()) break;
     const std::optional<sim::WorldState> q = Read(result);
     if (!q) {
@@ -551,7 +589,7 @@ RunResult Run::Go() {
   }
   if (solved && !aborted && !Cancelled()) {
     result.reach_status = std::string(planning::PlanStatusName(solved->status));
-    result.solved_while_waiting = true;
+    result.solved_while_waiting = !result.solved_first;
     ExecuteReach(*solved, result);
   } else if (!aborted) {
     FinalReach(result);

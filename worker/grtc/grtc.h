@@ -10,6 +10,11 @@
 // `speculate` plans the final reach while each request is open (speculative_reach.h); an exact
 // reach found that way withdraws the request ("solved on its own") and is executed at once.
 //
+// `reach_first_s` > 0 plans the reach from the start state for that long before asking a source
+// that guides (every source but none) for anything: an exact reach is executed at once, so a scene
+// that needs no pushing costs no guidance; otherwise the run goes on as Algorithm 1 with what is
+// left of T_overall. The call is the run's first planning call, phase "reach_first".
+//
 // Time: the guidance source's decision time (measured, plus a simulated operator's thinking time)
 // and every planning call count against T_overall on the run's budget clock. With threads > 1 the
 // approaching states are split over that many threads, each with its own simulation; the first
@@ -55,8 +60,9 @@ struct GrtcOptions {
   // Not owned: the robot to drive (a real one, say); null: a SimRobot of the planning model.
   RobotBackend* robot = nullptr;
   const std::atomic<bool>* cancel = nullptr;  // not owned: set to end the run early (kCancelled)
-  bool lookahead = false;  // ask for the next action while planning and executing this one
-  bool speculate = false;  // plan the reach while waiting for an answer
+  bool lookahead = false;      // ask for the next action while planning and executing this one
+  bool speculate = false;      // plan the reach while waiting for an answer
+  double reach_first_s = 0.0;  // > 0: try the reach this long before any guidance (see above)
 };
 
 enum class RunFailure {
@@ -123,7 +129,9 @@ struct RunResult {
   double idle_time_s = 0.0;  // waiting for an operator's answer (wall clock): waiting.waiting_s
   bool lookahead = false;    // the options it ran with
   bool speculate = false;
-  bool suggest = false;  // its requests carried suggestions (set by whoever made the source)
+  bool suggest = false;        // its requests carried suggestions (set by whoever made the source)
+  double reach_first_s = 0.0;  // the reach tried first for up to this long; 0: not tried
+  bool solved_first = false;   // that reach was exact and was executed
   guidance::WaitAccount waiting;      // how its requests went (guidance_source.h)
   double executing_s = 0.0;           // carrying out plans and backing off (wall clock)
   double speculating_s = 0.0;         // planning the reach while waiting (wall clock)

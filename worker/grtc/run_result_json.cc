@@ -67,6 +67,7 @@ std::string RunResultJson(const RunResult& r, const core::Scene& scene, int inde
   // Where the robot's time went, and how its requests went (docs/metrics.md).
   const guidance::WaitAccount& w = r.waiting;
   doc["overlap"] = {{"lookahead", r.lookahead}, {"speculate", r.speculate}, {"suggest", r.suggest}};
+  doc["reach_first"] = {{"limit_s", r.reach_first_s}, {"solved", r.solved_first}};
   doc["time_split"] = {{"planning_s", r.planning_time_s - r.guidance_time_s},
                        {"executing_s", r.executing_s},
                        {"waiting_s", w.waiting_s},
