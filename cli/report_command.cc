@@ -2,10 +2,12 @@
 #include <filesystem>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cli/command_output.h>
 #include <cli/commands.h>
 #include <cli/report_source.h>
+#include <reports/paper_tables.h>
 #include <reports/report_html.h>
 #include <reports/report_json.h>
 #include <reports/report_text.h>
@@ -21,7 +23,24 @@ struct ReportArgs {
   std::string out;
   std::string compare;
   int timelines = 8;
+  bool paper = false;
 };
+
+// --paper: our figures beside the paper's (reports/paper_tables.h), as text or CSV.
+int PrintPaperTables(const ReportArgs& args, const reports::Report& report) {
+  const std::vector<reports::Table> tables = reports::PaperTables(report);
+  std::string text;
+  if (args.format == "csv") {
+    text = reports::TablesCsv(tables);
+  } else {
+    text = fmt::format(
+        "guidefleet report --paper: {}\nexperiments: {}\nPapallas & Dogar, ICRA 2020, beside "
+        "our runs: success with 95% Wilson intervals, times as mean (sd) in seconds\n",
+        report.database, fmt::join(report.experiments, ", "));
+    text += reports::TablesText(tables);
+  }
+  return PrintOrWrite("report", text, args.out);
+}
 
 int RunReport(const ReportArgs& args) {
   reports::ReportQuery query;
@@ -39,11 +58,17 @@ int RunReport(const ReportArgs& args) {
     query.compare_a = args.compare.substr(0, comma);
     query.compare_b = args.compare.substr(comma + 1);
   }
+  if (args.paper && args.format != "text" && args.format != "csv") {
+    fmt::print(stderr, "guidefleet report: --paper is written as text or csv, not {}\n",
+               args.format);
+    return 2;
+  }
   auto report = BuildReportFrom(args.db, query);
   if (!report.ok()) {
     fmt::print(stderr, "guidefleet report: {}\n", report.message());
     return 1;
   }
+  if (args.paper) return PrintPaperTables(args, *report);
   if (args.format == "csv" && !args.out.empty() &&
       std::filesystem::path(args.out).extension() != ".csv") {
     if (core::Status s = reports::WriteCsvFiles(*report, args.out); !s.ok()) {
@@ -89,6 +114,9 @@ void RegisterReportCommand(CLI::App& root, int& exit_code) {
   report->add_option("--timelines", args->timelines, "Groups of robots to draw timelines for")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  report->add_flag("--paper", args->paper,
+                   "Our figures beside the paper's Fig. 6, Table I and Table II, matched by what "
+                   "each condition ran (text or csv)");
   report->callback([args, &exit_code] { exit_code = RunReport(*args); });
 }
 

@@ -3,6 +3,7 @@
 # reports -> analytics, core.
 find_package(fmt REQUIRED)
 add_library(gf_reports
+  paper_tables.cc
   report.cc
   report_html.cc
   report_json.cc

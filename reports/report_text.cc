@@ -34,10 +34,9 @@ std::string CsvTable(const Table& t) {
 
 }  // namespace
 
-std::string ReportText(const Report& report) {
-  std::string out = "guidefleet report: " + report.database + "\n";
-  out += fmt::format("experiments: {}\n", fmt::join(report.experiments, ", "));
-  for (const Table& t : ReportTables(report)) {
+std::string TablesText(const std::vector<Table>& tables) {
+  std::string out;
+  for (const Table& t : tables) {
     out += "\n" + t.title + "\n";
     if (t.rows.empty()) {
       out += "  (none)\n";
@@ -66,6 +65,22 @@ std::string ReportText(const Report& report) {
     out += line(t.headers);
     for (const auto& row : t.rows) out += line(row);
   }
+  return out;
+}
+
+std::string TablesCsv(const std::vector<Table>& tables) {
+  std::string out;
+  for (const Table& t : tables) {
+    if (!out.empty()) out += "\n";
+    out += "# " + t.name + "\n" + CsvTable(t);
+  }
+  return out;
+}
+
+std::string ReportText(const Report& report) {
+  std::string out = "guidefleet report: " + report.database + "\n";
+  out += fmt::format("experiments: {}\n", fmt::join(report.experiments, ", "));
+  out += TablesText(ReportTables(report));
   if (report.timelines_left_out > 0) {
     out += fmt::format("\n({} more groups have timelines; the HTML report draws the first {})\n",
                        report.timelines_left_out, report.timelines.size());
@@ -73,14 +88,7 @@ std::string ReportText(const Report& report) {
   return out;
 }
 
-std::string ReportCsv(const Report& report) {
-  std::string out;
-  for (const Table& t : ReportTables(report)) {
-    if (!out.empty()) out += "\n";
-    out += "# " + t.name + "\n" + CsvTable(t);
-  }
-  return out;
-}
+std::string ReportCsv(const Report& report) { return TablesCsv(ReportTables(report)); }
 
 core::Status WriteCsvFiles(const Report& report, const std::filesystem::path& dir) {
   std::error_code ec;

@@ -3,13 +3,18 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <core/status.h>
 #include <reports/report.h>
+#include <reports/report_tables.h>
 
 namespace gf::reports {
 
 std::string ReportText(const Report& report);
+// Tables as aligned text, each after its title; and as CSV, each after a "# name" line.
+std::string TablesText(const std::vector<Table>& tables);
+std::string TablesCsv(const std::vector<Table>& tables);
 // Every section as CSV, each after a "# name" line, separated by blank lines.
 std::string ReportCsv(const Report& report);
 // One file per section: DIR/conditions.csv, DIR/scenes.csv, ...

@@ -93,6 +93,13 @@ TEST_F(CliTest, BadUsageExitsTwoWithAReason) {
   const Outcome bad_count = Guidefleet("scene generate --seed 1 --objects 0");
   EXPECT_EQ(bad_count.code, 2);
   EXPECT_THAT(bad_count.err, HasSubstr("--objects"));
+  const Outcome bad_scenes = Guidefleet("bench planners --scenes nowhere");
+  EXPECT_EQ(bad_scenes.code, 2);
+  EXPECT_THAT(bad_scenes.err,
+              HasSubstr("nowhere is neither a directory nor a built-in set (paper, hard"));
+  const Outcome bad_option = Guidefleet("bench planners --planners synthetic+rrt+reach-first=x");
+  EXPECT_EQ(bad_option.code, 2);
+  EXPECT_THAT(bad_option.err, HasSubstr("is not reach-first=SECONDS"));
 }
 
 TEST_F(CliTest, SecurityInitMakesTheParticipantsAndRefusesNamesItCannotUse) {
@@ -197,6 +204,9 @@ TEST_F(CliTest, ReportRefusesWhatItCannotReadWithTheReason) {
   EXPECT_THAT(compare.err, HasSubstr("--compare takes two condition names, A,B"));
   const Outcome format = Guidefleet("report empty.db --format pdf");
   EXPECT_EQ(format.code, 2);
+  const Outcome paper = Guidefleet("report empty.db --paper --format html");
+  EXPECT_EQ(paper.code, 2);
+  EXPECT_THAT(paper.err, HasSubstr("--paper is written as text or csv, not html"));
 }
 
 TEST_F(CliTest, SceneCheckSurvivesHundredsOfMutatedFiles) {

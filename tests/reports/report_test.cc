@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <reports/paper_tables.h>
 #include <reports/report.h>
 #include <reports/report_html.h>
 #include <reports/report_json.h>
@@ -358,6 +359,71 @@ TEST_F(ReportTest, TextCsvAndHtmlCarryTheSameFigures) {
   EXPECT_THAT(html, ::testing::Not(HasSubstr("src=")));  // self-contained
   EXPECT_THAT(html, ::testing::Not(HasSubstr("href=")));
   EXPECT_THAT(ReportHtml(r, true), HasSubstr("http-equiv=\"refresh\""));
+}
+
+TEST_F(ReportTest, PaperTablesSetOursBesideThePapersMatchedByWhatEachConditionRan) {
+  // A baseline beside the fixture's operator conditions: RRT without guidance, one robot.
+  Exec(
+      "INSERT INTO conditions (id, experiment_id, name, robots, guidance, planner, time_limit_s, "
+      "push_time_limit_s, budget_clock, operator_kind, policy) "
+      "VALUES (3, 1, 'plain', 1, 'none', 'rrt', 300, 10, 'wall', '', 'fifo')",
+      {});
+  for (const auto& [id, scene] : {std::pair{"j6", "s1"}, std::pair{"j7", "s2"}}) {
+    Exec(
+        "INSERT INTO jobs (id, experiment_id, condition_id, group_index, repetition, scene_name, "
+        "scene_json, seed, status, robot_id, attempts) "
+        "VALUES (?, 1, 3, 0, 0, ?, '{}', 1, 'done', 'r1', 1)",
+        {std::string(id), std::string(scene)});
+  }
+  Result("j6", "r1", 0, "planning", 100, 0, 0, 0, 0);
+  Result("j7", "r1", 1, "", 20, 0, 0, 0, 0);
+  const std::vector<Table> tables = PaperTables(Build());
+  ASSERT_EQ(tables.size(), 5u);
+  const std::string text = TablesText(tables);
+
+  // Fig. 6: the paper's rows with their Wilson intervals, ours under the method each ran.
+  EXPECT_THAT(text, HasSubstr("paper: GRTC-HITL"));
+  EXPECT_THAT(text, HasSubstr("72% [63%, 80%]"));
+  EXPECT_THAT(text, HasSubstr("ours: exp/individual, the synthetic operator"));
+  EXPECT_THAT(text, HasSubstr("ours: exp/plain"));
+  // Two robots at once is neither one robot a run nor the paper's four.
+  EXPECT_THAT(text, ::testing::Not(HasSubstr("exp/parallel")));
+  const Table& fig6 = tables[0];
+  ASSERT_GE(fig6.rows.size(), 2u);
+  EXPECT_EQ(fig6.rows[1][0], "ours: exp/individual, the synthetic operator");
+  EXPECT_EQ(fig6.rows[1][2], "50% [9%, 91%]");  // j3 succeeded, j4 did not
+  EXPECT_EQ(fig6.rows[0][3], "-");              // the paper gives no overall planning time
+  // RRT's row sits under the paper's RRT (the fourth method): after its "paper: RRT" row.
+  size_t rrt = 0;
+  for (size_t i = 0; i < fig6.rows.size(); ++i) {
+    if (fig6.rows[i][0] == "paper: RRT") rrt = i;
+  }
+  ASSERT_LT(rrt + 1, fig6.rows.size());
+  EXPECT_EQ(fig6.rows[rrt + 1][0], "ours: exp/plain");
+  EXPECT_EQ(fig6.rows[rrt + 1][2], "50% [9%, 91%]");
+
+  // Per scene: guided 50 s against RRT's 100 s on s1 (lower), 60 s against 20 s on s2.
+  const Table& scenes = tables[1];
+  ASSERT_EQ(scenes.rows.size(), 3u);
+  EXPECT_THAT(scenes.rows[0], ::testing::ElementsAre("s1", "50.0", "RRT", "100.0", "yes"));
+  EXPECT_THAT(scenes.rows[1], ::testing::ElementsAre("s2", "60.0", "RRT", "20.0", "no"));
+  EXPECT_EQ(scenes.rows[2].back(), "in 1 of 2 scenes");
+
+  // Table I: proposed actions 2 and 4 (3.0, sd 1.4) beside the paper's 4.9 (3.3).
+  EXPECT_THAT(text, HasSubstr("4.9 (3.3)"));
+  EXPECT_THAT(tables[2].rows[1], ::testing::Contains("3.0 (1.4)"));
+  // Table II: the individual condition beside the paper's; no run of ours at four robots.
+  const Table& table2 = tables[3];
+  ASSERT_EQ(table2.rows.size(), 3u);
+  EXPECT_EQ(table2.rows[0][0], "paper: parallel");
+  EXPECT_EQ(table2.rows[1][0], "paper: individual");
+  EXPECT_EQ(table2.rows[2][0], "ours: exp/individual, the synthetic operator");
+  EXPECT_EQ(table2.rows[0][5], "14.8 (9.4)");
+  EXPECT_EQ(table2.rows[2][5], "-");  // the fixture's records do not split their time
+
+  const std::string csv = TablesCsv(tables);
+  EXPECT_THAT(csv, HasSubstr("# paper_fig6\nmethod,runs,success_rate,success_ci_low"));
+  EXPECT_THAT(csv, HasSubstr("# paper_table2\n"));
 }
 
 }  // namespace
