@@ -68,6 +68,13 @@ core::Result<std::unique_ptr<Database>> Database::Open(const std::filesystem::pa
          "5",
          {"CREATE INDEX IF NOT EXISTS submissions_queued ON submissions (id) "
           "WHERE status = 'queued'"}},
+        {"5",
+         "6",
+         {"CREATE TABLE IF NOT EXISTS unanswered_claims (id INTEGER PRIMARY KEY, request_id TEXT "
+          "NOT NULL, operator_id TEXT NOT NULL, claimed_ns INTEGER NOT NULL, released_ns INTEGER "
+          "NOT NULL, why TEXT NOT NULL)",
+          "CREATE INDEX IF NOT EXISTS unanswered_claims_by_request ON unanswered_claims "
+          "(request_id)"}},
     };
     for (const Upgrade& upgrade : upgrades) {
       if (found != upgrade.from) continue;

@@ -21,7 +21,7 @@ struct sqlite3;
 
 namespace gf::analytics {
 
-inline constexpr int kSchemaVersion = 5;
+inline constexpr int kSchemaVersion = 6;
 
 using Value = std::variant<std::nullptr_t, int64_t, double, std::string>;
 using Row = std::vector<Value>;

@@ -39,6 +39,16 @@ struct RequestCreatedRecord {
   int64_t created_ns = 0;
 };
 
+// An operator's claim that ended without an answer (operator_queue::UnansweredClaim): given back,
+// put off, lapsed, or the request withdrawn or expired while held.
+struct UnansweredClaimRecord {
+  std::string request_id;
+  std::string operator_id;
+  int64_t claimed_ns = 0;
+  int64_t released_ns = 0;
+  std::string why;
+};
+
 // The outcome of one high-level action a robot reported; with a request id it also resolves that
 // request (its outcome, or "reach" when the action has none).
 struct ActionRecord {
@@ -85,6 +95,8 @@ class FleetLog {
   virtual void RequestDelivered(const std::string& request_id, int64_t at_ns) = 0;
   virtual void RequestWithdrawn(const std::string& request_id, const std::string& reason,
                                 int64_t at_ns) = 0;
+  // An operator held the request and let it go unanswered; a request may have several.
+  virtual void ClaimUnanswered(const UnansweredClaimRecord& r) = 0;
 
   virtual void Action(const ActionRecord& r) = 0;
   virtual void Event(const EventRecord& r) = 0;

@@ -139,6 +139,24 @@ core::Result<std::vector<RequestTimesRecord>> RunReader::Requests(const RunSelec
   return out;
 }
 
+core::Result<std::vector<UnansweredClaimTimesRecord>> RunReader::UnansweredClaims(
+    const RunSelection& s) {
+  auto rows = db_.Query(
+      std::string("SELECT g.job_id, g.robot_id, c.operator_id, c.claimed_ns, c.released_ns, c.why "
+                  "FROM unanswered_claims c JOIN guidance_requests g USING (request_id) "
+                  "WHERE g.job_id IN (") +
+          kSelectedJobs + ") ORDER BY c.claimed_ns, c.id",
+      Bind(s));
+  if (!rows.ok()) return rows.status();
+  std::vector<UnansweredClaimTimesRecord> out;
+  out.reserve(rows->size());
+  for (const Row& r : *rows) {
+    out.push_back(
+        {AsText(r[0]), AsText(r[1]), AsText(r[2]), AsInt(r[3]), AsInt(r[4]), AsText(r[5])});
+  }
+  return out;
+}
+
 core::Result<std::vector<StateIntervalRecord>> RunReader::States(const RunSelection& s,
                                                                  int64_t now_ns) {
   const Row args = {s.experiment, s.condition, now_ns};

@@ -79,6 +79,16 @@ struct RequestTimesRecord {
   int64_t ended_ns = 0;  // delivered, else answered, else withdrawn
 };
 
+// A claim that ended without an answer (unanswered_claims), with its request's job and robot.
+struct UnansweredClaimTimesRecord {
+  std::string job_id;
+  std::string robot_id;
+  std::string operator_id;
+  int64_t claimed_ns = 0;
+  int64_t released_ns = 0;
+  std::string why;
+};
+
 // A robot's recorded state from start to end (an open interval ends at the reader's `now_ns`).
 struct StateIntervalRecord {
   std::string robot_id;
@@ -112,6 +122,8 @@ class RunReader {
   core::Result<std::vector<ConditionInfoRecord>> Conditions(const RunSelection& s);
   // Requests of the selected jobs, by creation.
   core::Result<std::vector<RequestTimesRecord>> Requests(const RunSelection& s);
+  // Claims on the selected jobs' requests that ended unanswered, by claim.
+  core::Result<std::vector<UnansweredClaimTimesRecord>> UnansweredClaims(const RunSelection& s);
   // State intervals of the selected jobs, by robot and start.
   core::Result<std::vector<StateIntervalRecord>> States(const RunSelection& s, int64_t now_ns);
   // The summed wall time of the experiments named `name` ("" : all); running ones up to `now_ns`.

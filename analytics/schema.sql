@@ -94,6 +94,16 @@ CREATE TABLE IF NOT EXISTS guidance_requests (
   operator_id TEXT,
   answer_json TEXT,
   outcome TEXT);
+-- Claims that ended without an answer (given back, put off, lapsed, or the request withdrawn or
+-- expired while held): operator time that no answer shows (schema version 6).
+CREATE TABLE IF NOT EXISTS unanswered_claims (
+  id INTEGER PRIMARY KEY,
+  request_id TEXT NOT NULL,
+  operator_id TEXT NOT NULL,
+  claimed_ns INTEGER NOT NULL,
+  released_ns INTEGER NOT NULL,
+  why TEXT NOT NULL);
+CREATE INDEX IF NOT EXISTS unanswered_claims_by_request ON unanswered_claims (request_id);
 CREATE TABLE IF NOT EXISTS actions (
   id INTEGER PRIMARY KEY,
   job_id TEXT NOT NULL,

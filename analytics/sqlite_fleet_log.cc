@@ -62,6 +62,13 @@ void SqliteFleetLog::RequestClaimed(const std::string& request_id, const std::st
       {at_ns, operator_id, request_id});
 }
 
+void SqliteFleetLog::ClaimUnanswered(const UnansweredClaimRecord& r) {
+  recorder_.Execute(
+      "INSERT INTO unanswered_claims (request_id, operator_id, claimed_ns, released_ns, why) "
+      "VALUES (?, ?, ?, ?, ?)",
+      {r.request_id, r.operator_id, r.claimed_ns, r.released_ns, r.why});
+}
+
 void SqliteFleetLog::RequestAnswered(const std::string& request_id, const std::string& answer_json,
                                      int64_t at_ns) {
   recorder_.Execute(

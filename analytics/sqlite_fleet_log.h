@@ -25,6 +25,7 @@ class SqliteFleetLog final : public FleetLog {
   void RequestDelivered(const std::string& request_id, int64_t at_ns) override;
   void RequestWithdrawn(const std::string& request_id, const std::string& reason,
                         int64_t at_ns) override;
+  void ClaimUnanswered(const UnansweredClaimRecord& r) override;
   void Action(const ActionRecord& r) override;
   void Event(const EventRecord& r) override;
 

@@ -6,7 +6,8 @@
 namespace gf::operator_queue {
 namespace {
 
-constexpr size_t kServiceMemory = 5;  // answers per robot that shortest-service averages
+constexpr size_t kServiceMemory = 5;           // answers per robot that shortest-service averages
+constexpr size_t kMaxUnansweredClaims = 4096;  // kept until TakeUnansweredClaims
 
 double Mean(const std::deque<double>& v) {
   return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
@@ -28,6 +29,8 @@ core::Status OperatorQueue::Add(Request request) {
 }
 
 void OperatorQueue::Close(Request& r, RequestState state, std::string reason, int64_t now_ns) {
+  if (state != RequestState::kAnswered)
+    EndClaim(r, now_ns, state == RequestState::kExpired ? "expired" : "withdrawn");
   // Kept for kKeepClosed_ns to say why it left, not to be drawn again: its observation (kilobytes
   // each, thousands of requests in ten minutes of a large fleet) goes.
   std::string().swap(r.observation_json);
@@ -38,7 +41,16 @@ void OperatorQueue::Close(Request& r, RequestState state, std::string reason, in
   closed_by_end_.emplace(now_ns, r.request_id);
 }
 
-void OperatorQueue::Release(Request& r) {
+void OperatorQueue::EndClaim(const Request& r, int64_t now_ns, const char* why) {
+  if (r.state != RequestState::kClaimed) return;
+  // Bounded for an owner that never takes them (the fleet's router takes them after every call).
+  if (unanswered_claims_.size() >= kMaxUnansweredClaims)
+    unanswered_claims_.erase(unanswered_claims_.begin());
+  unanswered_claims_.push_back({r.request_id, r.operator_id, r.claimed_ns, now_ns, why});
+}
+
+void OperatorQueue::Release(Request& r, int64_t now_ns, const char* why) {
+  EndClaim(r, now_ns, why);
   r.state = r.shown_ns != 0 ? RequestState::kShown : RequestState::kPending;
   r.operator_id.clear();
 }
@@ -55,7 +67,7 @@ void OperatorQueue::Advance(int64_t now_ns) {
       expiring.push_back(&r);
     } else if (r.state == RequestState::kClaimed &&
                now_ns - r.renewed_ns >= options_.claim_timeout_ns) {
-      Release(r);
+      Release(r, now_ns, "lapsed");
     }
   }
   for (Request* r : expiring) {
@@ -208,7 +220,7 @@ core::Status OperatorQueue::Unclaim(const std::string& request_id, const std::st
   Request& r = it->second;
   const bool mine = r.state == RequestState::kClaimed && r.operator_id == operator_id;
   if (!mine && !r.claimable()) return Refusal(r);
-  Release(r);
+  Release(r, now_ns, put_off ? "deferred" : "given_back");
   if (put_off) r.deferred = true;
   return core::Status::Ok();
 }
@@ -262,6 +274,12 @@ std::vector<std::string> OperatorQueue::WithdrawRobot(const std::string& robot_i
   }
   for (const std::string& id : ids) Withdraw(id, reason, now_ns);
   return ids;
+}
+
+std::vector<UnansweredClaim> OperatorQueue::TakeUnansweredClaims() {
+  std::vector<UnansweredClaim> out;
+  out.swap(unanswered_claims_);
+  return out;
 }
 
 std::vector<std::string> OperatorQueue::TakeExpired() {

@@ -8,7 +8,8 @@
 // its state and reason (not its observation, dropped on closing). Every call that takes `now_ns`
 // first applies the time: lapsed claims go back, requests past their deadline expire (their ids
 // wait in TakeExpired()), and requests closed longer than kKeepClosed_ns ago are forgotten (a very
-// late answer then hears "no request").
+// late answer then hears "no request"). Every claim that ends without an answer waits in
+// TakeUnansweredClaims(), for the record.
 #pragma once
 
 #include <cstddef>
@@ -78,6 +79,8 @@ class OperatorQueue {
                                          int64_t now_ns);
   // Ids of the requests that expired since the last call.
   std::vector<std::string> TakeExpired();
+  // The claims that ended without an answer since the last call, in the order they ended.
+  std::vector<UnansweredClaim> TakeUnansweredClaims();
 
   // Requests that ended (answered, withdrawn, expired) within `window_ns` before `now_ns`, the
   // latest first, at most `limit`: how a view learns why a request left it.
@@ -97,8 +100,11 @@ class OperatorQueue {
   // The open requests in the policy's order, after applying the time.
   std::vector<const Request*> OrderedOpen(int64_t now_ns);
   void Close(Request& r, RequestState state, std::string reason, int64_t now_ns);
-  // Back to the queue, unclaimed (pending, or shown if it was ever drawn).
-  static void Release(Request& r);
+  // Back to the queue, unclaimed (pending, or shown if it was ever drawn); a claim it had ends
+  // unanswered at `now_ns`, for `why`.
+  void Release(Request& r, int64_t now_ns, const char* why);
+  // Notes r's claim as ended unanswered at now_ns, when r is claimed.
+  void EndClaim(const Request& r, int64_t now_ns, const char* why);
   // Defer or GiveBack: the claiming operator (or anyone, for a claimable one) releases it.
   core::Status Unclaim(const std::string& request_id, const std::string& operator_id,
                        int64_t now_ns, bool put_off);
@@ -113,6 +119,7 @@ class OperatorQueue {
   std::map<std::string, Request*> open_;
   std::multimap<int64_t, std::string> closed_by_end_;
   std::vector<std::string> expired_;
+  std::vector<UnansweredClaim> unanswered_claims_;
   uint64_t arrivals_ = 0;  // requests ever added
   // Claim-to-answer times (s), per robot, the last few; their mean per robot, and their sum and
   // count over all robots (what shortest-service expects of a robot not served yet).

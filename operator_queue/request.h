@@ -16,6 +16,18 @@ enum class RequestState { kPending, kShown, kClaimed, kAnswered, kWithdrawn, kEx
 
 std::string_view RequestStateName(RequestState s);
 
+// An operator's claim that ended without an answer: the operator thought about the request for
+// released_ns - claimed_ns and then gave it back, put it off ("later"), let the claim lapse, or the
+// request was withdrawn or expired while held. That time is the operator's work too (the reports
+// count it as busy; docs/metrics.md).
+struct UnansweredClaim {
+  std::string request_id;
+  std::string operator_id;
+  int64_t claimed_ns = 0;
+  int64_t released_ns = 0;
+  std::string why;  // "given_back", "deferred", "lapsed", "withdrawn", "expired"
+};
+
 struct Request {
   std::string request_id;
   std::string robot_id;

@@ -15,6 +15,9 @@ void RequestRouter::RecordExpired(int64_t now_ns) {
   for (const std::string& id : queue_.TakeExpired()) {
     log_.RequestWithdrawn(id, "expired: the robot's time ran out", now_ns);
   }
+  for (const operator_queue::UnansweredClaim& c : queue_.TakeUnansweredClaims()) {
+    log_.ClaimUnanswered({c.request_id, c.operator_id, c.claimed_ns, c.released_ns, c.why});
+  }
 }
 
 std::optional<Request> RequestRouter::Head(int64_t now_ns) {

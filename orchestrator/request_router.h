@@ -52,7 +52,8 @@ class RequestRouter {
   operator_queue::Policy policy() const { return queue_.policy(); }
 
  private:
-  // Records the requests the queue expired since the last call.
+  // Records the requests the queue expired, and the claims that ended unanswered, since the last
+  // call.
   void RecordExpired(int64_t now_ns);
 
   analytics::FleetLog& log_;

@@ -15,6 +15,7 @@ namespace gf::reports {
 namespace {
 
 using Request = analytics::RequestTimesRecord;
+using UnansweredClaim = analytics::UnansweredClaimTimesRecord;
 using State = analytics::StateIntervalRecord;
 
 constexpr double kNs = 1e-9;
@@ -24,6 +25,11 @@ constexpr double kNs = 1e-9;
 double BusySeconds(const Request& q) {
   const int64_t claimed = q.claimed_ns != 0 ? q.claimed_ns : q.answered_ns;
   return static_cast<double>(q.answered_ns - claimed) * kNs;
+}
+
+// An unanswered claim's operator time: from the claim to its end, in seconds.
+double HeldSeconds(const UnansweredClaim& c) {
+  return static_cast<double>(std::max<int64_t>(0, c.released_ns - c.claimed_ns)) * kNs;
 }
 
 // One field of each run, as numbers.
@@ -151,7 +157,7 @@ core::Status AddConditions(analytics::RunReader& reader, const analytics::RunSel
 }
 
 void AddTimeSplit(const std::vector<Run>& runs, const std::vector<Request>& requests,
-                  Report& report) {
+                  const std::vector<UnansweredClaim>& claims, Report& report) {
   std::map<std::pair<std::string, std::string>, std::vector<const Run*>> by_condition;
   std::map<std::string, std::pair<std::string, std::string>> condition_of;  // job -> condition
   for (const Run& run : runs) {
@@ -165,6 +171,12 @@ void AddTimeSplit(const std::vector<Run>& runs, const std::vector<Request>& requ
     if (c == condition_of.end() || q.answered_ns == 0 || q.operator_id.empty()) continue;
     busy[c->second].first += BusySeconds(q);
     busy[c->second].second.insert(q.operator_id);
+  }
+  for (const UnansweredClaim& held : claims) {
+    auto c = condition_of.find(held.job_id);
+    if (c == condition_of.end()) continue;
+    busy[c->second].first += HeldSeconds(held);
+    busy[c->second].second.insert(held.operator_id);
   }
   for (const ConditionRow& c : report.conditions) {
     auto it = by_condition.find({c.experiment, c.condition});
@@ -282,13 +294,22 @@ void AddRobots(const std::vector<Run>& runs, const std::vector<Request>& request
 }
 
 core::Status AddOperators(analytics::RunReader& reader, const analytics::RunSelection& selection,
-                          const std::vector<Request>& requests, int64_t now_ns, Report& report) {
+                          const std::vector<Request>& requests,
+                          const std::vector<UnansweredClaim>& claims, int64_t now_ns,
+                          Report& report) {
   auto wall = reader.ExperimentWallNs(selection.experiment, now_ns);
   if (!wall.ok()) return wall.status();
   const double wall_s = static_cast<double>(*wall) * kNs;
   std::map<std::string, std::vector<const Request*>> answered;
   for (const Request& q : requests) {
     if (q.answered_ns != 0 && !q.operator_id.empty()) answered[q.operator_id].push_back(&q);
+  }
+  std::map<std::string, std::pair<int, double>> unanswered;  // operator -> claims, seconds
+  for (const UnansweredClaim& c : claims) {
+    auto& [count, seconds] = unanswered[c.operator_id];
+    ++count;
+    seconds += HeldSeconds(c);
+    answered[c.operator_id];  // an operator who only gave requests back is listed too
   }
   for (auto& [id, list] : answered) {
     std::sort(list.begin(), list.end(),
@@ -304,9 +325,16 @@ core::Status AddOperators(analytics::RunReader& reader, const analytics::RunSele
       response += static_cast<double>(q.answered_ns - q.created_ns) * kNs;
       if (i > 0 && list[i - 1]->robot_id != q.robot_id) ++o.switches;
     }
+    if (auto u = unanswered.find(id); u != unanswered.end()) {
+      o.unanswered_claims = u->second.first;
+      o.unanswered_s = u->second.second;
+      o.busy_s += o.unanswered_s;
+    }
     o.utilisation = wall_s > 0.0 ? o.busy_s / wall_s : 0.0;
-    o.mean_response_s = response / o.answered;
-    o.time_per_answer_s = o.busy_s / o.answered;
+    if (o.answered > 0) {
+      o.mean_response_s = response / o.answered;
+      o.time_per_answer_s = o.busy_s / o.answered;
+    }
     report.operators.push_back(o);
   }
   return core::Status::Ok();
@@ -498,11 +526,14 @@ core::Result<Report> BuildReport(analytics::Database& db, const ReportQuery& que
   AddBackends(*runs, report);
   auto requests = reader.Requests(selection);
   if (!requests.ok()) return requests.status();
+  auto claims = reader.UnansweredClaims(selection);
+  if (!claims.ok()) return claims.status();
   auto states = reader.States(selection, now);
   if (!states.ok()) return states.status();
   AddRobots(*runs, *requests, *states, report);
-  AddTimeSplit(*runs, *requests, report);
-  if (core::Status s = AddOperators(reader, selection, *requests, now, report); !s.ok()) return s;
+  AddTimeSplit(*runs, *requests, *claims, report);
+  if (core::Status s = AddOperators(reader, selection, *requests, *claims, now, report); !s.ok())
+    return s;
   if (core::Status s =
           AddTimelines(reader, selection, *requests, *states, query.max_timelines, report);
       !s.ok()) {

@@ -101,7 +101,7 @@ struct TimeRow {
   double fan_out = 0.0;
   double wall_s = 0.0;       // from its first job's assignment to its last job's end
   int operators = 0;         // operators who answered its requests
-  double utilisation = 0.0;  // their claim-to-answer time over wall_s x operators
+  double utilisation = 0.0;  // their time (claims answered or not) over wall_s x operators
   double successes_per_operator_hour = 0.0;
 };
 
@@ -145,12 +145,16 @@ struct RobotRow {
 struct OperatorRow {
   std::string operator_id;
   int answered = 0;
-  double busy_s = 0.0;  // claim to answer, summed
-  double wall_s = 0.0;  // the selected experiments' wall time
+  // Claim to answer, summed, and the claims that ended unanswered (given back, put off, lapsed,
+  // or the request withdrawn while held): the operator's time on them too.
+  double busy_s = 0.0;
+  int unanswered_claims = 0;
+  double unanswered_s = 0.0;  // of busy_s
+  double wall_s = 0.0;        // the selected experiments' wall time
   double utilisation = 0.0;
-  double mean_response_s = 0.0;  // request to answer
-  int switches = 0;              // consecutive answers to different robots
-  double time_per_answer_s = 0.0;
+  double mean_response_s = 0.0;    // request to answer
+  int switches = 0;                // consecutive answers to different robots
+  double time_per_answer_s = 0.0;  // busy_s / answered: an answer's cost, unanswered thought in
 };
 
 struct Difference {  // a - b with its 95% interval

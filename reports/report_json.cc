@@ -126,6 +126,8 @@ ordered_json ReportJson(const Report& r) {
     operators.push_back({{"operator_id", o.operator_id},
                          {"answered", o.answered},
                          {"busy_s", o.busy_s},
+                         {"unanswered_claims", o.unanswered_claims},
+                         {"unanswered_s", o.unanswered_s},
                          {"wall_s", o.wall_s},
                          {"utilisation", o.utilisation},
                          {"mean_response_s", o.mean_response_s},

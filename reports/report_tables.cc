@@ -117,6 +117,8 @@ std::vector<Table> ReportTables(const Report& r) {
         .Text("operator", o.operator_id)
         .Count("answered", o.answered)
         .Seconds("busy", o.busy_s)
+        .Count("unanswered claims", o.unanswered_claims)
+        .Seconds("of it unanswered", o.unanswered_s)
         .Seconds("wall", o.wall_s)
         .Share("utilisation", o.utilisation)
         .Seconds("mean response", o.mean_response_s)

@@ -33,7 +33,7 @@ TEST_F(DatabaseTest, OpeningCreatesTheSchemaInWalModeAndReopens) {
     ASSERT_TRUE(mode.ok());
     EXPECT_EQ(AsText((*mode)[0][0]), "wal");
     auto version = (*db)->Query("SELECT value FROM meta WHERE key = 'schema_version'");
-    EXPECT_EQ(AsText((*version)[0][0]), "5");
+    EXPECT_EQ(AsText((*version)[0][0]), "6");
     ASSERT_TRUE((*db)
                     ->Execute("INSERT INTO events (at_ns, kind, detail) VALUES (?, ?, ?)",
                               {int64_t{5}, std::string("test"), nullptr})
@@ -56,7 +56,7 @@ TEST_F(DatabaseTest, AnotherSchemaVersionIsRefused) {
   auto db = Database::Open(dir_ / "old.db");
   ASSERT_FALSE(db.ok());
   EXPECT_THAT(db.message(),
-              ::testing::HasSubstr("schema version 99; this guidefleet reads version 5"));
+              ::testing::HasSubstr("schema version 99; this guidefleet reads version 6"));
   EXPECT_FALSE(Database::Open("/nonexistent/dir/x.db").ok());
 }
 
@@ -65,11 +65,12 @@ TEST_F(DatabaseTest, AVersionOneFileIsUpgradedInPlaceStepByStepAndKeepsItsRows) 
     auto db = Database::Open(dir_ / "v1.db");
     ASSERT_TRUE(db.ok()) << db.message();
     // What version 1 was: no drawn_ns, no physics.
-    for (const char* sql : {"ALTER TABLE guidance_requests DROP COLUMN drawn_ns",
-                            "ALTER TABLE conditions DROP COLUMN physics",
-                            "ALTER TABLE submissions DROP COLUMN physics",
-                            "ALTER TABLE workers DROP COLUMN clock_offset_s",
-                            "UPDATE meta SET value = '1' WHERE key = 'schema_version'"}) {
+    for (const char* sql :
+         {"ALTER TABLE guidance_requests DROP COLUMN drawn_ns",
+          "ALTER TABLE conditions DROP COLUMN physics",
+          "ALTER TABLE submissions DROP COLUMN physics",
+          "ALTER TABLE workers DROP COLUMN clock_offset_s", "DROP TABLE unanswered_claims",
+          "UPDATE meta SET value = '1' WHERE key = 'schema_version'"}) {
       ASSERT_TRUE((*db)->Execute(sql).ok()) << sql;
     }
     ASSERT_TRUE((*db)
@@ -86,7 +87,7 @@ TEST_F(DatabaseTest, AVersionOneFileIsUpgradedInPlaceStepByStepAndKeepsItsRows) 
   auto db = Database::Open(dir_ / "v1.db");
   ASSERT_TRUE(db.ok()) << db.message();
   auto version = (*db)->Query("SELECT value FROM meta WHERE key = 'schema_version'");
-  EXPECT_EQ(AsText((*version)[0][0]), "5");
+  EXPECT_EQ(AsText((*version)[0][0]), "6");
   auto rows = (*db)->Query("SELECT request_id, created_ns, drawn_ns FROM guidance_requests");
   ASSERT_TRUE(rows.ok()) << rows.message();
   ASSERT_EQ(rows->size(), 1u);
@@ -99,6 +100,9 @@ TEST_F(DatabaseTest, AVersionOneFileIsUpgradedInPlaceStepByStepAndKeepsItsRows) 
   EXPECT_EQ(AsText((*submitted)[0][0]), "fast");
   auto workers = (*db)->Query("SELECT clock_offset_s FROM workers");
   EXPECT_TRUE(workers.ok()) << workers.message();
+  auto claims = (*db)->Query("SELECT COUNT(*) FROM unanswered_claims");
+  ASSERT_TRUE(claims.ok()) << claims.message();
+  EXPECT_EQ(AsInt((*claims)[0][0]), 0);
 }
 
 TEST_F(DatabaseTest, RecorderBatchesFromManyThreadsAndFlushes) {

@@ -219,6 +219,40 @@ TEST(OperatorQueueTest, AGivenBackRequestKeepsItsPlace) {
   EXPECT_TRUE(q.Claim("a", "op2", 7).ok());  // anyone may take it now
 }
 
+// Every claim that ends without an answer is kept for the record with how long it was held and
+// why; an answered claim is not, and a claim renewed by its holder is one claim.
+TEST(OperatorQueueTest, ClaimsThatEndUnansweredAreKeptWithTheirTimeAndWhy) {
+  OperatorQueue q(ClaimTimeout(10 * kSecond));
+  for (const char* id : {"a", "b", "c", "d", "e"}) ASSERT_TRUE(q.Add(Make(id, "r1", 0)).ok());
+  ASSERT_TRUE(q.Claim("a", "op1", 1 * kSecond).ok());
+  ASSERT_TRUE(q.GiveBack("a", "op1", 3 * kSecond).ok());
+  ASSERT_TRUE(q.Claim("b", "op1", 4 * kSecond).ok());
+  ASSERT_TRUE(q.Claim("b", "op1", 5 * kSecond).ok());  // renewed
+  ASSERT_TRUE(q.Defer("b", "op1", 6 * kSecond).ok());
+  ASSERT_TRUE(q.Claim("c", "op2", 6 * kSecond).ok());
+  ASSERT_TRUE(q.Withdraw("c", "solved on its own", 8 * kSecond));
+  ASSERT_TRUE(q.Claim("d", "op2", 8 * kSecond).ok());
+  ASSERT_TRUE(q.Answer("d", "op2", 9 * kSecond).ok());
+  ASSERT_TRUE(q.Claim("e", "op1", 9 * kSecond).ok());
+  q.Head(19 * kSecond);                                        // e's claim lapses
+  ASSERT_TRUE(q.Withdraw("a", "job finished", 20 * kSecond));  // unclaimed: no claim ends
+  const std::vector<UnansweredClaim> claims = q.TakeUnansweredClaims();
+  ASSERT_EQ(claims.size(), 4u);
+  auto expect = [](const UnansweredClaim& c, const char* id, const char* op, int64_t from,
+                   int64_t to, const char* why) {
+    EXPECT_EQ(c.request_id, id);
+    EXPECT_EQ(c.operator_id, op);
+    EXPECT_EQ(c.claimed_ns, from);
+    EXPECT_EQ(c.released_ns, to);
+    EXPECT_EQ(c.why, why);
+  };
+  expect(claims[0], "a", "op1", 1 * kSecond, 3 * kSecond, "given_back");
+  expect(claims[1], "b", "op1", 4 * kSecond, 6 * kSecond, "deferred");
+  expect(claims[2], "c", "op2", 6 * kSecond, 8 * kSecond, "withdrawn");
+  expect(claims[3], "e", "op1", 9 * kSecond, 19 * kSecond, "lapsed");
+  EXPECT_TRUE(q.TakeUnansweredClaims().empty());  // taken once
+}
+
 // Two operators racing for the head: whatever the interleaving, each request is answered once,
 // and by the operator holding the claim.
 TEST(OperatorQueueTest, TwoOperatorsRacingNeverAnswerTheSameRequestTwice) {

@@ -574,6 +574,13 @@ TEST_F(FleetTest, AnAutomaticOperatorGivesALookAheadBackForARobotThatWaits) {
     EXPECT_LT(lookahead_s, kLookAheadThink_s + 0.7);
     EXPECT_GE(op.given_back_s(), 0.9);
   }
+  // The record keeps op's thinking on the look-ahead before giving it back as an unanswered claim.
+  const auto claims = log_.unanswered_claims();
+  ASSERT_EQ(claims.size(), 1u);
+  EXPECT_EQ(claims[0].request_id, "r1/j1/1");
+  EXPECT_EQ(claims[0].operator_id, "op");
+  EXPECT_EQ(claims[0].why, "given_back");
+  EXPECT_LE(claims[0].claimed_ns, claims[0].released_ns);  // the fleet's clock is a fake here
   EXPECT_EQ(decisions.load(), 2);  // one decision a request: the look-ahead's was kept
   std::lock_guard<std::mutex> lock(mutex);
   EXPECT_EQ(answered_in_order, (std::vector<std::string>{"r2/j2/1", "r1/j1/1"}));

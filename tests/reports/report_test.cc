@@ -240,6 +240,26 @@ TEST_F(ReportTest, OperatorUtilisationResponseAndSwitches) {
   EXPECT_NEAR(o["mean_response_s"].get<double>(), 8.5 / 3.0, kMs);  // 3, 4.5, 1
   EXPECT_EQ(o["switches"], 2);                                      // r1, r2, r1
   EXPECT_NEAR(o["time_per_answer_s"].get<double>(), 2.0, kMs);
+  EXPECT_EQ(o["unanswered_claims"], 0);
+}
+
+// A claim given back (or put off, or lapsed) was the operator's time too: it is busy time.
+TEST_F(ReportTest, ClaimsThatEndedUnansweredCountAsTheOperatorsTime) {
+  // op held q4 (r2's, withdrawn at 12 s) from 10.5 s to 11.5 s, then let it go.
+  Exec(
+      "INSERT INTO unanswered_claims (request_id, operator_id, claimed_ns, released_ns, why) "
+      "VALUES ('q4', 'op', ?, ?, 'given_back')",
+      {At(10.5), At(11.5)});
+  const nlohmann::ordered_json j = ReportJson(Build());
+  ASSERT_EQ(j["operators"].size(), 1u);
+  const auto& o = j["operators"][0];
+  EXPECT_EQ(o["answered"], 3);
+  EXPECT_EQ(o["unanswered_claims"], 1);
+  EXPECT_NEAR(o["unanswered_s"].get<double>(), 1.0, kMs);
+  EXPECT_NEAR(o["busy_s"].get<double>(), 7.0, kMs);  // 2 + 3 + 1, and the 1 s held
+  EXPECT_NEAR(o["utilisation"].get<double>(), 0.07, 1e-5);
+  EXPECT_NEAR(o["time_per_answer_s"].get<double>(), 7.0 / 3.0, kMs);
+  EXPECT_THAT(ReportText(Build()), HasSubstr("unanswered claims"));
 }
 
 TEST_F(ReportTest, TimelinesPerGroupWithTheOperatorsFocus) {

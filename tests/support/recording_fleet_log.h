@@ -60,6 +60,14 @@ class RecordingFleetLog final : public analytics::FleetLog {
     std::lock_guard<std::mutex> lock(mutex_);
     withdrawn_[id] = reason;
   }
+  void ClaimUnanswered(const analytics::UnansweredClaimRecord& r) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    unanswered_claims_.push_back(r);
+  }
+  std::vector<analytics::UnansweredClaimRecord> unanswered_claims() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return unanswered_claims_;
+  }
   void Action(const analytics::ActionRecord& r) override {
     std::lock_guard<std::mutex> lock(mutex_);
     actions_.push_back(r);
@@ -77,6 +85,7 @@ class RecordingFleetLog final : public analytics::FleetLog {
   mutable std::mutex mutex_;
   std::vector<analytics::ActionRecord> actions_;
   std::map<std::string, std::string> withdrawn_;
+  std::vector<analytics::UnansweredClaimRecord> unanswered_claims_;
   std::map<std::string, std::string> answers_;
   std::vector<analytics::RequestCreatedRecord> created_;
   std::vector<analytics::EventRecord> events_;
