@@ -341,8 +341,9 @@ core::Status AddOperators(analytics::RunReader& reader, const analytics::RunSele
 }
 
 core::Status AddTimelines(analytics::RunReader& reader, const analytics::RunSelection& selection,
-                          const std::vector<Request>& requests, const std::vector<State>& states,
-                          int max_timelines, Report& report) {
+                          const std::vector<Request>& requests,
+                          const std::vector<UnansweredClaim>& claims,
+                          const std::vector<State>& states, int max_timelines, Report& report) {
   auto jobs = reader.JobGroups(selection);
   if (!jobs.ok()) return jobs.status();
   std::vector<std::string> titles;
@@ -358,9 +359,14 @@ core::Status AddTimelines(analytics::RunReader& reader, const analytics::RunSele
     }
     group_of[j.job_id] = titles.size() - 1;
   }
-  // One pass over states and requests, bucketed by group.
+  // One pass over states, requests and unanswered claims, bucketed by group.
   std::vector<std::vector<const State*>> group_states(titles.size());
   std::vector<std::vector<const Request*>> group_requests(titles.size());
+  std::vector<std::vector<const UnansweredClaim*>> group_claims(titles.size());
+  for (const UnansweredClaim& c : claims) {
+    if (auto g = group_of.find(c.job_id); g != group_of.end())
+      group_claims[g->second].push_back(&c);
+  }
   for (const State& st : states) {
     if (auto g = group_of.find(st.job_id); g != group_of.end())
       group_states[g->second].push_back(&st);
@@ -374,7 +380,8 @@ core::Status AddTimelines(analytics::RunReader& reader, const analytics::RunSele
     return q->claimed_ns != 0 ? q->claimed_ns : q->answered_ns;
   };
   for (size_t g = 0; g < titles.size(); ++g) {
-    if (group_states[g].empty() && group_requests[g].empty()) continue;  // nothing recorded
+    if (group_states[g].empty() && group_requests[g].empty() && group_claims[g].empty())
+      continue;  // nothing recorded
     if (static_cast<int>(report.timelines.size()) >= max_timelines) {
       ++report.timelines_left_out;
       continue;
@@ -390,6 +397,10 @@ core::Status AddTimelines(analytics::RunReader& reader, const analytics::RunSele
       start = std::min(start, claimed(q));
       end = std::max(end, q->answered_ns);
     }
+    for (const UnansweredClaim* c : group_claims[g]) {
+      start = std::min(start, c->claimed_ns);
+      end = std::max(end, c->released_ns);
+    }
     auto at = [&](int64_t ns) { return static_cast<double>(ns - start) * kNs; };
     Timeline t;
     t.title = titles[g];
@@ -402,6 +413,10 @@ core::Status AddTimelines(analytics::RunReader& reader, const analytics::RunSele
     }
     for (const Request* q : group_requests[g]) {
       t.segments.push_back({"operator", q->robot_id, at(claimed(q)), at(q->answered_ns)});
+    }
+    // The operator's focus on a request it let go unanswered was focus all the same.
+    for (const UnansweredClaim* c : group_claims[g]) {
+      t.segments.push_back({"operator", c->robot_id, at(c->claimed_ns), at(c->released_ns)});
     }
     report.timelines.push_back(std::move(t));
   }
@@ -535,7 +550,7 @@ core::Result<Report> BuildReport(analytics::Database& db, const ReportQuery& que
   if (core::Status s = AddOperators(reader, selection, *requests, *claims, now, report); !s.ok())
     return s;
   if (core::Status s =
-          AddTimelines(reader, selection, *requests, *states, query.max_timelines, report);
+          AddTimelines(reader, selection, *requests, *claims, *states, query.max_timelines, report);
       !s.ok()) {
     return s;
   }

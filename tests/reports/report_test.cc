@@ -260,6 +260,15 @@ TEST_F(ReportTest, ClaimsThatEndedUnansweredCountAsTheOperatorsTime) {
   EXPECT_NEAR(o["utilisation"].get<double>(), 0.07, 1e-5);
   EXPECT_NEAR(o["time_per_answer_s"].get<double>(), 7.0 / 3.0, kMs);
   EXPECT_THAT(ReportText(Build()), HasSubstr("unanswered claims"));
+  // The timeline of r2's group shows that second of the operator's focus on r2.
+  bool drawn = false;
+  for (const Timeline& t : Build().timelines) {
+    for (const Segment& s : t.segments) {
+      drawn = drawn || (s.lane == "operator" && s.kind == "r2" &&
+                        std::abs(s.start_s - 10.5) < kMs && std::abs(s.end_s - 11.5) < kMs);
+    }
+  }
+  EXPECT_TRUE(drawn);
 }
 
 TEST_F(ReportTest, TimelinesPerGroupWithTheOperatorsFocus) {
