@@ -120,7 +120,8 @@ struct RunArgs {
   bool speculate = false;
   bool suggest = false;
   double fallback_after_s = 0.0;
-  std::string execution;  // empty: each condition's
+  double reach_first_s = 0.0;  // > 0: every condition's
+  std::string execution;       // empty: each condition's
   DdsArgs dds;
   std::string log_level = "warn";
 };
@@ -325,6 +326,7 @@ int RunExperiment(const RunArgs& args) {
     c.speculate = c.speculate || args.speculate;
     c.suggest = c.suggest || args.suggest;
     if (args.fallback_after_s > 0.0) c.fallback_after_s = args.fallback_after_s;
+    if (args.reach_first_s > 0.0) c.reach_first_s = args.reach_first_s;
     if (!args.execution.empty()) c.execution = *core::kExecutionPaceNames.Parse(args.execution);
   }
   CatchStopSignals();
@@ -510,6 +512,10 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code, char** argv) {
                   "Seconds after which a robot with no answer follows its suggestion (needs "
                   "--suggest or the experiment's `suggest`; recorded as the source \"fallback\")")
       ->check(kPositive);
+  run->add_option("--reach-first", run_args->reach_first_s,
+                  "Seconds every condition's robots try the reach before asking for guidance (the "
+                  "experiment's `reach_first_s`; docs/planning.md)")
+      ->check(kPositive);
   run->add_option("--execution", run_args->execution,
                   "How simulated robots execute: fast, or realtime (a push takes as long as a real "
                   "one; execution never counts against the time limit)")
@@ -558,6 +564,11 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code, char** argv) {
                    "--suggest)")
       ->check(kPositive)
       ->needs(serve->get_option("--suggest"));
+  serve
+      ->add_option("--reach-first", serve_args->overlap.reach_first_s,
+                   "Seconds every robot tries the reach before asking for guidance "
+                   "(docs/planning.md)")
+      ->check(kPositive);
   serve
       ->add_option("--execution", serve_args->execution,
                    "How simulated robots execute: fast, or realtime")

@@ -123,6 +123,7 @@ struct Traits<JobAssignment> : TraitsBase {
     c.speculate = m.speculate;
     c.suggest = m.suggest;
     c.fallback_after_s = m.fallback_after_s;
+    c.reach_first_s = m.reach_first_s;
     c.execution = Str(core::kExecutionPaceNames.Name(m.execution));
     c.worker_pid = m.worker_pid;
     return c;
@@ -143,6 +144,7 @@ struct Traits<JobAssignment> : TraitsBase {
             c.speculate,
             c.suggest,
             c.fallback_after_s,
+            c.reach_first_s,
             core::kExecutionPaceNames.Parse(Str(c.execution)).value_or(core::ExecutionPace::kFast),
             c.worker_pid};
   }

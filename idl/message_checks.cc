@@ -125,8 +125,9 @@ bool WellFormed(const WorkerAnnouncement& m) {
 bool WellFormed(const JobAssignment& m) {
   return HeaderOk(m.header) && IdOk(m.job_id) && Text({&m.scene_json}) &&
          JsonShapeOk(m.scene_json) &&
-         Finite({m.time_limit_s, m.push_time_limit_s, m.fallback_after_s}) &&
-         m.time_limit_s > 0.0 && m.push_time_limit_s > 0.0 && m.fallback_after_s >= 0.0;
+         Finite({m.time_limit_s, m.push_time_limit_s, m.fallback_after_s, m.reach_first_s}) &&
+         m.time_limit_s > 0.0 && m.push_time_limit_s > 0.0 && m.fallback_after_s >= 0.0 &&
+         m.reach_first_s >= 0.0;
 }
 
 bool WellFormed(const JobCancel& m) {

@@ -45,6 +45,7 @@ struct JobAssignment {
   bool speculate = false;
   bool suggest = false;
   double fallback_after_s = 0.0;  // 0: never
+  double reach_first_s = 0.0;     // 0: never (grtc.h)
   core::ExecutionPace execution = core::ExecutionPace::kFast;
   // The worker process the job is for (its announcement's pid). Assignments are kept for workers
   // that join later (transient local), so a robot's restarted worker would otherwise find the job

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <optional>
 #include <set>
@@ -277,8 +278,8 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   RejectUnknown(
       root,
       {"name", "seed", "time_limit_s", "push_time_limit_s", "planner", "budget_clock", "physics",
-       "lookahead", "speculate", "suggest", "fallback_after_s", "execution", "repetitions",
-       "max_iterations", "rerun_on_worker_loss", "operator", "condition", "robot"},
+       "lookahead", "speculate", "suggest", "fallback_after_s", "reach_first_s", "execution",
+       "repetitions", "max_iterations", "rerun_on_worker_loss", "operator", "condition", "robot"},
       "", problems);
   if (auto name = root["name"].value<std::string>()) {
     x.name = *name;
@@ -296,6 +297,7 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   Read(root, "speculate", "", x.speculate, problems, "true or false");
   Read(root, "suggest", "", x.suggest, problems, "true or false");
   Read(root, "fallback_after_s", "", x.fallback_after_s, problems, "a number of seconds");
+  Read(root, "reach_first_s", "", x.reach_first_s, problems, "a number of seconds");
   ReadName(root, "execution", "", x.execution, core::kExecutionPaceNames, problems);
   Read(root, "repetitions", "", x.repetitions, problems, "a positive integer");
   Read(root, "max_iterations", "", x.max_iterations, problems, "a non-negative integer");
@@ -340,7 +342,7 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       RejectUnknown(*t,
                     {"name", "scenes", "robots", "guidance", "planner", "time_limit_s",
                      "push_time_limit_s", "budget_clock", "physics", "lookahead", "speculate",
-                     "suggest", "fallback_after_s", "execution"},
+                     "suggest", "fallback_after_s", "reach_first_s", "execution"},
                     prefix, problems);
       Condition c;
       c.planner = x.planner;
@@ -352,6 +354,7 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       c.speculate = x.speculate;
       c.suggest = x.suggest;
       c.fallback_after_s = x.fallback_after_s;
+      c.reach_first_s = x.reach_first_s;
       c.execution = x.execution;
       if (auto name = (*t)["name"].value<std::string>()) {
         c.name = *name;
@@ -372,6 +375,7 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       Read(*t, "speculate", prefix, c.speculate, problems, "true or false");
       Read(*t, "suggest", prefix, c.suggest, problems, "true or false");
       Read(*t, "fallback_after_s", prefix, c.fallback_after_s, problems, "a number of seconds");
+      Read(*t, "reach_first_s", prefix, c.reach_first_s, problems, "a number of seconds");
       ReadName(*t, "execution", prefix, c.execution, core::kExecutionPaceNames, problems);
       if (c.fallback_after_s < 0.0) {
         problems.Add(t->get("fallback_after_s"), prefix + "fallback_after_s",
@@ -379,6 +383,10 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
       } else if (c.fallback_after_s > 0.0 && !c.suggest) {
         problems.Add(t->get("fallback_after_s"), prefix + "fallback_after_s",
                      "needs suggest = true: a robot falls back on its suggestion");
+      }
+      if (!(c.reach_first_s >= 0.0) || !std::isfinite(c.reach_first_s)) {
+        problems.Add(t->get("reach_first_s"), prefix + "reach_first_s",
+                     "must be 0 (off) or a positive number of seconds");
       }
       ResolveScenes(t->get("scenes"), base_dir, prefix + "scenes", c, problems);
       x.conditions.push_back(std::move(c));

@@ -35,6 +35,7 @@ struct Condition {
   bool speculate = false;         // inherits the experiment's
   bool suggest = false;           // inherits the experiment's
   double fallback_after_s = 0.0;  // inherits the experiment's; needs suggest
+  double reach_first_s = 0.0;     // inherits the experiment's (JobSettings)
   core::ExecutionPace execution = core::ExecutionPace::kFast;  // inherits the experiment's
 };
 
@@ -52,6 +53,7 @@ struct Experiment {
   bool speculate = false;
   bool suggest = false;
   double fallback_after_s = 0.0;  // 0: off
+  double reach_first_s = 0.0;     // 0: off
   core::ExecutionPace execution = core::ExecutionPace::kFast;
   int repetitions = 1;
   uint64_t max_iterations = 0;

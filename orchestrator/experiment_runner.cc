@@ -75,10 +75,10 @@ core::Result<RunReport> ExperimentRunner::Run(const Experiment& x, bool resume,
       const JobSpec& job = jobs[i];
       if (job.status == "done") continue;
       const JobSettings settings{
-          condition.guidance,         condition.planner,      condition.budget_clock,
-          condition.physics,          condition.time_limit_s, condition.push_time_limit_s,
-          condition.lookahead,        condition.speculate,    condition.suggest,
-          condition.fallback_after_s, condition.execution};
+          condition.guidance,         condition.planner,       condition.budget_clock,
+          condition.physics,          condition.time_limit_s,  condition.push_time_limit_s,
+          condition.lookahead,        condition.speculate,     condition.suggest,
+          condition.fallback_after_s, condition.reach_first_s, condition.execution};
       JobOrder order{job.id,         condition.scenes[job.scene_index],
                      job.scene_json, settings,
                      job.seed,       x.max_iterations};

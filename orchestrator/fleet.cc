@@ -353,6 +353,7 @@ core::Status Fleet::Assign(const JobOrder& job, const std::string& robot_id) {
   m.speculate = job.settings.speculate;
   m.suggest = job.settings.suggest;
   m.fallback_after_s = job.settings.fallback_after_s;
+  m.reach_first_s = job.settings.reach_first_s;
   m.execution = job.settings.execution;
   m.worker_pid = worker_pid;
   return bus_->Publish(m);

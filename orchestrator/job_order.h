@@ -24,6 +24,7 @@ struct JobSettings {
   bool speculate = false;
   bool suggest = false;  // every request carries the paper's heuristic's action as a suggestion
   double fallback_after_s = 0.0;  // > 0 (with suggest): follow it after waiting this long
+  double reach_first_s = 0.0;     // > 0: try the reach this long before asking (grtc.h)
   // A simulated robot's pace; execution never counts against T_overall (it is recorded apart).
   core::ExecutionPace execution = core::ExecutionPace::kFast;
 };

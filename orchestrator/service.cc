@@ -39,6 +39,7 @@ core::Result<ServiceReport> RunService(Fleet& fleet, Ledger& ledger, const std::
         settings[i].speculate = settings[i].speculate || overlap.speculate;
         settings[i].suggest = settings[i].suggest || overlap.suggest;
         if (overlap.fallback_after_s > 0.0) settings[i].fallback_after_s = overlap.fallback_after_s;
+        if (overlap.reach_first_s > 0.0) settings[i].reach_first_s = overlap.reach_first_s;
         if (overlap.execution) settings[i].execution = *overlap.execution;
         dispatcher.Add(
             {jobs[i], {jobs[i].id, *scene.scene, jobs[i].scene_json, settings[i], jobs[i].seed}});

@@ -23,12 +23,13 @@ struct ServiceReport {
 };
 
 // What every served job does, on top of what it was submitted with (`guidefleet serve --lookahead
-// --speculate --suggest --fallback-after S --execution realtime`; JobSettings).
+// --speculate --suggest --fallback-after S --reach-first S --execution realtime`; JobSettings).
 struct ServedJobOptions {
   bool lookahead = false;
   bool speculate = false;
   bool suggest = false;
   double fallback_after_s = 0.0;  // > 0: with suggest, follow the suggestion after this long
+  double reach_first_s = 0.0;     // > 0: every job tries the reach this long before asking
   std::optional<core::ExecutionPace> execution;  // none: as submitted (fast)
 };
 

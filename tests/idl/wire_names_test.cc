@@ -50,7 +50,7 @@ TEST(WireNamesTest, AJobWithAnUnknownPlannerIsMalformedAndTheNextGoodOneArrives)
   ASSERT_GT(writer, 0);
   ASSERT_TRUE(WaitForMatchedReaders(writer, 1, 10.0));
 
-  // Two robots (two instances of the keyed topic), so that neither sample replaces the other.
+  // One robot a sample (an instance each of the keyed topic), so that none replaces another.
   auto write = [&](const char* robot, const char* job, const char* planner, const char* physics,
                    const char* execution = "fast") {
     gf_wire_JobAssignment c{};
@@ -68,11 +68,13 @@ TEST(WireNamesTest, AJobWithAnUnknownPlannerIsMalformedAndTheNextGoodOneArrives)
     c.push_time_limit_s = 5.0;
     c.speculate = true;
     c.fallback_after_s = 20.0;
+    c.reach_first_s = std::string(job) == "negative" ? -1.0 : 7.5;
     return dds_write(writer, &c);
   };
   ASSERT_EQ(write("r9", "bad", "bogus", "fast"), DDS_RETCODE_OK);
   ASSERT_EQ(write("r8", "bad physics", "rrt", "frictionless"), DDS_RETCODE_OK);
   ASSERT_EQ(write("r7", "bad pace", "rrt", "fast", "warp"), DDS_RETCODE_OK);
+  ASSERT_EQ(write("r6", "negative", "rrt", "fast"), DDS_RETCODE_OK);  // reach_first_s -1
   ASSERT_EQ(write("r1", "good", "kpiece", "authors", "realtime"), DDS_RETCODE_OK);
   {
     std::unique_lock<std::mutex> lock(mutex);
@@ -80,10 +82,10 @@ TEST(WireNamesTest, AJobWithAnUnknownPlannerIsMalformedAndTheNextGoodOneArrives)
   }
   // The counters move on the receive thread: wait (bounded) for the bad sample's.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (bus->stats().malformed < 3 && std::chrono::steady_clock::now() < deadline) {
+  while (bus->stats().malformed < 4 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  EXPECT_EQ(bus->stats().malformed, 3u);
+  EXPECT_EQ(bus->stats().malformed, 4u);
   std::lock_guard<std::mutex> lock(mutex);
   ASSERT_EQ(jobs.size(), 1u);
   EXPECT_EQ(jobs[0].job_id, "good");
@@ -94,6 +96,7 @@ TEST(WireNamesTest, AJobWithAnUnknownPlannerIsMalformedAndTheNextGoodOneArrives)
   EXPECT_TRUE(jobs[0].speculate);
   EXPECT_FALSE(jobs[0].lookahead);
   EXPECT_DOUBLE_EQ(jobs[0].fallback_after_s, 20.0);
+  EXPECT_DOUBLE_EQ(jobs[0].reach_first_s, 7.5);
   DeleteParticipant(*participant, dds.domain_id);
 }
 

@@ -45,12 +45,22 @@ TEST(ExperimentTest, OverlapOptionsAreReadPerConditionAndInherited) {
   const auto inherited = ParseExperiment(
       "name = \"x\"\nspeculate = true\n[[condition]]\nname = \"a\"\nscenes = "
       "\"builtin:paper-s1\"\n[[condition]]\nname = \"b\"\nscenes = \"builtin:paper-s1\"\n"
-      "speculate = false\nlookahead = true\n",
+      "speculate = false\nlookahead = true\nreach_first_s = 5\n",
       "x.toml", "/tmp");
   ASSERT_TRUE(inherited.ok()) << inherited.message();
   EXPECT_TRUE(inherited->conditions[0].speculate);
   EXPECT_FALSE(inherited->conditions[1].speculate);
   EXPECT_TRUE(inherited->conditions[1].lookahead);
+  EXPECT_EQ(inherited->conditions[0].reach_first_s, 0.0);
+  EXPECT_EQ(inherited->conditions[1].reach_first_s, 5.0);
+  const auto negative = ParseExperiment(
+      "name = \"x\"\n[[condition]]\nname = \"a\"\nscenes = \"builtin:paper-s1\"\n"
+      "reach_first_s = -1\n",
+      "negative.toml", "/tmp");
+  ASSERT_FALSE(negative.ok());
+  EXPECT_NE(negative.message().find("condition[0].reach_first_s: must be 0 (off) or a positive"),
+            std::string::npos)
+      << negative.message();
   const auto bad = ParseExperiment(
       "name = \"x\"\n[[condition]]\nname = \"a\"\nscenes = \"builtin:paper-s1\"\n"
       "lookahead = \"yes\"\n",

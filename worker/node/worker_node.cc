@@ -323,6 +323,7 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     o.max_iterations_per_call = job.max_iterations;
     o.lookahead = job.lookahead || options_.lookahead;
     o.speculate = job.speculate || options_.speculate;
+    o.reach_first_s = job.reach_first_s;
     o.execution = job.execution;
     o.cancel = &cancel_;
     std::unique_ptr<grtc::RobotBackend> robot;
