@@ -105,6 +105,10 @@ class Run {
   bool Activate(RunResult& result);
   // Appends a decided action to the run and tells the observer.
   void Log(RunResult& result, const ActionRecord& record);
+  // Plans the reach from q within budget_s (approximate plans allowed), records the call as
+  // `phase` and charges its time to T_overall and the reach phase.
+  PlanResult PlanReach(const sim::WorldState& q, double budget_s, const std::string& phase,
+                       RunResult& result);
   // With `reach_first_s`, for a source that guides: plans the reach from the start for that long.
   // An exact plan is returned in `solved` and logged as the run's one action. False when the run
   // must end (the robot cannot be read, or the run was cancelled).
@@ -290,6 +294,18 @@ RunResult Run::Describe() const {
   return result;
 }
 
+PlanResult Run::PlanReach(const sim::WorldState& q, double budget_s, const std::string& phase,
+                          RunResult& result) {
+  KinodynamicPlanner planner(model_, Settings(o_, o_.reach_speed, o_.reach_goal_bias, true));
+  const PlanResult reach =
+      planner.Solve(q, planning::ReachGoal{}, Stop(budget_s, nullptr, "reach"), calls_++);
+  const double spent = o_.clock == core::BudgetClock::kWall ? reach.wall_s : reach.cpu_s;
+  Record(phase, reach);
+  used_ += spent;
+  result.phases.reach_s += spent;
+  return reach;
+}
+
 bool Run::ReachFirst(RunResult& result, std::optional<PlanResult>& solved) {
   const double budget = std::min(result.reach_first_s, Left());
   if (budget <= 0.0) return true;
@@ -297,13 +313,7 @@ bool Run::ReachFirst(RunResult& result, std::optional<PlanResult>& solved) {
   if (!q) return false;
   Report("reach",
          fmt::format("trying the reach for {:.1f} s before asking {}", budget, source_.Name()));
-  KinodynamicPlanner planner(model_, Settings(o_, o_.reach_speed, o_.reach_goal_bias, true));
-  const PlanResult reach =
-      planner.Solve(*q, planning::ReachGoal{}, Stop(budget, nullptr, "reach"), calls_++);
-  const double spent = o_.clock == core::BudgetClock::kWall ? reach.wall_s : reach.cpu_s;
-  Record("reach_first", reach);
-  used_ += spent;
-  result.phases.reach_s += spent;
+  const PlanResult reach = PlanReach(*q, budget, "reach_first", result);
   if (reach.status == PlanStatus::kCancelled) {
     result.failure = RunFailure::kCancelled;
     result.failure_detail = "cancelled while trying the reach first";
@@ -315,7 +325,7 @@ bool Run::ReachFirst(RunResult& result, std::optional<PlanResult>& solved) {
   record.source = "reach_first";
   record.note =
       fmt::format("an exact reach within the first {:.1f} s, before any guidance", budget);
-  record.planning_time_s = spent;
+  record.planning_time_s = o_.clock == core::BudgetClock::kWall ? reach.wall_s : reach.cpu_s;
   Log(result, record);
   result.solved_first = true;
   solved = reach;
@@ -493,13 +503,7 @@ void Run::FinalReach(RunResult& result) {
   Report("reach", fmt::format("planning the reach with {:.1f} s left", budget));
   const std::optional<sim::WorldState> q = Read(result);
   if (!q) return;
-  KinodynamicPlanner planner(model_, Settings(o_, o_.reach_speed, o_.reach_goal_bias, true));
-  const PlanResult reach =
-      planner.Solve(*q, planning::ReachGoal{}, Stop(budget, nullptr, "reach"), calls_++);
-  const double spent = o_.clock == core::BudgetClock::kWall ? reach.wall_s : reach.cpu_s;
-  Record("reach", reach);
-  used_ += spent;
-  result.phases.reach_s += spent;
+  const PlanResult reach = PlanReach(*q, budget, "reach", result);
   result.reach_status = std::string(planning::PlanStatusName(reach.status));
   if (reach.status == PlanStatus::kCancelled) {
     result.failure = RunFailure::kCancelled;
