@@ -15,18 +15,19 @@
 namespace gf::reports {
 namespace {
 
+// Guided by an operator ("operator:synthetic", "operator:human").
+bool IsOperator(const ConditionRow& c) { return c.guidance.starts_with("operator"); }
+
 // The paper's method a one-robot condition ran, or none.
 std::optional<std::string_view> PaperMethod(const ConditionRow& c) {
   if (c.robots != 1) return std::nullopt;
-  if (c.guidance.starts_with("operator")) return "GRTC-HITL";
+  if (IsOperator(c)) return "GRTC-HITL";
   if (c.guidance == "heuristic") return "GRTC-Heuristic";
   if (c.guidance == "namo") return "GRTC-NAMO";
   if (c.guidance == "none" && c.planner == "rrt") return "RRT";
   if (c.guidance == "none" && c.planner == "kpiece") return "KPIECE";
   return std::nullopt;
 }
-
-bool IsOperator(const ConditionRow& c) { return c.guidance.starts_with("operator"); }
 
 // Who guided: the paper's person, our synthetic operator, or a person at our terminal.
 std::string Ours(const ConditionRow& c) {
