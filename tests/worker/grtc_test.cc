@@ -157,10 +157,14 @@ class FarOperator : public guidance::GuidanceSource {
     return {core::HighLevelAction::Reach(), 0.0, "silent"};
   }
   void LookAhead(const guidance::Observation& expected) override { lookaheads.push_back(expected); }
-  void RunEnded() override { ended = true; }
+  void RunEnded(RunEnd how) override {
+    ended = true;
+    ended_how = how;
+  }
 
   std::vector<guidance::Observation> lookaheads;
   bool ended = false;
+  RunEnd ended_how = RunEnd::kOver;
 
  private:
   std::vector<core::HighLevelAction> script_;
@@ -215,6 +219,27 @@ TEST(GrtcTest, AReachFoundFirstIsExecutedWithoutAskingForGuidance) {
   const nlohmann::json j = nlohmann::json::parse(RunResultJson(r, scene));
   EXPECT_EQ(j["reach_first"]["limit_s"], 30.0);
   EXPECT_EQ(j["reach_first"]["solved"], true);
+}
+
+TEST(GrtcTest, WithLookAheadTheFirstActionIsAskedAsTheReachFirstBegins) {
+  const core::Scene scene = testing::Cylinders({{1.62, 0.0}});  // nothing in the way
+  const auto model = Model(scene);
+  FarOperator silent({});
+  GrtcOptions o = Quick(1);
+  o.reach_first_s = 30.0;
+  o.lookahead = true;
+  const RunResult r = RunGrtc(*model, silent, o);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  EXPECT_TRUE(r.solved_first);
+  ASSERT_EQ(silent.lookaheads.size(), 1u);  // asked before the try, on the scene as it stands
+  const guidance::Observation& asked = silent.lookaheads[0];
+  EXPECT_EQ(asked.expected_after, "its first try at the reach (30 s) fails");
+  EXPECT_EQ(asked.actions_so_far, 0u);
+  EXPECT_FALSE(asked.last_action.has_value());
+  EXPECT_DOUBLE_EQ(asked.time_left_s, r.time_limit_s - 30.0);
+  // The reach found first withdraws it as solved on its own.
+  EXPECT_TRUE(silent.ended);
+  EXPECT_EQ(silent.ended_how, guidance::GuidanceSource::RunEnd::kSolvedOnItsOwn);
 }
 
 TEST(GrtcTest, AReachFirstThatFailsLeavesTheRestOfTheBudgetToGuidance) {

@@ -390,15 +390,56 @@ TEST(RemoteGuidanceTest, WithAFallbackTheRobotFollowsItsSuggestionWhenNoAnswerCo
   EXPECT_EQ(remote.Waiting().fallbacks, 1);
 }
 
-TEST(RemoteGuidanceTest, AnUnusedLookAheadIsWithdrawnWhenTheRunEnds) {
+TEST(RemoteGuidanceTest, AnUnusedLookAheadIsWithdrawnWhenTheRunEndsSayingHow) {
   ScriptedChannel channel;
   channel.scripts[1] = {Push("o1", {1.55, 0.25}, 0.0), 0.0};
+  channel.scripts[3] = {Push("o1", {1.55, 0.25}, 0.0), 0.0};
   RemoteGuidance remote(channel, core::BudgetClock::kWall);
   const Observation now = Observe(Scene());
   remote.LookAhead(ExpectedAfter(now, remote.Next(now).action, 250.0));
-  remote.RunEnded();
+  remote.RunEnded(GuidanceSource::RunEnd::kOver);
   ASSERT_EQ(channel.withdrawn.size(), 1u);
   EXPECT_EQ(channel.withdrawn[0].second, "the robot's run ended");
+  EXPECT_EQ(remote.Waiting().withdrawn_solved, 0);
+  // A run whose reach was found first withdraws it as solved on its own.
+  remote.LookAhead(ExpectedAfter(now, remote.Next(now).action, 250.0));
+  remote.RunEnded(GuidanceSource::RunEnd::kSolvedOnItsOwn);
+  ASSERT_EQ(channel.withdrawn.size(), 2u);
+  EXPECT_EQ(channel.withdrawn[1].second, kSolvedOnItsOwn);
+  EXPECT_EQ(remote.Waiting().withdrawn_solved, 1);
+}
+
+TEST(LookaheadTest, ALookAheadOnTheSceneAsItStandsHoldsUntilAnActionIsDone) {
+  const Observation now = Observe(Scene());
+  const Observation shown = AsItStands(now, "its first try at the reach (10 s)", 290.0);
+  EXPECT_EQ(shown.expected_after, "its first try at the reach (10 s) fails");
+  EXPECT_EQ(shown.time_left_s, 290.0);
+  EXPECT_EQ(shown.actions_so_far, 0u);
+  EXPECT_FALSE(shown.last_action.has_value());
+  EXPECT_FALSE(FailedExpectation(shown, now));
+  EXPECT_FALSE(DriftedScene(shown, now));
+  const auto push = core::HighLevelAction::Push(1, {1.55, 0.25});
+  const auto done =
+      FailedExpectation(shown, After(now, push, {1.55, 0.25}, core::ActionOutcome::kSucceeded));
+  ASSERT_TRUE(done);
+  EXPECT_EQ(*done, "an action was done since it was asked");
+}
+
+TEST(RemoteGuidanceTest, AnAnswerToALookAheadAsItStandsIsUsedWhenTheRobotComesToNeedIt) {
+  ScriptedChannel channel;
+  channel.scripts[1] = {Push("o2", {1.70, 0.25}, 2.0), 0.0};  // answered before it is needed
+  RemoteGuidance remote(channel, core::BudgetClock::kWall);
+  const Observation now = Observe(Scene());
+  remote.LookAhead(AsItStands(now, "its first try at the reach (10 s)", 290.0));
+  ASSERT_EQ(channel.sent.size(), 1u);
+  EXPECT_EQ(channel.sent[0].expected_after, "its first try at the reach (10 s) fails");
+  const Decision d = remote.Next(now);
+  EXPECT_EQ(channel.sent.size(), 1u);  // nothing asked again
+  ASSERT_FALSE(d.action.is_reach());
+  EXPECT_EQ(d.action.object, 2u);
+  EXPECT_THAT(d.note, HasSubstr("(look-ahead)"));
+  EXPECT_EQ(remote.Waiting().lookaheads_used, 1);
+  EXPECT_EQ(remote.Waiting().operator_s, 2.0);
 }
 
 }  // namespace

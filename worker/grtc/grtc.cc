@@ -311,8 +311,17 @@ bool Run::ReachFirst(RunResult& result, std::optional<PlanResult>& solved) {
   if (budget <= 0.0) return true;
   const std::optional<sim::WorldState> q = Read(result);
   if (!q) return false;
-  Report("reach",
-         fmt::format("trying the reach for {:.1f} s before asking {}", budget, source_.Name()));
+  if (o_.lookahead && source_.WaitsForSomeone()) {
+    // The first action is asked for already, so that the operator decides while the robot tries.
+    source_.LookAhead(guidance::AsItStands(
+        Observe(*q), fmt::format("its first try at the reach ({:.0f} s)", budget),
+        Left() - budget));
+    Report("reach",
+           fmt::format("trying the reach for {:.1f} s, asking {} ahead", budget, source_.Name()));
+  } else {
+    Report("reach",
+           fmt::format("trying the reach for {:.1f} s before asking {}", budget, source_.Name()));
+  }
   const PlanResult reach = PlanReach(*q, budget, "reach_first", result);
   if (reach.status == PlanStatus::kCancelled) {
     result.failure = RunFailure::kCancelled;
@@ -548,7 +557,9 @@ void Run::ExecuteReach(const PlanResult& reach, RunResult& result) {
 }
 
 void Run::Finish(RunResult& result) {
-  source_.RunEnded();
+  source_.RunEnded(result.solved_first || result.solved_while_waiting
+                       ? guidance::GuidanceSource::RunEnd::kSolvedOnItsOwn
+                       : guidance::GuidanceSource::RunEnd::kOver);
   robot_.Deactivate();
   const sim::World& w = robot_.world();
   result.final_robot = w.RobotPose();

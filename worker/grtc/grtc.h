@@ -13,7 +13,10 @@
 // `reach_first_s` > 0 plans the reach from the start state for that long before asking a source
 // that guides (every source but none) for anything: an exact reach is executed at once, so a scene
 // that needs no pushing costs no guidance; otherwise the run goes on as Algorithm 1 with what is
-// left of T_overall. The call is the run's first planning call, phase "reach_first".
+// left of T_overall. The call is the run's first planning call, phase "reach_first". With
+// `lookahead` too, the first action is asked for as that try begins, on the scene as it stands
+// (guidance/lookahead.h AsItStands): the operator decides while the robot tries, and a reach found
+// withdraws the request as solved on its own.
 //
 // Time: the guidance source's decision time (measured, plus a simulated operator's thinking time)
 // and every planning call count against T_overall on the run's budget clock. With threads > 1 the

@@ -36,9 +36,22 @@ Observation PredictedAfter(const Observation& now, const core::HighLevelAction& 
   return predicted;
 }
 
+Observation AsItStands(const Observation& now, const std::string& doing, double time_left_s) {
+  Observation shown = now;
+  shown.solved = nullptr;
+  shown.time_left_s = time_left_s;
+  shown.expected_after = doing + " fails";
+  return shown;
+}
+
 std::optional<std::string> FailedExpectation(const Observation& shown, const Observation& now) {
   const core::Scene& scene = *now.scene;
-  if (!shown.last_action || shown.last_action->is_reach()) return "it expected no push";
+  if (!shown.last_action) {  // an AsItStands
+    if (shown.actions_so_far != now.actions_so_far) return "an action was done since it was asked";
+    if (shown.objects.size() != now.objects.size()) return "the scene has other objects";
+    return std::nullopt;
+  }
+  if (shown.last_action->is_reach()) return "it expected no push";
   const size_t pushed = shown.last_action->object;
   const std::string& name =
       pushed < scene.objects.size() ? scene.objects[pushed].name : std::string("?");

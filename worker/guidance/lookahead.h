@@ -43,8 +43,14 @@ Observation PredictedAfter(const Observation& now, const core::HighLevelAction& 
                            const core::Pose2& robot, const std::vector<core::Pose2>& objects,
                            double time_left_s);
 
-// Why the look-ahead request shown as `shown` (an ExpectedAfter) cannot stand whatever its answer,
-// or none: the push it assumed did not succeed on the real scene `now`.
+// What the operator is shown for the action a robot will need once what it does now (`doing`, say
+// its first try at the reach) is over without changing the scene: the scene as it stands, no action
+// assumed, `time_left_s` left; `expected_after` says "`doing` fails" (with reach first, grtc.h).
+Observation AsItStands(const Observation& now, const std::string& doing, double time_left_s);
+
+// Why the look-ahead request shown as `shown` (an ExpectedAfter, or an AsItStands) cannot stand
+// whatever its answer, or none: the push it assumed did not succeed on the real scene `now`, or,
+// for one that assumed no action, an action was done since.
 std::optional<std::string> FailedExpectation(const Observation& shown, const Observation& now);
 
 // Why the look-ahead shown as `shown`, still unanswered when its robot comes to need it, is better

@@ -63,7 +63,7 @@ class RemoteGuidance : public GuidanceSource {
   Decision Next(const Observation& observation) override;
   bool WaitsForSomeone() const override { return true; }
   void LookAhead(const Observation& expected) override;
-  void RunEnded() override;
+  void RunEnded(RunEnd how) override;
   WaitAccount Waiting() const override { return account_; }
 
  private:
