@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <analytics/recorder.h>
+#include <core/catch_all.h>
 
 namespace gf::analytics {
 namespace {
@@ -68,6 +69,20 @@ Recorder::Backlog Recorder::TakeBacklog() {
   return b;
 }
 
+uint64_t Recorder::Write(const std::deque<Statement>& batch) {
+  uint64_t failed = 0;
+  db_->Begin();
+  for (const Statement& s : batch) {
+    if (core::Status st = db_->Execute(s.sql, s.args); !st.ok()) {
+      ++failed;
+      spdlog::error("recording failed: {}", st.message());
+    }
+  }
+  if (core::Status st = db_->Commit(); !st.ok())
+    spdlog::error("recording: commit failed: {}", st.message());
+  return failed;
+}
+
 void Recorder::Loop() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
@@ -80,15 +95,13 @@ void Recorder::Loop() {
     batch.swap(queue_);
     lock.unlock();
     uint64_t failed = 0;
-    db_->Begin();
-    for (const Statement& s : batch) {
-      if (core::Status st = db_->Execute(s.sql, s.args); !st.ok()) {
-        ++failed;
-        spdlog::error("recording failed: {}", st.message());
-      }
+    // The thread's top level: a batch that throws (out of memory, say) is counted as failed, its
+    // transaction ended, and the recorder goes on with the next.
+    if (const std::optional<std::string> broke = core::CatchAll([&] { failed = Write(batch); })) {
+      failed = batch.size();
+      spdlog::error("recording: a batch of {} statements failed: {}", batch.size(), *broke);
+      (void)core::CatchAll([&] { (void)db_->Commit(); });
     }
-    if (core::Status st = db_->Commit(); !st.ok())
-      spdlog::error("recording: commit failed: {}", st.message());
     lock.lock();
     done_ += batch.size();
     failures_ += failed;

@@ -35,12 +35,15 @@ class Recorder {
 
  private:
   explicit Recorder(std::unique_ptr<Database> db);
-  void Loop();
-
   struct Statement {
     std::string sql;
     Row args;
   };
+
+  // The writer thread: takes the queue in batches and writes each (Write) until stopped.
+  void Loop();
+  // Writes `batch` in one transaction; the statements that failed.
+  uint64_t Write(const std::deque<Statement>& batch);
 
   std::unique_ptr<Database> db_;
   mutable std::mutex mutex_;

@@ -1,5 +1,6 @@
 // guidefleet: the command-line front door. Parses the global options, hands over to a subcommand.
 #include <cstdio>
+#include <exception>
 #include <map>
 #include <string>
 
@@ -53,6 +54,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const std::exception& e) {
+    // The main thread's top level: a command that throws stops with a reason, its databases
+    // closed as the stack unwinds (an open transaction rolls back), never std::terminate.
+    spdlog::critical("guidefleet stopped on an unexpected error: {}", e.what());
+    return 1;
+  } catch (...) {
+    spdlog::critical("guidefleet stopped on an unexpected error");
+    return 1;
   }
   return exit_code;
 }

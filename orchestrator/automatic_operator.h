@@ -56,7 +56,11 @@ class AutomaticOperator {
     double thought_s = 0.0;
   };
 
+  // The thread: ServeOne until stopped.
   void Loop();
+  // Takes the next request it may serve, thinks on it (or takes back what it thought before) and
+  // answers it, or gives a look-ahead back; `last_robot` is the robot it served last.
+  void ServeOne(std::string& last_robot);
   // Whether a robot waits for a request nobody holds while `ahead_id`, this operator's look-ahead,
   // is not waited for yet.
   bool ARobotWaitsElsewhere(const std::string& ahead_id);

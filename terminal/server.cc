@@ -755,6 +755,8 @@ void Server::BroadcastLoop(orchestrator::FleetVersion sent) {
       }
     } catch (const std::exception& e) {
       spdlog::error("terminal: a snapshot for the pages failed: {}", e.what());
+    } catch (...) {
+      spdlog::error("terminal: a snapshot for the pages failed");
     }
   }
 }
