@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <core/catch_all.h>
 #include <core/clock.h>
 #include <idl/dds_bus.h>
 #include <idl/message_checks.h>
@@ -526,8 +527,8 @@ class TypedReader : public ReaderBase {
                Traits<T>::kName, m.header.robot_id);
       return;
     }
-    switch (sequence_.Check(m.header.robot_id, m.header.seq, MicrosOf(m.header.stamp_ns),
-                            MicrosSinceEpoch())) {
+    switch (sequence_.Check(m.header.robot_id, publication, m.header.seq,
+                            MicrosOf(m.header.stamp_ns), MicrosSinceEpoch())) {
       case SequenceCheck::kAccepted:
         break;
       case SequenceCheck::kStale:
@@ -692,7 +693,13 @@ core::Status DdsBus::Start() {
       const dds_return_t n = dds_waitset_wait(i.waitset, triggered, kMaxTriggered, DDS_MSECS(250));
       for (dds_return_t k = 0; k < n && !i.stopping; ++k) {
         if (triggered[k] == 0) continue;
-        i.readers[static_cast<size_t>(triggered[k] - 1)]->Drain();
+        // The thread's top level: decoding or checking a sample that throws (out of memory, say)
+        // costs that reader's batch, not the process; handlers have their own guard (Call).
+        ReaderBase& reader = *i.readers[static_cast<size_t>(triggered[k] - 1)];
+        if (const std::optional<std::string> broke = core::CatchAll([&] { reader.Drain(); })) {
+          ++i.handler_errors;
+          spdlog::error("DDS: reading samples failed, the bus goes on: {}", *broke);
+        }
       }
     }
   });

@@ -14,9 +14,18 @@ bool Finite(std::initializer_list<double> values) {
   return true;
 }
 
+// Documents (a scene, an observation, ...): valid UTF-8; their size is JsonShapeOk's to bound.
 bool Text(std::initializer_list<const std::string*> texts) {
   for (const std::string* t : texts) {
     if (!ValidUtf8(*t)) return false;
+  }
+  return true;
+}
+
+// Short texts: valid UTF-8 and at most kMaxTextLength bytes.
+bool Short(std::initializer_list<const std::string*> texts) {
+  for (const std::string* t : texts) {
+    if (t->size() > kMaxTextLength || !ValidUtf8(*t)) return false;
   }
   return true;
 }
@@ -30,6 +39,9 @@ bool IdOk(const std::string& id) {
   });
   return !id.empty() && id.size() <= kMaxIdLength && plain && ValidUtf8(id);
 }
+
+// An id that may be left empty.
+bool OptionalIdOk(const std::string& id) { return id.empty() || IdOk(id); }
 
 bool HeaderOk(const MessageHeader& h) { return RobotIdOk(h.robot_id) && h.seq != 0; }
 
@@ -119,7 +131,7 @@ bool ValidUtf8(std::string_view text) {
 }
 
 bool WellFormed(const WorkerAnnouncement& m) {
-  return HeaderOk(m.header) && Text({&m.backend, &m.version});
+  return HeaderOk(m.header) && Short({&m.backend, &m.version});
 }
 
 bool WellFormed(const JobAssignment& m) {
@@ -131,35 +143,35 @@ bool WellFormed(const JobAssignment& m) {
 }
 
 bool WellFormed(const JobCancel& m) {
-  return HeaderOk(m.header) && IdOk(m.job_id) && Text({&m.reason});
+  return HeaderOk(m.header) && IdOk(m.job_id) && Short({&m.reason});
 }
 
 bool WellFormed(const RobotStatus& m) {
-  return HeaderOk(m.header) && Text({&m.job_id, &m.phase, &m.fault}) &&
+  return HeaderOk(m.header) && OptionalIdOk(m.job_id) && Short({&m.phase, &m.fault}) &&
          Finite({m.used_s, m.budget_s});
 }
 
 bool WellFormed(const GuidanceRequest& m) {
   return HeaderOk(m.header) && IdOk(m.request_id) && (m.replaces.empty() || IdOk(m.replaces)) &&
-         Text({&m.job_id, &m.observation_json, &m.last_outcome}) &&
+         OptionalIdOk(m.job_id) && Short({&m.last_outcome}) && Text({&m.observation_json}) &&
          JsonShapeOk(m.observation_json) && Finite({m.time_left_s});
 }
 
 bool WellFormed(const GuidanceAnswer& m) {
   const bool basis_known =
       m.basis.empty() || m.basis == "suggestion" || m.basis == "changed" || m.basis == "own";
-  return HeaderOk(m.header) && IdOk(m.request_id) && Text({&m.object, &m.operator_id}) &&
-         basis_known && Finite({m.x, m.y, m.decision_s}) && m.decision_s >= 0.0 &&
-         (m.reach || !m.object.empty());
+  return HeaderOk(m.header) && IdOk(m.request_id) && Short({&m.object}) &&
+         OptionalIdOk(m.operator_id) && basis_known && Finite({m.x, m.y, m.decision_s}) &&
+         m.decision_s >= 0.0 && (m.reach || !m.object.empty());
 }
 
 bool WellFormed(const RequestWithdrawal& m) {
-  return HeaderOk(m.header) && IdOk(m.request_id) && Text({&m.reason});
+  return HeaderOk(m.header) && IdOk(m.request_id) && Short({&m.reason});
 }
 
 bool WellFormed(const ActionReport& m) {
-  return HeaderOk(m.header) && IdOk(m.job_id) && Text({&m.request_id, &m.action_json}) &&
-         JsonShapeOk(m.action_json);
+  return HeaderOk(m.header) && IdOk(m.job_id) && OptionalIdOk(m.request_id) &&
+         Text({&m.action_json}) && JsonShapeOk(m.action_json);
 }
 
 bool WellFormed(const JobResult& m) {
@@ -168,8 +180,9 @@ bool WellFormed(const JobResult& m) {
 }
 
 bool WellFormed(const PoseSample& m) {
-  if (!HeaderOk(m.header) || !Text({&m.job_id}) || !Finite({m.robot_x, m.robot_y, m.robot_yaw}) ||
-      m.objects_xy.size() % 2 != 0) {
+  if (!HeaderOk(m.header) || !OptionalIdOk(m.job_id) ||
+      !Finite({m.robot_x, m.robot_y, m.robot_yaw}) || m.objects_xy.size() % 2 != 0 ||
+      m.objects_xy.size() > 2 * kMaxPoseObjects) {
     return false;
   }
   for (double v : m.objects_xy) {

@@ -19,7 +19,7 @@ add_dependencies(idl_secure_wire_tests bus_peer guidefleet)
 # The ROS 2 wire format, byte for byte, against Cyclone DDS's raw serialized-data API.
 find_package(CycloneDDS REQUIRED)
 gf_add_test(NAME idl_ros2_tests LABELS integration
-  SOURCES ros2_test.cc wire_names_test.cc
+  SOURCES ros2_test.cc wire_names_test.cc forged_writer_test.cc
   LIBS gf_idl gf_idl_types_c CycloneDDS::ddsc)
 
 # What every received message must satisfy: pure logic, no DDS.

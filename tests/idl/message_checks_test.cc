@@ -53,6 +53,56 @@ TEST(MessageChecksTest, IdsAndTextsMustBeValidUtf8AndIdsBounded) {
   EXPECT_FALSE(WellFormed(answer));
 }
 
+// Every text on the wire reaches every page: each is bounded, and optional ids are ids when set.
+TEST(MessageChecksTest, TextsAreBoundedAndOptionalIdsAreIdsWhenSet) {
+  const std::string longest(kMaxTextLength, 'x');
+  const std::string too_long(kMaxTextLength + 1, 'x');
+  WorkerAnnouncement hello;
+  hello.header = {"r1", 1, 5};
+  hello.version = longest;
+  EXPECT_TRUE(WellFormed(hello));
+  hello.version = too_long;
+  EXPECT_FALSE(WellFormed(hello));
+
+  RobotStatus status;
+  status.header = {"r1", 1, 5};
+  status.phase = too_long;
+  EXPECT_FALSE(WellFormed(status));
+  status.phase = "push";
+  status.job_id = "j1\n[info] forged line";
+  EXPECT_FALSE(WellFormed(status));  // a job id is an id
+  status.job_id = std::string(kMaxIdLength + 1, 'j');
+  EXPECT_FALSE(WellFormed(status));
+  status.job_id = "";  // idle: no job
+  EXPECT_TRUE(WellFormed(status));
+
+  RequestWithdrawal withdrawal;
+  withdrawal.header = {"r1", 1, 5};
+  withdrawal.request_id = "r1/j1/1";
+  withdrawal.reason = longest;
+  EXPECT_TRUE(WellFormed(withdrawal));
+  withdrawal.reason = too_long;
+  EXPECT_FALSE(WellFormed(withdrawal));
+
+  GuidanceAnswer answer;
+  answer.header = {"orchestrator", 1, 5};
+  answer.request_id = "r1/j1/1";
+  answer.object = "o4";
+  EXPECT_TRUE(WellFormed(answer));
+  answer.operator_id = "ana\x1b[2J";
+  EXPECT_FALSE(WellFormed(answer));  // an operator id is an id
+  answer.operator_id = "ana";
+  answer.object = too_long;
+  EXPECT_FALSE(WellFormed(answer));
+
+  PoseSample pose;
+  pose.header = {"r1", 1, 5};
+  pose.objects_xy.assign(2 * kMaxPoseObjects, 1.0);
+  EXPECT_TRUE(WellFormed(pose));
+  pose.objects_xy.assign(2 * kMaxPoseObjects + 2, 1.0);
+  EXPECT_FALSE(WellFormed(pose));
+}
+
 TEST(MessageChecksTest, SequenceNumbersMustGrowPerSender) {
   SequenceFilter filter;
   const uint64_t now = 1'800'000'000'000'000;  // microseconds since the epoch
@@ -79,6 +129,44 @@ TEST(MessageChecksTest, ASequenceNumberFarAheadIsRefusedAndDoesNotPoisonTheSende
             SequenceCheck::kTooFarAhead);
   EXPECT_FALSE(filter.ClockOffsetUs("r8").has_value());
   EXPECT_EQ(filter.Check("r8", now, now, now), SequenceCheck::kAccepted);
+}
+
+// Without DDS Security anyone can write as r1 (a writer in its partition): a sample of such a
+// writer 9 minutes ahead, within the lead, once made r1's real samples stale for 9 minutes. Held
+// per writer, it spoils only its own stream.
+TEST(MessageChecksTest, AWriterFarAheadSpoilsOnlyItsOwnStream) {
+  SequenceFilter filter;
+  const uint64_t now = 1'800'000'000'000'000;
+  const uint64_t minute = 60ull * 1'000'000;
+  const uint64_t real = 11, forger = 12;
+  EXPECT_EQ(filter.Check("r1", real, now, now, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("r1", forger, now + 9 * minute, now, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("r1", forger, now + 1, now, now), SequenceCheck::kStale);
+  for (uint64_t k = 1; k <= 5; ++k)
+    EXPECT_EQ(filter.Check("r1", real, now + k, now, now + k), SequenceCheck::kAccepted);
+  // A writer whose stamps claim a clock 23 hours ahead is held to that clock, and only it is.
+  const uint64_t hours23 = 23 * 60 * minute, forger2 = 13;
+  EXPECT_EQ(filter.Check("r1", forger2, now + hours23, now + hours23, now),
+            SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.ClockOffsetUs("r1", forger2), static_cast<int64_t>(hours23));
+  EXPECT_EQ(filter.ClockOffsetUs("r1", real), 0);
+  EXPECT_EQ(filter.Check("r1", real, now + 20 * minute, now, now), SequenceCheck::kTooFarAhead);
+  EXPECT_EQ(filter.Check("r1", real, now + 6, now, now + 6), SequenceCheck::kAccepted);
+}
+
+// A robot's writers are bounded: a new one beyond kMaxWritersPerRobot replaces the one heard least
+// recently, which is heard again as new.
+TEST(MessageChecksTest, ARobotsWritersAreBoundedAndTheOneHeardLeastRecentlyGoes) {
+  SequenceFilter filter;
+  const uint64_t now = 1'800'000'000'000'000;
+  for (uint64_t w = 1; w <= kMaxWritersPerRobot; ++w)
+    EXPECT_EQ(filter.Check("r1", w, now + 10, now, now), SequenceCheck::kAccepted);
+  EXPECT_EQ(filter.Check("r1", 1, now + 11, now, now), SequenceCheck::kAccepted);  // 2 is oldest
+  EXPECT_EQ(filter.Check("r1", 99, now + 10, now, now), SequenceCheck::kAccepted);
+  EXPECT_FALSE(filter.ClockOffsetUs("r1", 2).has_value());
+  EXPECT_TRUE(filter.ClockOffsetUs("r1", 1).has_value());
+  EXPECT_EQ(filter.Check("r1", 1, now + 11, now, now), SequenceCheck::kStale);
+  EXPECT_EQ(filter.Check("r1", 2, now + 10, now, now), SequenceCheck::kAccepted);  // new again
 }
 
 // Hosts whose clocks disagree by hours are heard: the filter measures each sender's offset from

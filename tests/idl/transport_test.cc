@@ -3,7 +3,9 @@
 #include <condition_variable>
 #include <cstdlib>
 #include <mutex>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -185,11 +187,14 @@ TEST(TransportTest, MalformedSamplesAreDroppedAndCounted) {
   EXPECT_EQ(a->stats().delivered, 1u);
 }
 
-TEST(TransportTest, StaleAndDuplicateSamplesAreDropped) {
+// Sequence numbers are held per robot and per writer (idl/message_checks.h SequenceFilter): two
+// writers speaking for one robot - a restarted worker beside its old process, or a forger on an
+// unsecured domain - are each heard in their own order, and neither silences the other
+// (ForgedWriterTest tries one far ahead).
+TEST(TransportTest, TwoWritersForOneRobotAreEachHeardAndNeitherMakesTheOtherStale) {
   const uint32_t domain = TestDomain();
   auto reader = MakeBus(domain, "orchestrator");
-  // Two senders speaking for the same robot: `older` started first, so its sequence numbers are
-  // lower.
+  // `older` started first, so its sequence numbers are lower than any of `newer`'s.
   auto older = MakeBus(domain, "r3");
   std::this_thread::sleep_for(std::chrono::milliseconds(2));
   auto newer = MakeBus(domain, "r3");
@@ -205,19 +210,15 @@ TEST(TransportTest, StaleAndDuplicateSamplesAreDropped) {
   ASSERT_TRUE(newer->Publish(m).ok());
   ASSERT_TRUE(reports.WaitFor(1));
   m.job_id = "from-older";
-  ASSERT_TRUE(older->Publish(m).ok());  // a lower sequence number than the last seen for r3
+  ASSERT_TRUE(older->Publish(m).ok());  // lower than the last seen for r3, but its own stream
+  ASSERT_TRUE(reports.WaitFor(2));
   m.job_id = "newer-again";
   ASSERT_TRUE(newer->Publish(m).ok());
-  ASSERT_TRUE(reports.WaitFor(2));
-  const auto items = reports.Items();
-  ASSERT_EQ(items.size(), 2u);
-  EXPECT_EQ(items[0].job_id, "from-newer");
-  EXPECT_EQ(items[1].job_id, "newer-again");
-  // The two writers' samples may arrive in either order; the stale one is dropped either way.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (reader->stats().stale < 1 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::yield();
-  EXPECT_EQ(reader->stats().stale, 1u);
+  ASSERT_TRUE(reports.WaitFor(3));
+  std::vector<std::string> jobs;
+  for (const auto& r : reports.Items()) jobs.push_back(r.job_id);
+  EXPECT_EQ(jobs, (std::vector<std::string>{"from-newer", "from-older", "newer-again"}));
+  EXPECT_EQ(reader->stats().stale, 0u);
 }
 
 TEST(TransportTest, ASampleNamingAnotherRobotIsRefusedAndEachSideWritesOnlyItsTopics) {

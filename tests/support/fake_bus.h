@@ -132,9 +132,17 @@ class FakeBus final : public idl::Bus {
     return core::Status::Ok();
   }
 
-  // Called by the wire with its mutex held.
+  // Delivers `m` with the header it carries - its sequence number and stamp too - as a forger on
+  // the wire could send it: what fuzzers and hostile tests send that Publish never would.
   template <typename T>
-  void Receive(const T& m) {
+  void Forge(const T& m) {
+    std::lock_guard<std::recursive_mutex> lock(wire_.mutex_);
+    wire_.Deliver(*this, m);
+  }
+
+  // Called by the wire with its mutex held; `from` stands for the sample's writer.
+  template <typename T>
+  void Receive(const FakeBus& from, const T& m) {
     Slot<T>& s = slot<T>();
     if (!started_ || !s.handler) return;
     if (!idl::WellFormed(m)) {
@@ -144,7 +152,8 @@ class FakeBus final : public idl::Bus {
     const uint64_t now_us = static_cast<uint64_t>(wire_.clock_.NowNs() / 1000);
     const uint64_t stamp_us =
         m.header.stamp_ns > 0 ? static_cast<uint64_t>(m.header.stamp_ns / 1000) : 0;
-    switch (s.sequence.Check(m.header.robot_id, m.header.seq, stamp_us, now_us)) {
+    const auto writer = static_cast<uint64_t>(reinterpret_cast<uintptr_t>(&from));
+    switch (s.sequence.Check(m.header.robot_id, writer, m.header.seq, stamp_us, now_us)) {
       case idl::SequenceCheck::kAccepted:
         break;
       case idl::SequenceCheck::kStale:
@@ -194,7 +203,7 @@ void FakeWire::Deliver(const FakeBus& from, const T& m) {
   std::lock_guard<std::recursive_mutex> lock(mutex_);
   const std::vector<FakeBus*> targets = buses_;
   for (FakeBus* bus : targets) {
-    if (bus != &from) bus->Receive(m);
+    if (bus != &from) bus->Receive(from, m);
   }
 }
 
