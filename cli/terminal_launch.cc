@@ -1,5 +1,3 @@
-#include <algorithm>
-#include <cctype>
 #include <map>
 #include <set>
 
@@ -7,6 +5,7 @@
 #include <unistd.h>
 
 #include <cli/terminal_launch.h>
+#include <core/plain_text.h>
 #include <terminal/access_token.h>
 #include <terminal/token_file.h>
 
@@ -59,10 +58,7 @@ namespace {
 core::Status CheckNames(const std::vector<std::string>& names) {
   std::set<std::string> seen;
   for (const std::string& n : names) {
-    const bool plain = !n.empty() && n.size() <= 40 && std::all_of(n.begin(), n.end(), [](char c) {
-      return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
-    });
-    if (!plain) {
+    if (!core::IsPlainName(n, 40, /*slash=*/false)) {
       return core::Status::Error("--operator-names: '" + n +
                                  "' is not a plain name (letters, digits, -_. and at most 40)");
     }

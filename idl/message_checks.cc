@@ -2,6 +2,7 @@
 #include <cmath>
 #include <initializer_list>
 
+#include <core/plain_text.h>
 #include <idl/message_checks.h>
 
 namespace gf::idl {
@@ -48,26 +49,8 @@ bool HeaderOk(const MessageHeader& h) { return RobotIdOk(h.robot_id) && h.seq !=
 }  // namespace
 
 bool JsonShapeOk(std::string_view text) {
-  if (text.size() > kMaxJsonBytes) return false;
-  int depth = 0;
-  bool in_string = false;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\') {
-        ++i;  // whatever is escaped, it is not the string's end
-      } else if (c == '"') {
-        in_string = false;
-      }
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxJsonDepth) return false;
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
-  }
-  return true;
+  return text.size() <= kMaxJsonBytes &&
+         core::JsonNestingDepth(text, kMaxJsonDepth) <= kMaxJsonDepth;
 }
 
 bool RobotIdOk(std::string_view id) {

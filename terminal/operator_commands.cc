@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include <core/plain_text.h>
 #include <orchestrator/answer_check.h>
 #include <terminal/operator_commands.h>
 
@@ -69,32 +70,6 @@ core::Status Execute(orchestrator::OperatorClient& client, const std::string& op
                              "\"; expected claim, answer, later, drawn or policy");
 }
 
-// How deeply arrays and objects nest in `text` (JSON), counted without parsing it; stops
-// counting past `limit`.
-int NestingDepth(const std::string& text, int limit) {
-  int depth = 0, deepest = 0;
-  bool in_string = false, escaped = false;
-  for (const char c : text) {
-    if (in_string) {
-      if (escaped) {
-        escaped = false;
-      } else if (c == '\\') {
-        escaped = true;
-      } else if (c == '"') {
-        in_string = false;
-      }
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      deepest = std::max(deepest, ++depth);
-      if (deepest > limit) break;
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-  return deepest;
-}
-
 }  // namespace
 
 json RunCommand(orchestrator::OperatorClient& client, const std::string& operator_id,
@@ -104,7 +79,7 @@ json RunCommand(orchestrator::OperatorClient& client, const std::string& operato
     reply["error"] = "a command is at most " + std::to_string(kMaxCommandBytes) + " bytes";
     return reply;
   }
-  if (NestingDepth(text, kMaxCommandDepth) > kMaxCommandDepth) {
+  if (core::JsonNestingDepth(text, kMaxCommandDepth) > kMaxCommandDepth) {
     reply["error"] = "a command nests at most " + std::to_string(kMaxCommandDepth) + " levels";
     return reply;
   }

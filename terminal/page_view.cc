@@ -1,6 +1,6 @@
-#include <cctype>
 #include <string>
 
+#include <core/plain_text.h>
 #include <terminal/page_view.h>
 
 namespace gf::terminal {
@@ -43,11 +43,8 @@ core::Result<orchestrator::RobotQuery> ParseRobotQuery(const nlohmann::json& mes
     const std::string robot = message["robot"].get<std::string>();
     if (robot.size() > kMaxFilterChars)
       return core::Status::Error("robot is at most 64 characters");
-    for (char c : robot) {
-      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ||
-            c == '/'))
-        return core::Status::Error("robot may hold letters, digits and - _ . / only");
-    }
+    if (!robot.empty() && !core::IsPlainName(robot, kMaxFilterChars, /*slash=*/true))
+      return core::Status::Error("robot may hold letters, digits and - _ . / only");
     q.id_contains = robot;
   }
   auto first = Count(message, "first", q.first, kMaxFirst);

@@ -17,6 +17,7 @@
 #include <spdlog/spdlog.h>
 
 #include <core/clock.h>
+#include <core/plain_text.h>
 #include <core/refusal_counts.h>
 #include <terminal/assets.h>
 #include <terminal/command_rate.h>
@@ -49,17 +50,23 @@ constexpr size_t kHttpHead = 50;      // claimable requests in GET /api/snapshot
 // first three (terminal.js, THEIRS_LISTED) and counts the rest.
 constexpr size_t kOthersClaimsShown = 3;
 constexpr size_t kMaxHttpHead = 500;
+constexpr size_t kMaxIdChars = 256;      // a request id in a query (idl::kMaxIdLength)
 constexpr size_t kMaxViewBytes = 1024;   // a view message is never longer
 constexpr size_t kMaxQueuedFrames = 32;  // a page that reads slower than this misses frames
-constexpr auto kRequestTime = std::chrono::seconds(15);  // a request's head and body, or idle
 constexpr size_t kMaxHeaderBytes = 8 * 1024;
+
+// Seconds as a steady-clock duration (at least a millisecond).
+std::chrono::steady_clock::duration Duration(double seconds) {
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(std::max(0.001, seconds)));
+}
 
 double SteadySeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// The value of `key` in the target's query string, or "". Values are plain (operator names,
-// tokens, flags, request and robot ids): only letters, digits and -_./ are kept.
+// The value of `key` in the target's query string as it was sent (not decoded), or "". What
+// takes it checks it (core::IsPlainName): a value is refused, never altered into another.
 std::string QueryValue(std::string_view target, std::string_view key) {
   const size_t q = target.find('?');
   if (q == std::string_view::npos) return "";
@@ -68,18 +75,20 @@ std::string QueryValue(std::string_view target, std::string_view key) {
     const size_t amp = query.find('&');
     const std::string_view pair = query.substr(0, amp);
     const size_t eq = pair.find('=');
-    if (eq != std::string_view::npos && pair.substr(0, eq) == key) {
-      std::string value(pair.substr(eq + 1));
-      std::erase_if(value, [](char c) {
-        return !(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ||
-                 c == '/');
-      });
-      return value.substr(0, 64);
-    }
+    if (eq != std::string_view::npos && pair.substr(0, eq) == key)
+      return std::string(pair.substr(eq + 1));
     if (amp == std::string_view::npos) break;
     query = query.substr(amp + 1);
   }
   return "";
+}
+
+// The reply to a command over its page's or operator's rate (CommandRate).
+nlohmann::json TooManyCommands() {
+  return {{"type", "result"},
+          {"ok", false},
+          {"error", "too many commands: at most " + std::to_string(int(CommandRate::kPerSecond)) +
+                        " a second"}};
 }
 
 // The target without its token= pair: where a page opened with ?token= is sent on.
@@ -170,13 +179,19 @@ class Server final : public TerminalServer {
   orchestrator::OperatorClient& client() { return client_; }
   // The snapshot for GET /api/snapshot: everything in full; `target`'s query may ask for more of
   // the queue (head=N, request=ID) and a part of the fleet (show, robot, first, count).
-  std::string HttpSnapshot(std::string_view target);
+  // GET /api/snapshot?head=&request=&show=&robot=&first=&count=: the snapshot, or why the query
+  // is refused (400).
+  core::Result<std::string> HttpSnapshot(std::string_view target);
   // GET /api/health: the terminal's own figures, with the fleet's (TerminalOptions::health).
   std::string Health();
   http::response<http::string_body> Handle(const http::request<http::string_body>& request,
                                            const Grant& grant);
   // Counts a refusal of `kind` and logs it (the first 20 of a kind, then every 100th).
   void Refused(const std::string& kind, const std::string& detail);
+  // TerminalOptions::request_timeout_s and page_idle_timeout_s.
+  std::chrono::steady_clock::duration request_time() const { return request_time_; }
+  std::chrono::steady_clock::duration page_idle_time() const { return page_idle_time_; }
+
   // Whether `operator_id` may send one more command over HTTP now. On the io thread only.
   bool AllowHttpCommand(const std::string& operator_id) {
     return http_rates_[operator_id].Allow(SteadySeconds());
@@ -235,6 +250,8 @@ class Server final : public TerminalServer {
   std::string bind_;
   uint16_t port_ = 0;
   int max_connections_ = 64;
+  std::chrono::steady_clock::duration request_time_ = std::chrono::seconds(15);
+  std::chrono::steady_clock::duration page_idle_time_ = std::chrono::seconds(300);
   std::atomic<int> connections_{0};
   std::function<core::Result<std::string>(const std::string&)> reports_;
   std::function<nlohmann::json()> health_;
@@ -288,7 +305,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
 
   void Run() {
     if constexpr (kTls<Stream>) {
-      beast::get_lowest_layer(stream_).expires_after(kRequestTime);
+      beast::get_lowest_layer(stream_).expires_after(server_.request_time());
       stream_.async_handshake(ssl::stream_base::server,
                               [self = this->shared_from_this()](beast::error_code ec) {
                                 if (ec) {
@@ -307,7 +324,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
     parser_.emplace();
     parser_->header_limit(kMaxHeaderBytes);
     parser_->body_limit(kMaxCommandBytes);
-    beast::get_lowest_layer(stream_).expires_after(kRequestTime);
+    beast::get_lowest_layer(stream_).expires_after(server_.request_time());
     http::async_read(stream_, buffer_, *parser_,
                      beast::bind_front_handler(&HttpSession::OnRead, this->shared_from_this()));
   }
@@ -319,6 +336,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
                      "a request is at most " + std::to_string(kMaxCommandBytes) +
                          " bytes of body and " + std::to_string(kMaxHeaderBytes) + " of head\n",
                      /*close=*/true);
+    }
+    if (ec == beast::error::timeout && parser_->got_some()) {
+      server_.Refused("idle", "a request not sent in full within the request time");
+      return Close();
     }
     if (ec == http::error::end_of_stream || ec == beast::error::timeout) return Close();
     if (ec) {
@@ -380,12 +401,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
     }
     if (kind == RequestKind::kCommand && !server_.AllowHttpCommand(grant.operator_id)) {
       server_.Refused("rate", "operator " + grant.operator_id + " over its command rate");
-      const nlohmann::json reply = {
-          {"type", "result"},
-          {"ok", false},
-          {"error", "too many commands: at most " + std::to_string(int(CommandRate::kPerSecond)) +
-                        " a second"}};
-      return Respond(http::status::too_many_requests, "application/json", JsonText(reply), false);
+      return Respond(http::status::too_many_requests, "application/json",
+                     JsonText(TooManyCommands()), false);
     }
     if (Server::IsSlow(request_)) {
       // Reports read the database: off the io thread, so pages keep getting their snapshots.
@@ -411,7 +428,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
   }
 
   void Write(std::shared_ptr<http::response<http::string_body>> response) {
-    beast::get_lowest_layer(stream_).expires_after(kRequestTime);
+    beast::get_lowest_layer(stream_).expires_after(server_.request_time());
     http::async_write(stream_, *response,
                       [self = this->shared_from_this(), response](beast::error_code e, size_t) {
                         if (e) return;
@@ -443,7 +460,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
 
 template <typename Stream>
 void WsSession<Stream>::Run(http::request<http::string_body> request) {
-  ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+  websocket::stream_base::timeout timeouts =
+      websocket::stream_base::timeout::suggested(beast::role_type::server);
+  timeouts.idle_timeout = server_.page_idle_time();
+  ws_.set_option(timeouts);
   ws_.read_message_max(kMaxCommandBytes);  // a longer message closes the page's connection
   ws_.async_accept(request, [self = this->shared_from_this()](beast::error_code ec) {
     if (ec) return;
@@ -480,10 +500,7 @@ void WsSession<Stream>::DoRead() {
     if (!(view ? self->view_rate_ : self->rate_).Allow(SteadySeconds())) {
       self->server_.Refused("rate",
                             "a page of operator " + self->operator_id_ + " over its command rate");
-      reply = {{"type", "result"},
-               {"ok", false},
-               {"error", "too many commands: at most " +
-                             std::to_string(int(CommandRate::kPerSecond)) + " a second"}};
+      reply = TooManyCommands();
     } else if (view) {
       auto query = ParseRobotQuery(message);
       if (query.ok()) {
@@ -583,6 +600,8 @@ core::Status Server::Listen(const TerminalOptions& options) {
   bind_ = options.bind;
   port_ = acceptor_.local_endpoint().port();
   max_connections_ = options.max_connections;
+  request_time_ = Duration(options.request_timeout_s);
+  page_idle_time_ = Duration(options.page_idle_timeout_s);
   reports_ = options.reports;
   health_ = options.health;
   rules_.tokens = options.tokens;
@@ -761,23 +780,35 @@ void Server::BroadcastLoop(orchestrator::FleetVersion sent) {
   }
 }
 
-std::string Server::HttpSnapshot(std::string_view target) {
+core::Result<std::string> Server::HttpSnapshot(std::string_view target) {
+  // A count in the query: digits only, at most 9 of them.
+  auto count = [&](const char* field) -> core::Result<std::optional<int64_t>> {
+    const std::string v = QueryValue(target, field);
+    if (v.empty()) return std::optional<int64_t>();
+    if (v.size() > 9 ||
+        !std::all_of(v.begin(), v.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      return core::Status::Error(std::string(field) + " must be a whole number");
+    return std::optional<int64_t>(std::stoll(v));
+  };
   operator_queue::QueueQuery query;
   query.head = kHttpHead;
-  if (const std::string head = QueryValue(target, "head"); !head.empty()) {
-    query.head =
-        std::min(kMaxHttpHead, static_cast<size_t>(std::strtoull(head.c_str(), nullptr, 10)));
-  }
+  auto head = count("head");
+  if (!head.ok()) return head.status();
+  if (*head) query.head = std::min(kMaxHttpHead, static_cast<size_t>(**head));
   query.include = QueryValue(target, "request");
+  if (!query.include.empty() && !core::IsPlainName(query.include, kMaxIdChars, /*slash=*/true))
+    return core::Status::Error("request must be a request id");
   nlohmann::json view = {{"op", "view"}};
   if (const std::string show = QueryValue(target, "show"); !show.empty()) view["show"] = show;
   if (const std::string robot = QueryValue(target, "robot"); !robot.empty()) view["robot"] = robot;
   for (const char* field : {"first", "count"}) {
-    if (const std::string v = QueryValue(target, field); !v.empty())
-      view[field] = std::strtoll(v.c_str(), nullptr, 10);
+    auto v = count(field);
+    if (!v.ok()) return v.status();
+    if (*v) view[field] = **v;
   }
   auto robots = ParseRobotQuery(view);
-  const orchestrator::RobotQuery robot_query = robots.ok() ? *robots : orchestrator::RobotQuery{};
+  if (!robots.ok()) return robots.status();
+  const orchestrator::RobotQuery robot_query = *robots;
   const operator_queue::QueueView queue = client_.Queue(query);
   const orchestrator::RobotPage page = view_.Page(robot_query);
   return JsonText(
@@ -824,7 +855,10 @@ http::response<http::string_body> Server::Handle(const http::request<http::strin
         return respond(http::status::ok, asset->content_type, std::string(asset->text));
       }
       if (path == "/api/snapshot") {
-        return respond(http::status::ok, "application/json", HttpSnapshot(target));
+        const core::Result<std::string> snapshot = HttpSnapshot(target);
+        if (!snapshot.ok())
+          return respond(http::status::bad_request, "text/plain", snapshot.message() + "\n");
+        return respond(http::status::ok, "application/json", *snapshot);
       }
       if (path == "/api/health") return respond(http::status::ok, "application/json", Health());
       if (path == "/reports" || path == "/reports.json") {

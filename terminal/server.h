@@ -44,6 +44,13 @@ struct TerminalOptions {
   std::string tls_cert_file;
   std::string tls_key_file;
   int max_connections = 64;
+  // A request's head and body must arrive within this, and a connection idle between requests
+  // closes after it; one that sent part of a request by then (a slow client holding a place) is
+  // refused as "idle".
+  double request_timeout_s = 15.0;
+  // A page's connection that stops answering the terminal's pings closes after this (a page that
+  // answers them, an operator's open tab, stays).
+  double page_idle_timeout_s = 300.0;
   // The reports (/reports: "html", /reports.json: "json"), built on each request; none if unset.
   std::function<core::Result<std::string>(const std::string& format)> reports;
   // The fleet's figures for GET /api/health (the recorder's backlog, the wire's counts); the
@@ -62,7 +69,7 @@ class TerminalServer {
   // "http://BIND:PORT/" (https with TLS).
   virtual std::string url() const = 0;
   // What was refused so far, by kind: "host", "origin", "token", "content_type", "too_large",
-  // "malformed", "rate", "connections". Thread-safe.
+  // "malformed", "rate", "connections", "idle". Thread-safe.
   virtual std::map<std::string, uint64_t> refusals() const = 0;
 };
 

@@ -196,6 +196,79 @@ TEST_F(HostileClientTest, AFloodOfCommandsIsRefusedBeyondTheRate) {
   ExpectStillServed();
 }
 
+// Over HTTP the rate is the operator's: commands past it are answered 429 with the reason, and
+// every command sent is either carried out or refused so.
+TEST_F(HostileClientTest, HttpCommandsPastTheOperatorsRateAreAnswered429) {
+  const int sent = 120;
+  int too_many = 0;
+  for (int i = 0; i < sent; ++i) {
+    const HttpReply r = Call("POST", "/api/command", kPolicy, Alice());
+    if (r.status == 429) {
+      ++too_many;
+      EXPECT_THAT(r.body, HasSubstr("too many commands"));
+    } else {
+      EXPECT_EQ(r.status, 200) << r.body;
+    }
+  }
+  EXPECT_GT(too_many, 0);
+  EXPECT_GE(fleet.policy_changes(), 40);  // the burst
+  EXPECT_EQ(fleet.policy_changes() + too_many, sent);
+  EXPECT_EQ(Refused("rate"), static_cast<uint64_t>(too_many));
+}
+
+// Each page has a rate of its own: one that floods does not use up another's.
+TEST_F(HostileClientTest, APageThatFloodsDoesNotUseUpAnotherPagesRate) {
+  const HttpHeaders alice = {{"Authorization", std::string("Bearer ") + kAlice}};
+  BoundedWebSocket flood, other;
+  ASSERT_TRUE(flood.Connect(server->port(), "/ws", 5.0, alice));
+  ASSERT_TRUE(flood.Read().has_value());  // hello
+  ASSERT_TRUE(other.Connect(server->port(), "/ws", 5.0, alice));
+  ASSERT_TRUE(other.Read().has_value());
+  for (int i = 0; i < 200; ++i) ASSERT_TRUE(flood.Write(kPolicy));
+  for (int i = 0; i < 100 && Refused("rate") + fleet.policy_changes() < 200; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_GT(Refused("rate"), 0u);
+  const int before = fleet.policy_changes();
+  ASSERT_TRUE(other.Write(R"({"op": "policy", "name": "robot-rr"})"));
+  for (int i = 0; i < 100 && fleet.policy_changes() == before; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(fleet.policy_changes(), before + 1);
+  EXPECT_EQ(fleet.policy(), "robot-rr");
+  flood.Close();
+  other.Close();
+}
+
+// The token names the operator: ?operator= names nobody, whatever token comes with it.
+TEST_F(HostileClientTest, TheOperatorIsWhomTheTokenNamesWhateverTheQuerySays) {
+  BoundedWebSocket ws;
+  ASSERT_TRUE(ws.Connect(server->port(), "/ws?operator=alice", 5.0,
+                         {{"Authorization", std::string("Bearer ") + kWatcher}}));
+  const auto hello = ws.Read();
+  ASSERT_TRUE(hello.has_value());
+  EXPECT_EQ((*hello)["operator"], "watcher");
+  ws.Close();
+  const HttpReply r =
+      Call("POST", "/api/command?operator=alice",
+           R"({"op": "answer", "request_id": "a", "reach": true})", BearerToken(kWatcher));
+  EXPECT_EQ(r.status, 409);
+  EXPECT_TRUE(fleet.answers().empty());
+}
+
+// Values in a query are checked, refused with the reason, never altered into others.
+TEST_F(HostileClientTest, AQueryValueThatIsNotPlainIsRefusedNotAltered) {
+  for (const char* target :
+       {"/api/snapshot?robot=a%20b", "/api/snapshot?robot=r1;drop", "/api/snapshot?head=5x",
+        "/api/snapshot?count=-1", "/api/snapshot?request=a%00b", "/api/snapshot?show=everyone"}) {
+    const HttpReply r = Call("GET", target, "", Alice());
+    EXPECT_EQ(r.status, 400) << target;
+    EXPECT_FALSE(r.body.empty()) << target;
+  }
+  for (const char* target : {"/api/snapshot?robot=r1", "/api/snapshot?head=5&request=a",
+                             "/api/snapshot?show=waiting&first=0&count=10"}) {
+    EXPECT_EQ(Call("GET", target, "", Alice()).status, 200) << target;
+  }
+}
+
 TEST_F(HostileClientTest, ConnectionsBeyondTheLimitAreToldSoAndTheLimitComesBack) {
   namespace net = boost::asio;
   net::io_context ioc;
@@ -222,6 +295,42 @@ TEST_F(HostileClientTest, ConnectionsBeyondTheLimitAreToldSoAndTheLimitComesBack
     if (!served) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   EXPECT_TRUE(served) << "the places of closed connections never came back";
+}
+
+// A client that sends part of a request and then nothing (holding one of the connections) is
+// cut off once the request time is up and counted; one that sends nothing is simply closed.
+TEST_F(HostileClientTest, ASlowClientHoldingAPlaceIsCutOffAfterTheRequestTime) {
+  TerminalOptions o;
+  o.port = 0;
+  o.tokens = {{kAlice, {"alice", true}}};
+  o.request_timeout_s = 0.5;
+  auto started = TerminalServer::Start(o, fleet, fleet);
+  ASSERT_TRUE(started.ok()) << started.message();
+  std::unique_ptr<TerminalServer> quick = std::move(started).value();
+  namespace net = boost::asio;
+  net::io_context ioc;
+  const net::ip::tcp::endpoint at(net::ip::make_address("127.0.0.1"), quick->port());
+  net::ip::tcp::socket slow(ioc), silent(ioc);
+  slow.connect(at);
+  silent.connect(at);
+  net::write(slow, net::buffer(std::string("GET /api/snapshot HTTP/1.1\r\nHost: 127.0.0.1\r\n")));
+  const auto t0 = std::chrono::steady_clock::now();
+  auto closed_within = [&](net::ip::tcp::socket& s) {
+    char byte = 0;
+    boost::system::error_code ec;
+    (void)s.read_some(net::buffer(&byte, 1), ec);  // blocks until the server closes it
+    return ec == net::error::eof || ec == net::error::connection_reset;
+  };
+  EXPECT_TRUE(closed_within(slow));
+  EXPECT_TRUE(closed_within(silent));
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(took, 5.0);
+  const auto refused = quick->refusals();
+  ASSERT_TRUE(refused.count("idle"));
+  EXPECT_EQ(refused.at("idle"), 1u);  // the slow one; the silent one only idled
+  auto r = HttpCall("127.0.0.1", quick->port(), "GET", "/api/snapshot", "", 5.0, Alice());
+  ASSERT_TRUE(r.ok()) << r.message();
+  EXPECT_EQ(r->status, 200);
 }
 
 TEST_F(HostileClientTest, ARefusedStartIsClear) {

@@ -1,0 +1,31 @@
+// The one rule for plain names and the one JSON depth count (core/plain_text.h).
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <core/plain_text.h>
+
+namespace gf::core {
+namespace {
+
+TEST(PlainTextTest, APlainNameIsRefusedNotAlteredWhenItHoldsAnythingElse) {
+  EXPECT_TRUE(IsPlainName("ana-2_b.c", 40, false));
+  EXPECT_TRUE(IsPlainName("r1/job/3", 64, true));
+  EXPECT_FALSE(IsPlainName("r1/job/3", 64, false));  // no slash where names are file names
+  EXPECT_FALSE(IsPlainName("a b", 40, true));
+  EXPECT_FALSE(IsPlainName("caf\xc3\xa9", 40, true));
+  EXPECT_FALSE(IsPlainName("", 40, true));
+  EXPECT_TRUE(IsPlainName(std::string(40, 'a'), 40, false));
+  EXPECT_FALSE(IsPlainName(std::string(41, 'a'), 40, false));
+}
+
+TEST(PlainTextTest, JsonDepthCountsOutsideStringsAndStopsPastTheLimit) {
+  EXPECT_EQ(JsonNestingDepth("", 8), 0);
+  EXPECT_EQ(JsonNestingDepth(R"({"a": [1, {"b": []}]})", 8), 4);
+  EXPECT_EQ(JsonNestingDepth(R"({"a": "[[[[\"[[["})", 8), 1);  // brackets in strings, escapes
+  EXPECT_EQ(JsonNestingDepth("]]]][", 8), 1);                  // closers first count as nothing
+  EXPECT_EQ(JsonNestingDepth(std::string(200'000, '['), 64), 65);
+}
+
+}  // namespace
+}  // namespace gf::core
