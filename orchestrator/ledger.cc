@@ -1,3 +1,7 @@
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
@@ -121,8 +125,27 @@ struct ResultRows {
   std::vector<analytics::PlanningCallRecord> calls;
 };
 
+// A field of a result that is not what a worker writes.
+class MalformedField : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A count field of `r`, 0 when absent: an integer within int's range (a JSON float such as 1e300
+// would not convert), else MalformedField.
+int Count(const nlohmann::json& r, const char* key) {
+  const auto it = r.find(key);
+  if (it == r.end()) return 0;
+  if (!it->is_number_integer()) throw MalformedField(std::string(key) + " is not a whole number");
+  const int64_t n = it->get<int64_t>();
+  if (n < 0 || n > std::numeric_limits<int>::max())
+    throw MalformedField(std::string(key) + " is out of range");
+  return static_cast<int>(n);
+}
+
 // What a robot's result record (an object) puts in the database; throws
-// nlohmann::json::exception when a field has the wrong type.
+// nlohmann::json::exception when a field has the wrong type, MalformedField when a count is not
+// one.
 ResultRows ReadResult(const JobSpec& job, const std::string& robot_id, const nlohmann::json& r,
                       const std::string& result_json, std::optional<double> operator_time_s,
                       int64_t now_ns) {
@@ -137,8 +160,8 @@ ResultRows ReadResult(const JobSpec& job, const std::string& robot_id, const nlo
   record.planning_time_s = r.value("planning_time_s", 0.0);
   record.guidance_time_s = operator_time_s.value_or(r.value("guidance_time_s", 0.0));
   record.idle_time_s = r.value("idle_time_s", 0.0);
-  record.actions_proposed = r.value("actions_proposed", 0);
-  record.actions_succeeded = r.value("actions_succeeded", 0);
+  record.actions_proposed = Count(r, "actions_proposed");
+  record.actions_succeeded = Count(r, "actions_succeeded");
   record.result_json = result_json;
   record.recorded_ns = now_ns;
   if (r.contains("planning_calls") && r["planning_calls"].is_array()) {
@@ -164,6 +187,8 @@ core::Status Ledger::MarkDone(const JobSpec& job, const std::string& robot_id,
         ReadResult(job, robot_id, r, result_json, operator_time_s, clock_.NowNs());
     return store_->SaveResult(rows.result, rows.calls);
   } catch (const nlohmann::json::exception& e) {
+    return core::Status::Error("job " + job.id + ": malformed result: " + e.what());
+  } catch (const MalformedField& e) {
     return core::Status::Error("job " + job.id + ": malformed result: " + e.what());
   }
 }

@@ -21,6 +21,9 @@ gf_add_fuzzer(experiment_toml LIBS gf_orchestrator SEEDS ${PROJECT_SOURCE_DIR}/e
 gf_add_fuzzer(jobs_file LIBS gf_orchestrator SEEDS ${seeds}/jobs)
 gf_add_fuzzer(operator_command LIBS gf_terminal SEEDS ${seeds}/commands)
 gf_add_fuzzer(terminal_access LIBS gf_terminal)
-gf_add_fuzzer(fleet_wire LIBS gf_orchestrator gf_sim spdlog::spdlog)
+gf_add_fuzzer(fleet_wire LIBS gf_orchestrator gf_sim gf_worker spdlog::spdlog)
+gf_add_fuzzer(wire_documents LIBS gf_orchestrator gf_terminal gf_worker spdlog::spdlog
+              SEEDS ${seeds}/documents)
 add_custom_target(fuzzers DEPENDS scene_json_fuzz experiment_toml_fuzz jobs_file_fuzz
-                                  operator_command_fuzz terminal_access_fuzz fleet_wire_fuzz)
+                                  operator_command_fuzz terminal_access_fuzz fleet_wire_fuzz
+                                  wire_documents_fuzz)

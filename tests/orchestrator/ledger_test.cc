@@ -46,7 +46,10 @@ class LedgerTest : public ::testing::Test {
 
 TEST_F(LedgerTest, AMalformedResultIsRefusedAndTheJobStaysAsItWas) {
   for (const char* bad : {R"({"success": "yes"})", R"({"planning_time_s": "long"})",
-                          R"({"planning_calls": [{"duration_s": "x"}]})", "[1, 2]", "{nope"}) {
+                          R"({"planning_calls": [{"duration_s": "x"}]})", "[1, 2]", "{nope",
+                          // counts that do not convert to one (1e300 was undefined behaviour)
+                          R"({"actions_proposed": 1e300})", R"({"actions_succeeded": -1})",
+                          R"({"actions_proposed": 2.5})"}) {
     const core::Status s = ledger_->MarkDone(jobs_[0], "r1", bad, std::nullopt);
     EXPECT_FALSE(s.ok()) << bad;
     EXPECT_THAT(s.message(), HasSubstr("job " + jobs_[0].id)) << bad;

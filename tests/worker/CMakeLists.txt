@@ -4,6 +4,7 @@ gf_add_test(NAME worker_tests LABELS unit
     corridor_test.cc
     guidance_test.cc
     lookahead_test.cc
+    observation_json_test.cc
     worker_scenes.cc
   LIBS gf_worker)
 

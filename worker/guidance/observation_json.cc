@@ -82,7 +82,12 @@ core::Result<ParsedObservation> ObservationFromJson(const std::string& text) {
       return core::Status::Error("observation: expected one pose per scene object");
     }
     for (const json& o : objects) obs.objects.push_back(Pose(o));
-    obs.actions_so_far = doc.value("actions_so_far", size_t{0});
+    // A count: a JSON float (1e300) would not convert to one.
+    if (doc.contains("actions_so_far")) {
+      if (!doc["actions_so_far"].is_number_unsigned())
+        return core::Status::Error("observation: actions_so_far is not a count");
+      obs.actions_so_far = doc["actions_so_far"].get<size_t>();
+    }
     if (doc.contains("last_outcome") && doc["last_outcome"].is_string()) {
       obs.last_outcome = ParseOutcome(doc["last_outcome"].get<std::string>());
     }
