@@ -17,11 +17,13 @@ case "$mode" in
     dir=build-sanitize
     sanitize=address,undefined
     fuzz=ON
-    # The wire's checks, the queue, the fleet on its fake bus, the experiment and jobs files,
-    # the ledger, the terminal and its access rules, the reports, the certificates, the capacity
-    # simulation.
+    # Every unit-test program: the wire's checks, the queue, the fleet on its fake bus, the
+    # experiment and jobs files, the ledger, the terminal and its access rules, the reports, the
+    # certificates, the capacity simulation, the scene files and the physics, the planners'
+    # geometry, the guidance sources and the observations they read, the real robot's link.
     tests=(core_tests idl_unit_tests operator_queue_tests orchestrator_tests terminal_tests
-           security_tests analytics_tests reports_tests capacity_tests)
+           security_tests analytics_tests reports_tests capacity_tests sim_tests worker_tests
+           hardware_tests)
     targets=("${tests[@]}" fuzzers)
     extra=(-DGUIDEFLEET_FUZZ_SECONDS="$seconds")
     export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
@@ -48,8 +50,13 @@ cmake -S . -B "$dir" -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clan
   -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" -DGUIDEFLEET_SANITIZE="$sanitize" \
   -DGUIDEFLEET_FUZZ="$fuzz" -DGUIDEFLEET_WERROR=OFF "${extra[@]}" >/dev/null
 echo "==> building ${targets[*]}"
-cmake --build "$dir" -j "$(nproc)" --target "${targets[@]}" -- -k 0 2>&1 | grep -E "error|FAILED" || true
 failed=()
+# A target that does not build fails the run: its binary left from an earlier build is not run.
+if ! cmake --build "$dir" -j "$(nproc)" --target "${targets[@]}" -- -k 0 >"$dir/build.log" 2>&1; then
+  grep -E "error|FAILED" "$dir/build.log" | head -40 || true
+  echo "$sanitize: FAILED: the build"
+  exit 1
+fi
 for t in "${tests[@]}"; do
   binary=$(find "$dir/tests" -type f -name "$t" -perm -u+x | head -1)
   if [ -z "$binary" ]; then

@@ -2,8 +2,9 @@
 """A real `guidefleet serve` (one simulated worker, a person answering) on 127.0.0.1 under the
 attacks of the security review, over real sockets, for a bounded time: no token, a wrong token, a
 foreign Host (DNS rebinding), a foreign Origin on the WebSocket, a cross-site text/plain command,
-a 200 KB deeply nested command, a WebSocket frame that claims 16 MB, 100 connections held open, a
-flood of commands, and a worker whose robot id is not UTF-8. Each must be refused with a reason
+a 200 KB deeply nested command, a small one nested too deep, a query value that is not plain, a
+WebSocket frame that claims 16 MB, 100 connections held open, a flood of commands, and a worker
+whose robot id is not UTF-8. Each must be refused with a reason
 while an operator's page (a WebSocket client with the token) keeps getting its snapshots and the
 robot's request is still answered; at the end `serve` is still running, stops cleanly, and the
 database passes PRAGMA integrity_check with every job accounted for. Prints what was tried and
@@ -21,6 +22,7 @@ import struct
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import unittest
 
@@ -169,12 +171,22 @@ class HostileClients(unittest.TestCase):
         page = WebSocket(port, {"Authorization": f"Bearer {token}"})
         self.assertEqual(page.status, 101)
         self.assertEqual(page.read()["type"], "hello")
-        tried = {}
+        # The operator's page is read all along: when each snapshot came, and the latest.
+        frames = []  # (time, message)
+
+        def read_page():
+            try:
+                while True:
+                    frames.append((time.time(), page.read()))
+            except (ConnectionError, OSError, ValueError):
+                pass
+        reader = threading.Thread(target=read_page, daemon=True)
+        reader.start()
+        tried = {}  # attack -> (what came back, whether that is the refusal expected)
 
         def attack(name, expected, reply):
             got = status_of(reply) if isinstance(reply, str) else reply
-            tried[name] = got
-            self.assertIn(got, expected, f"{name}: {reply!r:.300}")
+            tried[name] = (got, got in expected)
 
         policy = b'{"op":"policy","name":"robot-order"}'
         attack("no token", {401}, http(port, request("GET", "/api/snapshot", port)))
@@ -195,6 +207,12 @@ class HostileClients(unittest.TestCase):
         attack("200 KB nested command", {413}, http(port, request(
             "POST", "/api/command", port, {"Authorization": f"Bearer {token}",
                                            "Content-Type": "application/json"}, deep)))
+        nested = b'{"op":"claim","request_id":"x","seq":' + b"[" * 40 + b"]" * 40 + b"}"
+        attack("small command nested 40 deep", {409}, http(port, request(
+            "POST", "/api/command", port, {"Authorization": f"Bearer {token}",
+                                           "Content-Type": "application/json"}, nested)))
+        attack("query value that is not plain", {400}, http(port, request(
+            "GET", "/api/snapshot?robot=r1%20or%201", port, {"Authorization": f"Bearer {token}"})))
         big = WebSocket(port, {"Authorization": f"Bearer {token}"})
         big.read()
         # A frame that claims 16 MB: the server must close this page, not buffer it.
@@ -232,6 +250,7 @@ class HostileClients(unittest.TestCase):
                 refused_flood += 1
         attack("flood of 300 commands", {True}, refused_flood > 0)
         flood.close()
+        attacks_ended = time.time()
         # guidefleet's own worker refuses such an id; a hostile participant sends it anyway.
         own = subprocess.run(
             [BINARY.encode(), b"worker", b"--robot-id", b"r\xff", b"--domain", domain.encode()],
@@ -247,10 +266,16 @@ class HostileClients(unittest.TestCase):
         attack("worker with a non-UTF-8 robot id", {True},
                serve.poll() is None and len(snapshot()["robots"]) == 1)
 
-        # The operator's page kept getting snapshots; the robot's request is answered.
-        seen = wait_for("the page's snapshot with the robot's request", lambda: (
-            lambda m: m if m.get("type") == "snapshot" and m["requests"] else None)(page.read()),
-            120, 0)
+        # Every attack was refused as expected.
+        wrong = {name: got for name, (got, refused) in tried.items() if not refused}
+        self.assertEqual(wrong, {}, "attacks not refused as expected")
+        # The operator's page kept getting snapshots while it went on; the robot's request is
+        # answered.
+        during = [t for t, m in frames if m.get("type") == "snapshot" and t <= attacks_ended]
+        self.assertTrue(during, "the operator's page got no snapshot during the attacks")
+        seen = wait_for("the page's snapshot with the robot's request", lambda: next(
+            (m for _, m in reversed(frames) if m.get("type") == "snapshot" and m["requests"]),
+            None), 120, 0.2)
         request_id = seen["requests"][0]["request_id"]
         answered = subprocess.run([BINARY, "answer", request_id, "--reach", "--port", str(port),
                                    "--token-file", token_file], capture_output=True, text=True)
@@ -273,9 +298,11 @@ class HostileClients(unittest.TestCase):
         summary = [line for line in out.splitlines() if "refused" in line and "requests (" in line]
         wire = [line for line in out.splitlines() if line.startswith("the wire: refused")]
         self.assertTrue(wire and "malformed" in wire[-1], "the worker with a bad id went unseen")
-        print(f"\n{len(tried)} attacks tried, {len(tried)} refused, 0 crashes; serve says: "
+        refused = sum(1 for _, ok in tried.values() if ok)
+        print(f"\n{len(tried)} attacks tried, {refused} refused, 0 crashes; the page got "
+              f"{len(during)} snapshots during them; serve says: "
               f"{summary[-1] if summary else '(no summary)'}; {wire[-1]}")
-        for name, got in tried.items():
+        for name, (got, _) in tried.items():
             print(f"  {name}: {got}")
 
 

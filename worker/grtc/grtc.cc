@@ -314,8 +314,7 @@ bool Run::ReachFirst(RunResult& result, std::optional<PlanResult>& solved) {
   if (o_.lookahead && source_.WaitsForSomeone()) {
     // The first action is asked for already, so that the operator decides while the robot tries.
     source_.LookAhead(guidance::AsItStands(
-        Observe(*q), fmt::format("its first try at the reach ({:.0f} s)", budget),
-        Left() - budget));
+        Observe(*q), fmt::format("its first try at the reach ({:g} s)", budget), Left() - budget));
     Report("reach",
            fmt::format("trying the reach for {:.1f} s, asking {} ahead", budget, source_.Name()));
   } else {
