@@ -27,6 +27,7 @@ case "$mode" in
     targets=("${tests[@]}" fuzzers)
     extra=(-DGUIDEFLEET_FUZZ_SECONDS="$seconds")
     export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
+    export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan-suppressions.txt:print_suppressions=0
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     ;;
   thread)

@@ -54,6 +54,14 @@ class FakeBus final : public idl::Bus {
   const std::string& sender_id() const override { return sender_; }
   // This bus's samples are stamped `offset_ns` off the wire's clock: a host whose clock is wrong.
   void SkewClock(int64_t offset_ns) { clock_skew_ns_ = offset_ns; }
+  // Delivers `m` with the header it carries - its sequence number and stamp too - as a forger on
+  // the wire could send it: what fuzzers and hostile tests send that Publish never would.
+  template <typename T>
+  void Forge(const T& m) {
+    std::lock_guard<std::recursive_mutex> lock(wire_.mutex_);
+    wire_.Deliver(*this, m);
+  }
+
 
   void Subscribe(Handler<idl::WorkerAnnouncement> h) override { Set(std::move(h)); }
   void Subscribe(Handler<idl::JobAssignment> h) override { Set(std::move(h)); }
@@ -130,14 +138,6 @@ class FakeBus final : public idl::Bus {
     if constexpr (idl::kKeyedByRequest<T>) written_.Add(m.request_id, m.header.robot_id, 0u);
     wire_.Deliver(*this, m);
     return core::Status::Ok();
-  }
-
-  // Delivers `m` with the header it carries - its sequence number and stamp too - as a forger on
-  // the wire could send it: what fuzzers and hostile tests send that Publish never would.
-  template <typename T>
-  void Forge(const T& m) {
-    std::lock_guard<std::recursive_mutex> lock(wire_.mutex_);
-    wire_.Deliver(*this, m);
   }
 
   // Called by the wire with its mutex held; `from` stands for the sample's writer.
