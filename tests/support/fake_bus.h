@@ -62,7 +62,6 @@ class FakeBus final : public idl::Bus {
     wire_.Deliver(*this, m);
   }
 
-
   void Subscribe(Handler<idl::WorkerAnnouncement> h) override { Set(std::move(h)); }
   void Subscribe(Handler<idl::JobAssignment> h) override { Set(std::move(h)); }
   void Subscribe(Handler<idl::JobCancel> h) override { Set(std::move(h)); }
