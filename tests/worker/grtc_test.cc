@@ -157,14 +157,12 @@ class FarOperator : public guidance::GuidanceSource {
     return {core::HighLevelAction::Reach(), 0.0, "silent"};
   }
   void LookAhead(const guidance::Observation& expected) override { lookaheads.push_back(expected); }
-  void RunEnded(RunEnd how) override {
-    ended = true;
-    ended_how = how;
-  }
+  void SolvedOnItsOwn() override { solved_on_its_own = true; }
+  void RunEnded() override { ended = true; }
 
   std::vector<guidance::Observation> lookaheads;
+  bool solved_on_its_own = false;
   bool ended = false;
-  RunEnd ended_how = RunEnd::kOver;
 
  private:
   std::vector<core::HighLevelAction> script_;
@@ -238,8 +236,8 @@ TEST(GrtcTest, WithLookAheadTheFirstActionIsAskedAsTheReachFirstBegins) {
   EXPECT_FALSE(asked.last_action.has_value());
   EXPECT_DOUBLE_EQ(asked.time_left_s, r.time_limit_s - 30.0);
   // The reach found first withdraws it as solved on its own.
+  EXPECT_TRUE(silent.solved_on_its_own);
   EXPECT_TRUE(silent.ended);
-  EXPECT_EQ(silent.ended_how, guidance::GuidanceSource::RunEnd::kSolvedOnItsOwn);
 }
 
 TEST(GrtcTest, AReachFirstThatFailsLeavesTheRestOfTheBudgetToGuidance) {

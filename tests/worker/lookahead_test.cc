@@ -390,23 +390,26 @@ TEST(RemoteGuidanceTest, WithAFallbackTheRobotFollowsItsSuggestionWhenNoAnswerCo
   EXPECT_EQ(remote.Waiting().fallbacks, 1);
 }
 
-TEST(RemoteGuidanceTest, AnUnusedLookAheadIsWithdrawnWhenTheRunEndsSayingHow) {
+TEST(RemoteGuidanceTest, AnUnusedLookAheadIsWithdrawnWhenTheRunEndsOrTheRobotSolvedItsReach) {
   ScriptedChannel channel;
   channel.scripts[1] = {Push("o1", {1.55, 0.25}, 0.0), 0.0};
   channel.scripts[3] = {Push("o1", {1.55, 0.25}, 0.0), 0.0};
   RemoteGuidance remote(channel, core::BudgetClock::kWall);
   const Observation now = Observe(Scene());
   remote.LookAhead(ExpectedAfter(now, remote.Next(now).action, 250.0));
-  remote.RunEnded(GuidanceSource::RunEnd::kOver);
+  remote.RunEnded();
   ASSERT_EQ(channel.withdrawn.size(), 1u);
   EXPECT_EQ(channel.withdrawn[0].second, "the robot's run ended");
   EXPECT_EQ(remote.Waiting().withdrawn_solved, 0);
-  // A run whose reach was found first withdraws it as solved on its own.
+  // A robot that found its reach first withdraws it as solved on its own, and then has nothing
+  // left to withdraw when its run ends.
   remote.LookAhead(ExpectedAfter(now, remote.Next(now).action, 250.0));
-  remote.RunEnded(GuidanceSource::RunEnd::kSolvedOnItsOwn);
+  remote.SolvedOnItsOwn();
   ASSERT_EQ(channel.withdrawn.size(), 2u);
   EXPECT_EQ(channel.withdrawn[1].second, kSolvedOnItsOwn);
   EXPECT_EQ(remote.Waiting().withdrawn_solved, 1);
+  remote.RunEnded();
+  EXPECT_EQ(channel.withdrawn.size(), 2u);
 }
 
 TEST(LookaheadTest, ALookAheadOnTheSceneAsItStandsHoldsUntilAnActionIsDone) {

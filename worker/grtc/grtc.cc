@@ -311,7 +311,8 @@ bool Run::ReachFirst(RunResult& result, std::optional<PlanResult>& solved) {
   if (budget <= 0.0) return true;
   const std::optional<sim::WorldState> q = Read(result);
   if (!q) return false;
-  if (o_.lookahead && source_.WaitsForSomeone()) {
+  const bool ask_ahead = o_.lookahead && source_.WaitsForSomeone() && Left() - budget > 0.0;
+  if (ask_ahead) {
     // The first action is asked for already, so that the operator decides while the robot tries.
     source_.LookAhead(guidance::AsItStands(
         Observe(*q), fmt::format("its first try at the reach ({:g} s)", budget), Left() - budget));
@@ -328,6 +329,7 @@ bool Run::ReachFirst(RunResult& result, std::optional<PlanResult>& solved) {
     return false;
   }
   if (reach.status != PlanStatus::kExact) return true;
+  if (ask_ahead) source_.SolvedOnItsOwn();  // before the reach is executed
   ActionRecord record;
   record.action = core::HighLevelAction::Reach();
   record.source = "reach_first";
@@ -556,9 +558,7 @@ void Run::ExecuteReach(const PlanResult& reach, RunResult& result) {
 }
 
 void Run::Finish(RunResult& result) {
-  source_.RunEnded(result.solved_first || result.solved_while_waiting
-                       ? guidance::GuidanceSource::RunEnd::kSolvedOnItsOwn
-                       : guidance::GuidanceSource::RunEnd::kOver);
+  source_.RunEnded();
   robot_.Deactivate();
   const sim::World& w = robot_.world();
   result.final_robot = w.RobotPose();

@@ -97,13 +97,11 @@ class GuidanceSource {
   // may ask for the next one already, on the scene `expected` after this action (lookahead.h).
   // The next Next() then uses that answer if the scene turned out as expected, else asks again.
   virtual void LookAhead(const Observation& /*expected*/) {}
-  // How a run ended, for what is still asked of an operator.
-  enum class RunEnd {
-    kOver,            // whatever the outcome
-    kSolvedOnItsOwn,  // its reach was found without the guidance still asked for
-  };
-  // The run is over: anything still asked of an operator is withdrawn, saying `how`.
-  virtual void RunEnded(RunEnd /*how*/) {}
+  // The robot found its reach without the guidance it asked for ahead (reach first, grtc.h):
+  // that request is withdrawn at once, "solved on its own", before the reach is executed.
+  virtual void SolvedOnItsOwn() {}
+  // The run is over: anything still asked of an operator is withdrawn.
+  virtual void RunEnded() {}
   // How waiting for answers from outside went; all zero for local sources.
   virtual WaitAccount Waiting() const { return {}; }
 };

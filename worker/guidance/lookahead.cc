@@ -8,6 +8,7 @@ Observation ExpectedAfter(const Observation& now, const core::HighLevelAction& p
                           double time_left_s) {
   Observation expected = now;
   expected.solved = nullptr;
+  expected.last_action = push;  // what it assumed, even when it cannot be shown (a reach)
   if (push.is_reach() || push.object >= expected.objects.size()) return expected;
   expected.objects[push.object].x = push.target.x();
   expected.objects[push.object].y = push.target.y();

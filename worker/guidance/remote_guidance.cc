@@ -56,15 +56,15 @@ void RemoteGuidance::Refine(const Observation& expected) {
   lookahead_ = Pending{Ask(asked), expected, {}};
 }
 
-void RemoteGuidance::RunEnded(RunEnd how) {
-  if (lookahead_) {
-    if (how == RunEnd::kSolvedOnItsOwn) {
-      channel_.Withdraw(lookahead_->request_id, kSolvedOnItsOwn);
-      ++account_.withdrawn_solved;
-    } else {
-      channel_.Withdraw(lookahead_->request_id, "the robot's run ended");
-    }
-  }
+void RemoteGuidance::SolvedOnItsOwn() {
+  if (!lookahead_) return;
+  channel_.Withdraw(lookahead_->request_id, kSolvedOnItsOwn);
+  ++account_.withdrawn_solved;
+  lookahead_.reset();
+}
+
+void RemoteGuidance::RunEnded() {
+  if (lookahead_) channel_.Withdraw(lookahead_->request_id, "the robot's run ended");
   lookahead_.reset();
 }
 

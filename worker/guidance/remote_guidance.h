@@ -63,7 +63,8 @@ class RemoteGuidance : public GuidanceSource {
   Decision Next(const Observation& observation) override;
   bool WaitsForSomeone() const override { return true; }
   void LookAhead(const Observation& expected) override;
-  void RunEnded(RunEnd how) override;
+  void SolvedOnItsOwn() override;
+  void RunEnded() override;
   WaitAccount Waiting() const override { return account_; }
 
  private:
