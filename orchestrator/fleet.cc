@@ -76,6 +76,17 @@ void Fleet::OnAnnouncement(const idl::WorkerAnnouncement& m) {
       ObserveClock(robot, m.header.stamp_ns, clock_.NowNs());
       return;
     }
+    // Another process speaking for a live robot. Sequence numbers start at a process's start time
+    // (idl/dds_bus.cc), so a lower one is an older process - a restarted worker's old one still
+    // alive, saying hello while the new one works: heard, it would take the robot's job from it.
+    // The newer process is the robot until it is lost.
+    if (auto newest = process_seq_.find(robot);
+        newest != process_seq_.end() && workers_.JobOf(robot) && m.header.seq < newest->second) {
+      refused_.Count("older_process", "an older process of '" + robot + "' (pid " +
+                                          std::to_string(m.pid) + ") announced itself");
+      return;
+    }
+    process_seq_[robot] = m.header.seq;
     const bool rejoined = workers_.Join(robot, m.backend, m.pid);
     unannounced_.Announced(robot);
     const int64_t now = clock_.NowNs();

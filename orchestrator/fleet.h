@@ -143,6 +143,8 @@ class Fleet : public OperatorClient, public FleetView {
   // pose sample of a thousand robots).
   std::condition_variable queue_changed_;
   WorkerRegistry workers_;
+  // The sequence number each robot's registered process announced itself with (OnAnnouncement).
+  std::map<std::string, uint64_t> process_seq_;
   RequestRouter router_;
   RunningJobs jobs_;
   ClockOffsets clocks_;

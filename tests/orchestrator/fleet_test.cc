@@ -126,6 +126,37 @@ TEST_F(FleetTest, AStatusBeforeItsAnnouncementIsNotRefusedOneNeverAnnouncedIs) {
   EXPECT_EQ(fleet_->refusals()["unknown_robot"], 1u + 5u + UnannouncedSenders::kCapacity);
 }
 
+// A restarted worker whose old process still lives: the old one, idle, says hello again. Heard,
+// it would take the robot's job from the new process; its sequence numbers (from its start) are
+// lower, so it is refused while the newer process lives.
+TEST_F(FleetTest, AnOlderProcessOfALiveRobotCannotTakeItsJobFromTheNewerOne) {
+  const auto old_process = Robot("r1");
+  const auto new_process = Robot("r1");  // started later
+  idl::WorkerAnnouncement hello;
+  hello.backend = "sim";
+  hello.pid = 100;
+  ASSERT_TRUE(old_process->Publish(hello).ok());
+  hello.pid = 200;
+  ASSERT_TRUE(new_process->Publish(hello).ok());
+  ASSERT_EQ(fleet_->Workers().size(), 1u);
+  EXPECT_EQ(fleet_->Workers()[0].pid, 200);
+  JobOrder job;
+  job.job_id = "j1";
+  ASSERT_TRUE(fleet_->Assign(job, "r1").ok());
+  hello.pid = 100;
+  ASSERT_TRUE(old_process->Publish(hello).ok());  // the old one's periodic hello
+  ASSERT_EQ(fleet_->Workers().size(), 1u);
+  EXPECT_EQ(fleet_->Workers()[0].pid, 200);
+  EXPECT_EQ(fleet_->Workers()[0].job_id, "j1");
+  EXPECT_TRUE(fleet_->IdleWorkers().empty());
+  EXPECT_EQ(fleet_->refusals()["older_process"], 1u);
+  // Once the newer one is lost, a process of the robot is heard again, whichever.
+  wire_.Lose("r1");
+  ASSERT_TRUE(old_process->Publish(hello).ok());
+  EXPECT_EQ(fleet_->Workers()[0].pid, 100);
+  EXPECT_TRUE(fleet_->Workers()[0].alive);
+}
+
 TEST_F(FleetTest, AnnouncedRobotsAreRegisteredAndTheirStatesRecorded) {
   const auto robot = Robot("r1");
   ASSERT_TRUE(JoinWithJob(*robot, "j1"));

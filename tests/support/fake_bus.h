@@ -45,6 +45,7 @@ class FakeWire {
   const core::Clock& clock_;
   std::recursive_mutex mutex_;  // held for a whole delivery; handlers may publish
   std::vector<FakeBus*> buses_;
+  uint64_t writers_ = 0;  // buses ever joined: each is a writer of its own, as on DDS
 };
 
 class FakeBus final : public idl::Bus {
@@ -151,8 +152,7 @@ class FakeBus final : public idl::Bus {
     const uint64_t now_us = static_cast<uint64_t>(wire_.clock_.NowNs() / 1000);
     const uint64_t stamp_us =
         m.header.stamp_ns > 0 ? static_cast<uint64_t>(m.header.stamp_ns / 1000) : 0;
-    const auto writer = static_cast<uint64_t>(reinterpret_cast<uintptr_t>(&from));
-    switch (s.sequence.Check(m.header.robot_id, writer, m.header.seq, stamp_us, now_us)) {
+    switch (s.sequence.Check(m.header.robot_id, from.writer_, m.header.seq, stamp_us, now_us)) {
       case idl::SequenceCheck::kAccepted:
         break;
       case idl::SequenceCheck::kStale:
@@ -172,6 +172,7 @@ class FakeBus final : public idl::Bus {
 
   FakeWire& wire_;
   std::string sender_;
+  uint64_t writer_ = 0;  // which writer its samples come from (FakeWire::Join)
   bool started_ = false;
   uint64_t next_seq_ = 0;
   int64_t clock_skew_ns_ = 0;
@@ -188,6 +189,9 @@ class FakeBus final : public idl::Bus {
 inline std::unique_ptr<FakeBus> FakeWire::Join(std::string sender_id) {
   std::unique_ptr<FakeBus> bus(new FakeBus(*this, std::move(sender_id)));
   std::lock_guard<std::recursive_mutex> lock(mutex_);
+  bus->writer_ = ++writers_;
+  // Like DdsBus's, which start at the process's start time: a bus joined later counts higher.
+  bus->next_seq_ = bus->writer_ << 32;
   buses_.push_back(bus.get());
   return bus;
 }
