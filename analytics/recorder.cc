@@ -69,18 +69,17 @@ Recorder::Backlog Recorder::TakeBacklog() {
   return b;
 }
 
-uint64_t Recorder::Write(const std::deque<Statement>& batch) {
-  uint64_t failed = 0;
+void Recorder::Write(const std::deque<Statement>& batch, uint64_t& failed, size_t& executed) {
   db_->Begin();
   for (const Statement& s : batch) {
     if (core::Status st = db_->Execute(s.sql, s.args); !st.ok()) {
       ++failed;
       spdlog::error("recording failed: {}", st.message());
     }
+    ++executed;
   }
   if (core::Status st = db_->Commit(); !st.ok())
     spdlog::error("recording: commit failed: {}", st.message());
-  return failed;
 }
 
 void Recorder::Loop() {
@@ -95,11 +94,15 @@ void Recorder::Loop() {
     batch.swap(queue_);
     lock.unlock();
     uint64_t failed = 0;
-    // The thread's top level: a batch that throws (out of memory, say) is counted as failed, its
-    // transaction ended, and the recorder goes on with the next.
-    if (const std::optional<std::string> broke = core::CatchAll([&] { failed = Write(batch); })) {
-      failed = batch.size();
-      spdlog::error("recording: a batch of {} statements failed: {}", batch.size(), *broke);
+    size_t executed = 0;
+    // The thread's top level: when writing a batch throws (out of memory, say), what was written
+    // is committed, the statements whose fate is unknown (the one that threw and those after it)
+    // are counted as failed, and the recorder goes on with the next batch.
+    if (const std::optional<std::string> broke =
+            core::CatchAll([&] { Write(batch, failed, executed); })) {
+      failed += batch.size() - executed;
+      spdlog::error("recording: writing a batch of {} statements failed after {}: {}", batch.size(),
+                    executed, *broke);
       (void)core::CatchAll([&] { (void)db_->Commit(); });
     }
     lock.lock();

@@ -42,8 +42,9 @@ class Recorder {
 
   // The writer thread: takes the queue in batches and writes each (Write) until stopped.
   void Loop();
-  // Writes `batch` in one transaction; the statements that failed.
-  uint64_t Write(const std::deque<Statement>& batch);
+  // Writes `batch` in one transaction, counting the statements executed (ok or not) in `executed`
+  // and those that failed in `failed`, so that after a throw both are still true.
+  void Write(const std::deque<Statement>& batch, uint64_t& failed, size_t& executed);
 
   std::unique_ptr<Database> db_;
   mutable std::mutex mutex_;

@@ -11,7 +11,8 @@
 namespace gf::core {
 
 // Runs `body`; none when it returned, else what it threw (e.what(), or "an exception that is not
-// a std::exception").
+// a std::exception"; "out of memory" when even the message cannot be made: a string that short
+// needs no allocation, so a failure is never reported as none).
 template <typename F>
 std::optional<std::string> CatchAll(F&& body) noexcept {
   try {
@@ -21,13 +22,13 @@ std::optional<std::string> CatchAll(F&& body) noexcept {
     try {
       return std::string(e.what());
     } catch (...) {
-      return std::nullopt;  // out of memory for the message itself: nothing more to say
+      return std::string("out of memory");
     }
   } catch (...) {
     try {
       return std::string("an exception that is not a std::exception");
     } catch (...) {
-      return std::nullopt;
+      return std::string("out of memory");
     }
   }
 }

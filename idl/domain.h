@@ -31,8 +31,15 @@ void TakeEach(dds_entity_t reader, Each&& each) {
   while (true) {
     const int n = dds_take(reader, samples, infos, kBatch, kBatch);
     if (n <= 0) return;
+    // The loan goes back however `each` leaves, a throw included (the caller's top level counts
+    // it; the rest of the batch is dropped with it).
+    struct Loan {
+      dds_entity_t reader;
+      void** samples;
+      int n;
+      ~Loan() { dds_return_loan(reader, samples, n); }
+    } loan{reader, samples, n};
     for (int i = 0; i < n; ++i) each(*static_cast<const C*>(samples[i]), infos[i]);
-    dds_return_loan(reader, samples, n);
     if (n < kBatch) return;
   }
 }

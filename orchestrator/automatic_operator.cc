@@ -52,6 +52,10 @@ void AutomaticOperator::Loop() {
     // the operator goes on with the next request after a pause.
     if (const std::optional<std::string> broke = core::CatchAll([&] { ServeOne(last_robot); })) {
       spdlog::error("operator {}: serving a request failed, going on: {}", id_, *broke);
+      // What it held goes back to the queue, in its place, rather than waiting for the claim to
+      // lapse while its robot waits.
+      if (!holding_.empty()) (void)core::CatchAll([&] { (void)client_.GiveBack(holding_, id_); });
+      holding_.clear();
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   }
@@ -62,6 +66,7 @@ void AutomaticOperator::ServeOne(std::string& last_robot) {
   const auto request = client_.NextRequest(id_, 0.2);
   if (!request) return;
   if (core::Status claimed = client_.Claim(request->request_id, id_); !claimed.ok()) return;
+  holding_ = request->request_id;
   const double started = core::WallSeconds();
   double thought_before = 0.0;
   core::Result<AutomaticDecision> decision = core::Status::Error("no decision");
@@ -109,12 +114,14 @@ void AutomaticOperator::ServeOne(std::string& last_robot) {
     interrupted_[request->request_id] = Interrupted{*decision, thought};
     ++given_back_;
     given_back_ns_ += static_cast<int64_t>(held * 1e9);
+    holding_.clear();
     spdlog::debug("operator {}: gave look-ahead {} back after {:.1f} s for a robot that waits", id_,
                   request->request_id, held);
     return;
   }
-  if (core::Status answered = client_.Answer(request->request_id, id_, decision->answer);
-      !answered.ok()) {
+  const core::Status answered = client_.Answer(request->request_id, id_, decision->answer);
+  holding_.clear();
+  if (!answered.ok()) {
     spdlog::info("operator {}: {}", id_, answered.message());
   } else {
     ++answered_;

@@ -76,6 +76,8 @@ class AutomaticOperator {
   std::atomic<int64_t> given_back_ns_{0};
   // Only the operator's thread touches it; an entry goes when its request is answered or closes.
   std::map<std::string, Interrupted> interrupted_;
+  // The request it has claimed and not yet answered or given back ("" when none); the thread's.
+  std::string holding_;
   std::thread thread_;
 };
 

@@ -186,9 +186,7 @@ core::Status Ledger::MarkDone(const JobSpec& job, const std::string& robot_id,
     const ResultRows rows =
         ReadResult(job, robot_id, r, result_json, operator_time_s, clock_.NowNs());
     return store_->SaveResult(rows.result, rows.calls);
-  } catch (const nlohmann::json::exception& e) {
-    return core::Status::Error("job " + job.id + ": malformed result: " + e.what());
-  } catch (const MalformedField& e) {
+  } catch (const std::exception& e) {  // nlohmann::json::exception or MalformedField
     return core::Status::Error("job " + job.id + ": malformed result: " + e.what());
   }
 }
