@@ -11,6 +11,7 @@
 
 #include <cli/commands.h>
 #include <cli/stop_signal.h>
+#include <core/plain_text.h>
 #include <terminal/http_client.h>
 #include <terminal/token_file.h>
 
@@ -67,8 +68,14 @@ struct Endpoint {
 // `request_id` names, wherever it is queued).
 core::Result<nlohmann::json> FetchSnapshot(const Endpoint& at, const std::string& request_id = "") {
   auto reply = at.Call(
-      "GET", "/api/snapshot?head=500" + (request_id.empty() ? "" : "&request=" + request_id));
+      "GET",
+      "/api/snapshot?head=500" +
+          (request_id.empty() ? std::string() : "&request=" + core::PercentEncoded(request_id)));
   if (!reply.ok()) return reply.status();
+  if (reply->status == 400) {
+    return core::Status::Error(
+        fmt::format("{}:{} refused the query (HTTP 400): {}", at.host, at.port, reply->body));
+  }
   if (reply->status == 401 || reply->status == 403) {
     return core::Status::Error(fmt::format("{}:{} refused us (HTTP {}): {}", at.host, at.port,
                                            reply->status, reply->body));

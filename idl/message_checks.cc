@@ -75,6 +75,15 @@ std::string Printable(std::string_view text, size_t max_bytes) {
   return out;
 }
 
+std::string Clipped(std::string_view text, size_t max_bytes) {
+  if (text.size() <= max_bytes) return std::string(text);
+  if (max_bytes < 3) return std::string(max_bytes, '.');
+  size_t end = max_bytes - 3;
+  // Back to a character's first byte (continuation bytes are 10xxxxxx).
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+  return std::string(text.substr(0, end)) + "...";
+}
+
 bool ValidUtf8(std::string_view text) {
   size_t i = 0;
   const size_t n = text.size();

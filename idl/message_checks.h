@@ -29,11 +29,16 @@ inline constexpr size_t kMaxIdLength = 256;
 // A short text on the wire (a backend, a phase, a fault, a reason, an object's name, ...): what
 // every page is sent. The longest honest one is a reason of a few hundred bytes.
 inline constexpr size_t kMaxTextLength = 1024;
-// Objects in one pose sample: far above any shelf's (the generator's scenes have up to 20).
-inline constexpr size_t kMaxPoseObjects = 256;
+// Objects in one pose sample: as many as a scene may have (sim/scene_check.cc).
+inline constexpr size_t kMaxPoseObjects = 2000;
 
 // Whether `text` is well-formed UTF-8 (no overlong forms, no surrogates, nothing above U+10FFFF).
 bool ValidUtf8(std::string_view text);
+
+// `text` (valid UTF-8) cut to at most `max_bytes` on a character's boundary, ending "..." when
+// cut: how a sender fits a text it builds from many parts (a fault naming every stale object)
+// into kMaxTextLength.
+std::string Clipped(std::string_view text, size_t max_bytes = kMaxTextLength);
 
 // `text` for a log line, whatever it holds: printable ASCII as it is, every other byte (and the
 // backslash) as \xHH, at most about `max_bytes` long. For what a sample that failed the checks

@@ -65,8 +65,8 @@ double SteadySeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// The value of `key` in the target's query string as it was sent (not decoded), or "". What
-// takes it checks it (core::IsPlainName): a value is refused, never altered into another.
+// The value of `key` in the target's query string, percent-decoded, or "". What takes it checks
+// it (core::IsPlainName, ...): a value is refused, never altered into another.
 std::string QueryValue(std::string_view target, std::string_view key) {
   const size_t q = target.find('?');
   if (q == std::string_view::npos) return "";
@@ -76,7 +76,7 @@ std::string QueryValue(std::string_view target, std::string_view key) {
     const std::string_view pair = query.substr(0, amp);
     const size_t eq = pair.find('=');
     if (eq != std::string_view::npos && pair.substr(0, eq) == key)
-      return std::string(pair.substr(eq + 1));
+      return core::PercentDecoded(pair.substr(eq + 1));
     if (amp == std::string_view::npos) break;
     query = query.substr(amp + 1);
   }
@@ -795,8 +795,12 @@ core::Result<std::string> Server::HttpSnapshot(std::string_view target) {
   auto head = count("head");
   if (!head.ok()) return head.status();
   if (*head) query.head = std::min(kMaxHttpHead, static_cast<size_t>(**head));
+  // A request id is looked up, never parsed: any id the wire allows (idl/message_checks.h), so at
+  // most kMaxIdChars bytes and no control characters.
   query.include = QueryValue(target, "request");
-  if (!query.include.empty() && !core::IsPlainName(query.include, kMaxIdChars, /*slash=*/true))
+  if (query.include.size() > kMaxIdChars ||
+      std::any_of(query.include.begin(), query.include.end(),
+                  [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7F; }))
     return core::Status::Error("request must be a request id");
   nlohmann::json view = {{"op", "view"}};
   if (const std::string show = QueryValue(target, "show"); !show.empty()) view["show"] = show;

@@ -27,5 +27,16 @@ TEST(PlainTextTest, JsonDepthCountsOutsideStringsAndStopsPastTheLimit) {
   EXPECT_EQ(JsonNestingDepth(std::string(200'000, '['), 64), 65);
 }
 
+TEST(PlainTextTest, AnyIdTravelsInAQueryAndArrivesAsItWas) {
+  const std::string id = "r-1.b_2 caf\xc3\xa9/cond one/r0/g0/0-s1/3";
+  const std::string encoded = PercentEncoded(id);
+  EXPECT_EQ(encoded.find(' '), std::string::npos);
+  EXPECT_EQ(encoded.find('/'), std::string::npos);
+  EXPECT_EQ(PercentDecoded(encoded), id);
+  EXPECT_EQ(PercentDecoded("a%2Fb%2fc"), "a/b/c");
+  EXPECT_EQ(PercentDecoded("100%"), "100%");  // not an escape: kept
+  EXPECT_EQ(PercentDecoded("%zz%4"), "%zz%4");
+}
+
 }  // namespace
 }  // namespace gf::core

@@ -95,6 +95,19 @@ TEST(MessageChecksTest, TextsAreBoundedAndOptionalIdsAreIdsWhenSet) {
   answer.object = too_long;
   EXPECT_FALSE(WellFormed(answer));
 
+  // What a sender builds from many parts is clipped to fit, on a character's boundary.
+  const std::string names = "motion capture stale for caf\xc3\xa9 " + std::string(2000, 'o');
+  const std::string clipped = Clipped(names);
+  EXPECT_LE(clipped.size(), kMaxTextLength);
+  EXPECT_TRUE(clipped.ends_with("..."));
+  status.fault = clipped;
+  EXPECT_TRUE(WellFormed(status));
+  EXPECT_EQ(Clipped("abc\xc3\xa9"
+                    "def",
+                    7),
+            "abc...");  // not half of the \xc3\xa9
+  EXPECT_EQ(Clipped("short"), "short");
+
   PoseSample pose;
   pose.header = {"r1", 1, 5};
   pose.objects_xy.assign(2 * kMaxPoseObjects, 1.0);

@@ -208,9 +208,11 @@ class HostileClients(unittest.TestCase):
             "POST", "/api/command", port, {"Authorization": f"Bearer {token}",
                                            "Content-Type": "application/json"}, deep)))
         nested = b'{"op":"claim","request_id":"x","seq":' + b"[" * 40 + b"]" * 40 + b"}"
-        attack("small command nested 40 deep", {409}, http(port, request(
-            "POST", "/api/command", port, {"Authorization": f"Bearer {token}",
-                                           "Content-Type": "application/json"}, nested)))
+        too_deep = http(port, request("POST", "/api/command", port,
+                                      {"Authorization": f"Bearer {token}",
+                                       "Content-Type": "application/json"}, nested))
+        attack("small command nested 40 deep", {True},
+               status_of(too_deep) == 409 and "nests at most" in too_deep)
         attack("query value that is not plain", {400}, http(port, request(
             "GET", "/api/snapshot?robot=r1%20or%201", port, {"Authorization": f"Bearer {token}"})))
         big = WebSocket(port, {"Authorization": f"Bearer {token}"})

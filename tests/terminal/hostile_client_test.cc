@@ -251,6 +251,7 @@ TEST_F(HostileClientTest, TheOperatorIsWhomTheTokenNamesWhateverTheQuerySays) {
       Call("POST", "/api/command?operator=alice",
            R"({"op": "answer", "request_id": "a", "reach": true})", BearerToken(kWatcher));
   EXPECT_EQ(r.status, 409);
+  EXPECT_THAT(r.body, HasSubstr("only watches"));  // refused as the watcher, not as alice
   EXPECT_TRUE(fleet.answers().empty());
 }
 
@@ -258,12 +259,15 @@ TEST_F(HostileClientTest, TheOperatorIsWhomTheTokenNamesWhateverTheQuerySays) {
 TEST_F(HostileClientTest, AQueryValueThatIsNotPlainIsRefusedNotAltered) {
   for (const char* target :
        {"/api/snapshot?robot=a%20b", "/api/snapshot?robot=r1;drop", "/api/snapshot?head=5x",
-        "/api/snapshot?count=-1", "/api/snapshot?request=a%00b", "/api/snapshot?show=everyone"}) {
+        "/api/snapshot?count=-1", "/api/snapshot?request=a%00b", "/api/snapshot?request=a%0A[info]",
+        "/api/snapshot?show=everyone"}) {
     const HttpReply r = Call("GET", target, "", Alice());
     EXPECT_EQ(r.status, 400) << target;
     EXPECT_FALSE(r.body.empty()) << target;
   }
+  // Any id the wire allows travels percent-encoded (guidefleet answer encodes it).
   for (const char* target : {"/api/snapshot?robot=r1", "/api/snapshot?head=5&request=a",
+                             "/api/snapshot?request=r%201%2Fcaf%C3%A9%2F1",
                              "/api/snapshot?show=waiting&first=0&count=10"}) {
     EXPECT_EQ(Call("GET", target, "", Alice()).status, 200) << target;
   }
