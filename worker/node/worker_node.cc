@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <core/clock.h>
+#include <idl/message_checks.h>
 #include <sim/scene_json.h>
 #include <worker/grtc/grtc.h>
 #include <worker/grtc/run_result_json.h>
@@ -89,7 +90,7 @@ class JobObserver : public grtc::ProgressObserver {
 
 // The job's status as the robot's health overrides it: a fault pauses it, an emergency stop halts.
 idl::RobotStatus WithHealth(idl::RobotStatus status, const RobotHealth& health) {
-  status.fault = health.fault;
+  status.fault = idl::Clipped(health.fault);  // names every stale object: may be long
   if (!health.fault.empty())
     status.state = health.halted ? core::RobotState::kHalted : core::RobotState::kPaused;
   return status;
