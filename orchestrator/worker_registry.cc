@@ -83,7 +83,7 @@ int WorkerRegistry::AliveCount() const {
 std::vector<std::string> WorkerRegistry::Idle() const {
   std::vector<std::string> idle;
   for (const auto& [id, w] : workers_) {
-    if (w.alive && w.job_id.empty()) idle.push_back(id);
+    if (w.alive && w.job_id.empty() && w.state != core::RobotState::kHalted) idle.push_back(id);
   }
   return idle;
 }

@@ -45,7 +45,8 @@ class WorkerRegistry {
   void ClearJob(const std::string& robot_id);
 
   int AliveCount() const;
-  // Alive workers without a job, in robot id order.
+  // Alive workers without a job that can take one (not halted by an emergency stop: its worker
+  // would hold the job until the stop is released), in robot id order.
   std::vector<std::string> Idle() const;
   // Every known worker, in robot id order.
   std::vector<WorkerInfo> All() const;

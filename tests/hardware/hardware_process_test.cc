@@ -193,6 +193,66 @@ TEST_F(HardwareProcessTest, StaleMotionCaptureAndTheEmergencyStopShowInTheTermin
   EXPECT_EQ(robot["fault"], "");
 }
 
+// The stop is latched: pressed (and held by `guidefleet estop`) before the robot's worker starts,
+// the worker starts halted and takes no job; released, it is idle and works.
+TEST_F(HardwareProcessTest, AWorkerStartedWhileTheStopIsHeldStartsHalted) {
+  const std::string scene = std::string(GUIDEFLEET_SOURCE_DIR) + "/scenes/quick/quick-1.json";
+  Start("twin", {"twin", "--namespace", "h1", "--scene", scene, "--domain", domain()});
+  Start("estop", {"estop", "--namespace", "h1", "--domain", domain()});
+  for (int k = 0; k < 100 && Output("estop.err").find("holding it") == std::string::npos; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_NE(Output("estop.err").find("holding it"), std::string::npos) << Output("estop.err");
+  Start("worker", {"worker", "--robot-id", "r1", "--backend", "ros2", "--namespace", "h1",
+                   "--domain", domain()});
+  Start("serve", {"serve", "--robots", "1", "--workers", "external", "--operator", "synthetic",
+                  "--db", db_, "--domain", domain(), "--port", "0"});
+  uint16_t port = 0;
+  std::string token;
+  for (int k = 0; k < 200 && port == 0; ++k) {
+    std::smatch m;
+    const std::string err = Output("serve.err");
+    if (std::regex_search(err, m,
+                          std::regex("operator terminal for [a-z]+(?: \\(watches\\))?: "
+                                     "http://127.0.0.1:([0-9]+)/\\?token=([0-9a-f]+)"))) {
+      port = static_cast<uint16_t>(std::stoi(m[1]));
+      token = m[2];
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_NE(port, 0) << Output("serve.err");
+  ASSERT_EQ(Run("submit", {"submit", "--db", db_, scene, "--time-limit", "60"}, 30.0), 0);
+  auto robot_until = [&](const std::function<bool(const json&)>& ok, double timeout_s) {
+    json robot;
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+    while (Clock::now() < deadline) {
+      auto reply = terminal::HttpCall("127.0.0.1", port, "GET", "/api/snapshot", "", 10.0,
+                                      terminal::BearerToken(token));
+      if (reply.ok() && reply->status == 200) {
+        const json snapshot = json::parse(reply->body);
+        if (!snapshot["robots"].empty()) {
+          robot = snapshot["robots"][0];
+          if (ok(robot)) return robot;
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return robot;
+  };
+  json robot = robot_until([](const json& r) { return r["state"] == "halted"; }, 30.0);
+  EXPECT_EQ(robot["state"], "halted") << robot.dump();
+  EXPECT_EQ(robot["fault"], "emergency stop on /h1/estop") << robot.dump();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  robot = robot_until([](const json&) { return true; }, 5.0);
+  EXPECT_EQ(robot["job_id"], "") << "a halted robot took a job: " << robot.dump();
+  ASSERT_EQ(
+      Run("estop-release", {"estop", "--namespace", "h1", "--release", "--domain", domain()}, 30.0),
+      0)
+      << Output("estop-release.err");
+  robot = robot_until([](const json& r) { return r["state"] != "halted"; }, 15.0);
+  EXPECT_NE(robot["state"], "halted") << robot.dump();
+  EXPECT_EQ(robot["fault"], "") << robot.dump();
+}
+
 TEST_F(HardwareProcessTest, BadHardwareOptionsAreRefusedWithTheReason) {
   EXPECT_EQ(Run("a", {"worker", "--robot-id", "r1", "--backend", "ros2"}, 10.0), 2);
   EXPECT_NE(Output("a.err").find("--backend ros2 needs --namespace NS"), std::string::npos);

@@ -157,6 +157,25 @@ TEST_F(FleetTest, AnOlderProcessOfALiveRobotCannotTakeItsJobFromTheNewerOne) {
   EXPECT_TRUE(fleet_->Workers()[0].alive);
 }
 
+// A robot halted by its emergency stop takes no job (its worker would hold it until the stop is
+// released, while another robot could run it); released, it is idle again.
+TEST_F(FleetTest, AHaltedRobotIsNotGivenAJob) {
+  const auto robot = Robot("r1");
+  idl::WorkerAnnouncement hello;
+  hello.backend = "ros2";
+  ASSERT_TRUE(robot->Publish(hello).ok());
+  ASSERT_EQ(fleet_->IdleWorkers(), std::vector<std::string>{"r1"});
+  idl::RobotStatus halted;
+  halted.state = core::RobotState::kHalted;
+  halted.fault = "emergency stop on /h1/estop";
+  ASSERT_TRUE(robot->Publish(halted).ok());
+  EXPECT_TRUE(fleet_->IdleWorkers().empty());
+  idl::RobotStatus released;
+  released.state = core::RobotState::kIdle;
+  ASSERT_TRUE(robot->Publish(released).ok());
+  EXPECT_EQ(fleet_->IdleWorkers(), std::vector<std::string>{"r1"});
+}
+
 TEST_F(FleetTest, AnnouncedRobotsAreRegisteredAndTheirStatesRecorded) {
   const auto robot = Robot("r1");
   ASSERT_TRUE(JoinWithJob(*robot, "j1"));
