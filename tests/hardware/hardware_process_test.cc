@@ -39,7 +39,43 @@ class HardwareProcessTest : public testing::ProcessFixture {
     return nullptr;
   }
 
+  // The terminal's port and access token, from the address `serve` printed (bounded wait).
+  bool ReadTerminal() {
+    for (int k = 0; k < 200 && port_ == 0; ++k) {
+      std::smatch m;
+      const std::string err = Output("serve.err");
+      if (std::regex_search(err, m,
+                            std::regex("operator terminal for [a-z]+(?: \\(watches\\))?: "
+                                       "http://127.0.0.1:([0-9]+)/\\?token=([0-9a-f]+)"))) {
+        port_ = static_cast<uint16_t>(std::stoi(m[1]));
+        token_ = m[2];
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return port_ != 0;
+  }
+  // The first robot as the terminal's snapshot shows it, until `ok` says yes (bounded).
+  json RobotUntil(const std::function<bool(const json&)>& ok, double timeout_s) {
+    json robot;
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+    while (Clock::now() < deadline) {
+      auto reply = terminal::HttpCall("127.0.0.1", port_, "GET", "/api/snapshot", "", 10.0,
+                                      terminal::BearerToken(token_));
+      if (reply.ok() && reply->status == 200) {
+        const json snapshot = json::parse(reply->body);
+        if (!snapshot["robots"].empty()) {
+          robot = snapshot["robots"][0];
+          if (ok(robot)) return robot;
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return robot;
+  }
+
   std::string db_;
+  uint16_t port_ = 0;  // ReadTerminal's
+  std::string token_;
 };
 
 TEST_F(HardwareProcessTest, AMixedFleetRunsSimulatedAndRos2RobotsInOneExperiment) {
@@ -106,49 +142,17 @@ TEST_F(HardwareProcessTest, StaleMotionCaptureAndTheEmergencyStopShowInTheTermin
                    "--domain", domain()});
   Start("serve", {"serve", "--robots", "1", "--workers", "external", "--operator", "synthetic",
                   "--db", db_, "--domain", domain(), "--port", "0"});
-  // The terminal's port and access token, from the address serve printed.
-  uint16_t port = 0;
-  std::string token;
-  for (int k = 0; k < 200 && port == 0; ++k) {
-    std::smatch m;
-    const std::string err = Output("serve.err");
-    if (std::regex_search(err, m,
-                          std::regex("operator terminal for [a-z]+(?: \\(watches\\))?: "
-                                     "http://127.0.0.1:([0-9]+)/\\?token=([0-9a-f]+)"))) {
-      port = static_cast<uint16_t>(std::stoi(m[1]));
-      token = m[2];
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  ASSERT_NE(port, 0) << Output("serve.err");
+  ASSERT_TRUE(ReadTerminal()) << Output("serve.err");
   ASSERT_EQ(Run("submit", {"submit", "--db", db_, scene, "--time-limit", "120"}, 30.0), 0);
 
-  // The robot as the terminal's snapshot shows it, until `ok` says yes (bounded).
-  auto robot_until = [&](const std::function<bool(const json&)>& ok, double timeout_s) {
-    json robot;
-    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
-    while (Clock::now() < deadline) {
-      auto reply = terminal::HttpCall("127.0.0.1", port, "GET", "/api/snapshot", "", 10.0,
-                                      terminal::BearerToken(token));
-      if (reply.ok() && reply->status == 200) {
-        const json snapshot = json::parse(reply->body);
-        if (!snapshot["robots"].empty()) {
-          robot = snapshot["robots"][0];
-          if (ok(robot)) return robot;
-        }
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    return robot;
-  };
   json robot =
-      robot_until([](const json& r) { return !r["job_id"].get<std::string>().empty(); }, 30.0);
+      RobotUntil([](const json& r) { return !r["job_id"].get<std::string>().empty(); }, 30.0);
   ASSERT_FALSE(robot["job_id"].get<std::string>().empty()) << robot.dump();
   EXPECT_EQ(robot["backend"], "ros2");
   std::this_thread::sleep_for(std::chrono::seconds(2));  // the shelf set up, the job under way
 
   kill(twin, SIGSTOP);  // the motion-capture system freezes
-  robot = robot_until(
+  robot = RobotUntil(
       [](const json& r) {
         return r["fault"].get<std::string>().find("motion capture stale") != std::string::npos;
       },
@@ -157,7 +161,7 @@ TEST_F(HardwareProcessTest, StaleMotionCaptureAndTheEmergencyStopShowInTheTermin
       << robot.dump();
   EXPECT_EQ(robot["state"], "paused") << robot.dump();
   kill(twin, SIGCONT);
-  robot = robot_until([](const json& r) { return r["fault"].get<std::string>().empty(); }, 10.0);
+  robot = RobotUntil([](const json& r) { return r["fault"].get<std::string>().empty(); }, 10.0);
   EXPECT_EQ(robot["fault"], "") << robot.dump();
 
   // The emergency stop halts the robot and its worker: the job ends, no new one starts.
@@ -167,7 +171,7 @@ TEST_F(HardwareProcessTest, StaleMotionCaptureAndTheEmergencyStopShowInTheTermin
   ASSERT_TRUE(estop.ok());
   ASSERT_TRUE((*estop)->WaitForSubscriptions(2, 10.0));  // the worker and the twin
   ASSERT_TRUE((*estop)->Publish({true}).ok());
-  robot = robot_until([](const json& r) { return r["state"] == "halted"; }, 10.0);
+  robot = RobotUntil([](const json& r) { return r["state"] == "halted"; }, 10.0);
   EXPECT_EQ(robot["state"], "halted") << robot.dump();
   EXPECT_EQ(robot["fault"], "emergency stop on /h1/estop") << robot.dump();
   auto db = analytics::Database::Open(db_);
@@ -188,7 +192,7 @@ TEST_F(HardwareProcessTest, StaleMotionCaptureAndTheEmergencyStopShowInTheTermin
   ASSERT_TRUE(faults.ok());
   EXPECT_GE(faults->size(), 2u);  // stale motion capture, then the emergency stop
   ASSERT_TRUE((*estop)->Publish({false}).ok());
-  robot = robot_until([](const json& r) { return r["state"] == "idle"; }, 10.0);
+  robot = RobotUntil([](const json& r) { return r["state"] == "idle"; }, 10.0);
   EXPECT_EQ(robot["state"], "idle") << robot.dump();
   EXPECT_EQ(robot["fault"], "");
 }
@@ -206,49 +210,19 @@ TEST_F(HardwareProcessTest, AWorkerStartedWhileTheStopIsHeldStartsHalted) {
                    "--domain", domain()});
   Start("serve", {"serve", "--robots", "1", "--workers", "external", "--operator", "synthetic",
                   "--db", db_, "--domain", domain(), "--port", "0"});
-  uint16_t port = 0;
-  std::string token;
-  for (int k = 0; k < 200 && port == 0; ++k) {
-    std::smatch m;
-    const std::string err = Output("serve.err");
-    if (std::regex_search(err, m,
-                          std::regex("operator terminal for [a-z]+(?: \\(watches\\))?: "
-                                     "http://127.0.0.1:([0-9]+)/\\?token=([0-9a-f]+)"))) {
-      port = static_cast<uint16_t>(std::stoi(m[1]));
-      token = m[2];
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  ASSERT_NE(port, 0) << Output("serve.err");
+  ASSERT_TRUE(ReadTerminal()) << Output("serve.err");
   ASSERT_EQ(Run("submit", {"submit", "--db", db_, scene, "--time-limit", "60"}, 30.0), 0);
-  auto robot_until = [&](const std::function<bool(const json&)>& ok, double timeout_s) {
-    json robot;
-    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
-    while (Clock::now() < deadline) {
-      auto reply = terminal::HttpCall("127.0.0.1", port, "GET", "/api/snapshot", "", 10.0,
-                                      terminal::BearerToken(token));
-      if (reply.ok() && reply->status == 200) {
-        const json snapshot = json::parse(reply->body);
-        if (!snapshot["robots"].empty()) {
-          robot = snapshot["robots"][0];
-          if (ok(robot)) return robot;
-        }
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    return robot;
-  };
-  json robot = robot_until([](const json& r) { return r["state"] == "halted"; }, 30.0);
+  json robot = RobotUntil([](const json& r) { return r["state"] == "halted"; }, 30.0);
   EXPECT_EQ(robot["state"], "halted") << robot.dump();
   EXPECT_EQ(robot["fault"], "emergency stop on /h1/estop") << robot.dump();
   std::this_thread::sleep_for(std::chrono::seconds(2));
-  robot = robot_until([](const json&) { return true; }, 5.0);
+  robot = RobotUntil([](const json&) { return true; }, 5.0);
   EXPECT_EQ(robot["job_id"], "") << "a halted robot took a job: " << robot.dump();
   ASSERT_EQ(
       Run("estop-release", {"estop", "--namespace", "h1", "--release", "--domain", domain()}, 30.0),
       0)
       << Output("estop-release.err");
-  robot = robot_until([](const json& r) { return r["state"] != "halted"; }, 15.0);
+  robot = RobotUntil([](const json& r) { return r["state"] != "halted"; }, 15.0);
   EXPECT_NE(robot["state"], "halted") << robot.dump();
   EXPECT_EQ(robot["fault"], "") << robot.dump();
 }
