@@ -14,6 +14,14 @@ bool IsPlainName(std::string_view text, size_t max_chars, bool slash) {
   return true;
 }
 
+bool HasControlCharacter(std::string_view text) {
+  for (const char c : text) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b < 0x20 || b == 0x7F) return true;
+  }
+  return false;
+}
+
 int JsonNestingDepth(std::string_view text, int limit) {
   int depth = 0, deepest = 0;
   bool in_string = false;

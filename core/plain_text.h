@@ -18,6 +18,10 @@ namespace gf::core {
 // Whether `text` is 1 to `max_chars` characters of [A-Za-z0-9-_.], and / when `slash`.
 bool IsPlainName(std::string_view text, size_t max_chars, bool slash);
 
+// Whether `text` holds a control character (below 0x20, or 0x7F): in an id, a newline or an
+// escape sequence would forge lines in logs and terminals.
+bool HasControlCharacter(std::string_view text);
+
 // The deepest nesting of arrays and objects in `text`, outside strings (escapes included), or
 // the first depth past `limit` (counting stops there); an unbalanced closer counts as nothing.
 int JsonNestingDepth(std::string_view text, int limit);

@@ -1,4 +1,3 @@
-#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 
@@ -34,11 +33,8 @@ bool Short(std::initializer_list<const std::string*> texts) {
 // Ids are names: besides valid UTF-8, no control characters (a newline or an escape sequence in
 // an id would forge lines in logs and terminals).
 bool IdOk(const std::string& id) {
-  const bool plain = std::none_of(id.begin(), id.end(), [](char c) {
-    const auto b = static_cast<unsigned char>(c);
-    return b < 0x20 || b == 0x7F;
-  });
-  return !id.empty() && id.size() <= kMaxIdLength && plain && ValidUtf8(id);
+  return !id.empty() && id.size() <= kMaxIdLength && !core::HasControlCharacter(id) &&
+         ValidUtf8(id);
 }
 
 // An id that may be left empty.
@@ -144,7 +140,7 @@ bool WellFormed(const RobotStatus& m) {
 }
 
 bool WellFormed(const GuidanceRequest& m) {
-  return HeaderOk(m.header) && IdOk(m.request_id) && (m.replaces.empty() || IdOk(m.replaces)) &&
+  return HeaderOk(m.header) && IdOk(m.request_id) && OptionalIdOk(m.replaces) &&
          OptionalIdOk(m.job_id) && Short({&m.last_outcome}) && Text({&m.observation_json}) &&
          JsonShapeOk(m.observation_json) && Finite({m.time_left_s});
 }

@@ -178,9 +178,8 @@ class Server final : public TerminalServer {
   const AccessRules& rules() const { return rules_; }
   orchestrator::OperatorClient& client() { return client_; }
   // The snapshot for GET /api/snapshot: everything in full; `target`'s query may ask for more of
-  // the queue (head=N, request=ID) and a part of the fleet (show, robot, first, count).
-  // GET /api/snapshot?head=&request=&show=&robot=&first=&count=: the snapshot, or why the query
-  // is refused (400).
+  // the queue (head=N, request=ID) and a part of the fleet (show, robot, first, count). Or why
+  // the query is refused (400).
   core::Result<std::string> HttpSnapshot(std::string_view target);
   // GET /api/health: the terminal's own figures, with the fleet's (TerminalOptions::health).
   std::string Health();
@@ -798,9 +797,7 @@ core::Result<std::string> Server::HttpSnapshot(std::string_view target) {
   // A request id is looked up, never parsed: any id the wire allows (idl/message_checks.h), so at
   // most kMaxIdChars bytes and no control characters.
   query.include = QueryValue(target, "request");
-  if (query.include.size() > kMaxIdChars ||
-      std::any_of(query.include.begin(), query.include.end(),
-                  [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7F; }))
+  if (query.include.size() > kMaxIdChars || core::HasControlCharacter(query.include))
     return core::Status::Error("request must be a request id");
   nlohmann::json view = {{"op", "view"}};
   if (const std::string show = QueryValue(target, "show"); !show.empty()) view["show"] = show;

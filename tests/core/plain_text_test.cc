@@ -19,6 +19,13 @@ TEST(PlainTextTest, APlainNameIsRefusedNotAlteredWhenItHoldsAnythingElse) {
   EXPECT_FALSE(IsPlainName(std::string(41, 'a'), 40, false));
 }
 
+TEST(PlainTextTest, ControlCharactersAreFoundAndOtherTextIsNot) {
+  EXPECT_FALSE(HasControlCharacter(""));
+  EXPECT_FALSE(HasControlCharacter("r-1.b_2 caf\xc3\xa9/3"));
+  for (const char* bad : {"r1\n[info]", "r1\x1b[2J", "r\x7f", "r\t1", "a\rb"})
+    EXPECT_TRUE(HasControlCharacter(bad)) << bad;
+}
+
 TEST(PlainTextTest, JsonDepthCountsOutsideStringsAndStopsPastTheLimit) {
   EXPECT_EQ(JsonNestingDepth("", 8), 0);
   EXPECT_EQ(JsonNestingDepth(R"({"a": [1, {"b": []}]})", 8), 4);
