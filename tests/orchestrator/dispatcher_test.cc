@@ -16,6 +16,7 @@
 #include "../support/manual_clock.h"
 #include "../support/recording_fleet_log.h"
 #include "../support/scratch_dir.h"
+#include "job_status.h"
 
 namespace gf::orchestrator {
 namespace {
@@ -43,12 +44,7 @@ class DispatcherTest : public ::testing::Test {
     ASSERT_TRUE(robot_->Publish(hello).ok());
   }
   std::string Status(const std::string& job_id) {
-    auto states = ledger_->store().JobStates(experiment_id_);
-    if (!states.ok()) return states.message();
-    for (const auto& s : *states) {
-      if (s.id == job_id) return s.status;
-    }
-    return "(none)";
+    return gf::testing::JobStatus(*ledger_, experiment_id_, job_id);
   }
   Dispatch First() {
     Dispatch d;

@@ -8,6 +8,7 @@
 
 #include "../support/manual_clock.h"
 #include "../support/scratch_dir.h"
+#include "job_status.h"
 
 namespace gf::orchestrator {
 namespace {
@@ -28,12 +29,7 @@ class LedgerTest : public ::testing::Test {
     ASSERT_TRUE(ledger_->MarkRunning(jobs_[0], "r1").ok());
   }
   std::string Status(const std::string& job_id) {
-    auto states = ledger_->store().JobStates(experiment_id_);
-    if (!states.ok()) return states.message();
-    for (const auto& s : *states) {
-      if (s.id == job_id) return s.status;
-    }
-    return "(none)";
+    return gf::testing::JobStatus(*ledger_, experiment_id_, job_id);
   }
 
   gf::testing::ScratchDir dir_{"gf_ledger"};
