@@ -15,13 +15,16 @@ using ::testing::HasSubstr;
 const std::filesystem::path kExperiments =
     std::filesystem::path(GUIDEFLEET_SOURCE_DIR) / "experiments";
 
-TEST(ExperimentTest, TheShippedExperimentsLoad) {
-  for (const char* name : {"quick.toml", "paper-parallel.toml", "paper-planners.toml",
-                           "zero-idle.toml", "capacity-check.toml"}) {
-    auto x = LoadExperiment(kExperiments / name);
-    ASSERT_TRUE(x.ok()) << name << ": " << x.message();
-    EXPECT_FALSE(x->conditions.empty());
+TEST(ExperimentTest, EveryShippedExperimentLoads) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kExperiments)) {
+    if (entry.path().extension() != ".toml") continue;
+    ++files;
+    auto x = LoadExperiment(entry.path());
+    ASSERT_TRUE(x.ok()) << entry.path() << ": " << x.message();
+    EXPECT_FALSE(x->conditions.empty()) << entry.path();
   }
+  EXPECT_GE(files, 8);  // quick, paper-parallel, paper-planners, zero-idle(-targets), ...
   const auto quick = LoadExperiment(kExperiments / "quick.toml");
   ASSERT_EQ(quick->conditions.size(), 2u);
   EXPECT_EQ(quick->conditions[1].robots, 2);
