@@ -217,6 +217,7 @@ void AddTimeSplit(const std::vector<Run>& runs, const std::vector<Request>& requ
       const double operator_hours = t.wall_s * t.operators / 3600.0;
       t.utilisation = busy_s / (t.wall_s * t.operators);
       t.successes_per_operator_hour = Successes(list) / operator_hours;
+      if (busy_s > 0.0) t.successes_per_busy_hour = Successes(list) / (busy_s / 3600.0);
     }
     report.time.push_back(std::move(t));
   }

@@ -103,6 +103,9 @@ struct TimeRow {
   int operators = 0;         // operators who answered its requests
   double utilisation = 0.0;  // their time (claims answered or not) over wall_s x operators
   double successes_per_operator_hour = 0.0;
+  // Successes over the hours the operators spent on its requests (busy, not present): what an
+  // hour of operator attention bought, which the robots' cores do not stretch as they do wall_s.
+  double successes_per_busy_hour = 0.0;
 };
 
 struct GuidanceRow {  // Table I, per guidance source

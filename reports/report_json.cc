@@ -77,7 +77,8 @@ ordered_json ReportJson(const Report& r) {
                     {"wall_s", t.wall_s},
                     {"operators", t.operators},
                     {"utilisation", t.utilisation},
-                    {"successes_per_operator_hour", t.successes_per_operator_hour}});
+                    {"successes_per_operator_hour", t.successes_per_operator_hour},
+                    {"successes_per_busy_hour", t.successes_per_busy_hour}});
   }
   ordered_json& guidance = doc["guidance"] = ordered_json::array();
   for (const GuidanceRow& g : r.guidance) {

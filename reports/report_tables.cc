@@ -50,7 +50,8 @@ std::vector<Table> ReportTables(const Report& r) {
         .Decimal("fan-out", t.fan_out, 1)
         .Count("operators", t.operators)
         .Share("utilisation", t.utilisation)
-        .Decimal("successes/op-hour", t.successes_per_operator_hour, 1);
+        .Decimal("successes/op-hour", t.successes_per_operator_hour, 1)
+        .Decimal("successes/busy op-hour", t.successes_per_busy_hour, 1);
   }
   out.push_back(time.Take());
 

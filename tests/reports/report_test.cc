@@ -162,9 +162,12 @@ TEST_F(ReportTest, WhereTheTimeWentWithFanOutUtilisationAndThroughput) {
   EXPECT_EQ(t["operators"], 1);
   EXPECT_NEAR(t["utilisation"].get<double>(), 0.5, 1e-4);
   EXPECT_NEAR(t["successes_per_operator_hour"].get<double>(), 300.0, 0.1);
+  // One success in the 6 s the operator was busy on them.
+  EXPECT_NEAR(t["successes_per_busy_hour"].get<double>(), 600.0, 0.1);
   const std::string text = ReportText(Build());
   EXPECT_THAT(text, HasSubstr("paper idle s"));
   EXPECT_THAT(text, HasSubstr("successes/op-hour"));
+  EXPECT_THAT(text, HasSubstr("successes/busy op-hour"));
 }
 
 TEST_F(ReportTest, PerConditionSuccessTimesAndFailures) {
