@@ -1,10 +1,13 @@
 // A test that runs guidefleet (and other programs) as child processes: a scratch folder of its own
 // for their output and databases, a DDS domain of its own, and every child it started stopped at
-// the end (SIGTERM, then SIGKILL). GUIDEFLEET_BINARY is the guidefleet under test.
+// the end (SIGTERM, then SIGKILL). A test that failed keeps its folder, named in the test's
+// output, so that a flaky failure (on CI, say) leaves its children's logs to read.
+// GUIDEFLEET_BINARY is the guidefleet under test.
 #pragma once
 
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -29,6 +32,10 @@ class ProcessFixture : public ::testing::Test {
   }
   void TearDown() override {
     for (pid_t pid : pids_) Terminate(pid);
+    if (HasFailure()) {
+      std::cerr << "the children's output is kept in " << dir_.string() << "\n";
+      return;
+    }
     std::filesystem::remove_all(dir_);
   }
 
