@@ -70,6 +70,7 @@ struct ConditionInfoRecord {
 
 // One guidance request's instants; 0 where it has none (yet).
 struct RequestTimesRecord {
+  std::string request_id;
   std::string job_id;
   std::string robot_id;
   std::string operator_id;  // "" when nobody claimed it
@@ -77,10 +78,12 @@ struct RequestTimesRecord {
   int64_t claimed_ns = 0;
   int64_t answered_ns = 0;
   int64_t ended_ns = 0;  // delivered, else answered, else withdrawn
+  bool used = false;     // its robot acted on the answer and reported the outcome
 };
 
 // A claim that ended without an answer (unanswered_claims), with its request's job and robot.
 struct UnansweredClaimTimesRecord {
+  std::string request_id;
   std::string job_id;
   std::string robot_id;
   std::string operator_id;

@@ -166,17 +166,30 @@ void AddTimeSplit(const std::vector<Run>& runs, const std::vector<Request>& requ
     condition_of[run.job_id] = {run.experiment, run.condition};
   }
   std::map<std::pair<std::string, std::string>, std::pair<double, std::set<std::string>>> busy;
+  // Per condition: the operators' time on answers no robot used, and on requests never answered.
+  std::map<std::pair<std::string, std::string>, std::pair<double, double>> unused;
+  std::map<std::string, const Request*> request_by_id;
+  for (const Request& q : requests) request_by_id[q.request_id] = &q;
   for (const Request& q : requests) {
     auto c = condition_of.find(q.job_id);
     if (c == condition_of.end() || q.answered_ns == 0 || q.operator_id.empty()) continue;
     busy[c->second].first += BusySeconds(q);
     busy[c->second].second.insert(q.operator_id);
+    if (!q.used) unused[c->second].first += BusySeconds(q);
   }
   for (const UnansweredClaim& held : claims) {
     auto c = condition_of.find(held.job_id);
     if (c == condition_of.end()) continue;
     busy[c->second].first += HeldSeconds(held);
     busy[c->second].second.insert(held.operator_id);
+    // A claim given back on a request answered later is part of that answer's cost.
+    auto q = request_by_id.find(held.request_id);
+    const bool answered = q != request_by_id.end() && q->second->answered_ns != 0;
+    if (!answered) {
+      unused[c->second].second += HeldSeconds(held);
+    } else if (!q->second->used) {
+      unused[c->second].first += HeldSeconds(held);
+    }
   }
   for (const ConditionRow& c : report.conditions) {
     auto it = by_condition.find({c.experiment, c.condition});
@@ -213,6 +226,10 @@ void AddTimeSplit(const std::vector<Run>& runs, const std::vector<Request>& requ
     t.wall_s = last > first && first != 0 ? static_cast<double>(last - first) * kNs : 0.0;
     const auto& [busy_s, operators] = busy[{c.experiment, c.condition}];
     t.operators = static_cast<int>(operators.size());
+    const auto& [unused_answers_s, unanswered_s] = unused[{c.experiment, c.condition}];
+    t.busy_s = busy_s / t.runs;
+    t.unused_answers_s = unused_answers_s / t.runs;
+    t.unanswered_s = unanswered_s / t.runs;
     if (t.operators > 0 && t.wall_s > 0.0) {
       const double operator_hours = t.wall_s * t.operators / 3600.0;
       t.utilisation = busy_s / (t.wall_s * t.operators);

@@ -106,6 +106,11 @@ struct TimeRow {
   // Successes over the hours the operators spent on its requests (busy, not present): what an
   // hour of operator attention bought, which the robots' cores do not stretch as they do wall_s.
   double successes_per_busy_hour = 0.0;
+  // The operators' time on its requests (answered or not), and of it the time on requests whose
+  // answer no robot acted on: answered and then dropped (a stale look-ahead, one whose push
+  // failed, one left when the run ended) or never answered (claims given back, then withdrawn).
+  // Per run, in seconds.
+  double busy_s = 0.0, unused_answers_s = 0.0, unanswered_s = 0.0;
 };
 
 struct GuidanceRow {  // Table I, per guidance source

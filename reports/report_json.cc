@@ -78,7 +78,10 @@ ordered_json ReportJson(const Report& r) {
                     {"operators", t.operators},
                     {"utilisation", t.utilisation},
                     {"successes_per_operator_hour", t.successes_per_operator_hour},
-                    {"successes_per_busy_hour", t.successes_per_busy_hour}});
+                    {"successes_per_busy_hour", t.successes_per_busy_hour},
+                    {"operator_busy_s", t.busy_s},
+                    {"operator_on_unused_answers_s", t.unused_answers_s},
+                    {"operator_on_unanswered_s", t.unanswered_s}});
   }
   ordered_json& guidance = doc["guidance"] = ordered_json::array();
   for (const GuidanceRow& g : r.guidance) {

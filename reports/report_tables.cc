@@ -51,7 +51,10 @@ std::vector<Table> ReportTables(const Report& r) {
         .Count("operators", t.operators)
         .Share("utilisation", t.utilisation)
         .Decimal("successes/op-hour", t.successes_per_operator_hour, 1)
-        .Decimal("successes/busy op-hour", t.successes_per_busy_hour, 1);
+        .Decimal("successes/busy op-hour", t.successes_per_busy_hour, 1)
+        .Decimal("operator busy s", t.busy_s, 1)
+        .Decimal("on unused answers s", t.unused_answers_s, 1)
+        .Decimal("on unanswered s", t.unanswered_s, 1);
   }
   out.push_back(time.Take());
 

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <filesystem>
+#include <tuple>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -168,6 +169,26 @@ TEST_F(ReportTest, WhereTheTimeWentWithFanOutUtilisationAndThroughput) {
   EXPECT_THAT(text, HasSubstr("paper idle s"));
   EXPECT_THAT(text, HasSubstr("successes/op-hour"));
   EXPECT_THAT(text, HasSubstr("successes/busy op-hour"));
+  // Nothing was acted on yet: all 6 s went on unused answers.
+  EXPECT_NEAR(t["operator_busy_s"].get<double>(), 3.0, kMs);
+  EXPECT_NEAR(t["operator_on_unused_answers_s"].get<double>(), 3.0, kMs);
+  EXPECT_NEAR(t["operator_on_unanswered_s"].get<double>(), 0.0, kMs);
+  // The robots acted on q1 and q2; q3's answer (1 s) was dropped. A claim given back on q1
+  // (0.3 s) is part of a used answer's cost; one on q4 (1 s), withdrawn unanswered, is not.
+  Exec("UPDATE guidance_requests SET outcome = 'succeeded' WHERE request_id IN ('q1', 'q2')", {});
+  for (const auto& [request, from, to] :
+       {std::tuple{"q1", 1.5, 1.8}, std::tuple{"q4", 10.0, 11.0}}) {
+    Exec(
+        "INSERT INTO unanswered_claims (request_id, operator_id, claimed_ns, released_ns, why) "
+        "VALUES (?, 'op', ?, ?, 'given_back')",
+        {std::string(request), At(from), At(to)});
+  }
+  const nlohmann::ordered_json after = ReportJson(Build());
+  const auto& split = after["time"][0];
+  EXPECT_NEAR(split["operator_busy_s"].get<double>(), 7.3 / 2, kMs);
+  EXPECT_NEAR(split["operator_on_unused_answers_s"].get<double>(), 1.0 / 2, kMs);
+  EXPECT_NEAR(split["operator_on_unanswered_s"].get<double>(), 1.0 / 2, kMs);
+  EXPECT_THAT(ReportText(Build()), HasSubstr("on unused answers s"));
 }
 
 TEST_F(ReportTest, PerConditionSuccessTimesAndFailures) {
