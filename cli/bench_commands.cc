@@ -23,6 +23,7 @@
 #include <core/clock.h>
 #include <core/statistics.h>
 #include <sim/builtin_scenes.h>
+#include <sim/scene_files.h>
 #include <sim/world.h>
 #include <worker/guidance/guidance_factory.h>
 
@@ -100,19 +101,6 @@ core::Result<std::vector<Config>> ParseConfigs(const std::string& list) {
   return configs;
 }
 
-// The scene files of a directory, in natural order (paper-s2 before paper-s10).
-core::Result<std::vector<std::string>> SceneFilesIn(const std::string& directory) {
-  std::vector<std::string> specs;
-  for (const auto& entry : fs::directory_iterator(directory)) {
-    if (entry.path().extension() == ".json") specs.push_back(entry.path().string());
-  }
-  std::sort(specs.begin(), specs.end(), [](const std::string& a, const std::string& b) {
-    return a.size() != b.size() ? a.size() < b.size() : a < b;
-  });
-  if (specs.empty()) return core::Status::Error("--scenes: no .json scene files in " + directory);
-  return specs;
-}
-
 // The scenes of `where` (a directory of scene files, or a built-in set: builtin is the paper's),
 // with --hand's hand if given. A directory wins over a set of the same name.
 core::Result<std::vector<core::Scene>> LoadScenes(const std::string& where,
@@ -120,8 +108,8 @@ core::Result<std::vector<core::Scene>> LoadScenes(const std::string& where,
   std::vector<std::string> specs;
   std::error_code ec;
   if (fs::is_directory(where, ec)) {
-    auto files = SceneFilesIn(where);
-    if (!files.ok()) return files.status();
+    auto files = sim::SceneFilesIn(where);
+    if (!files.ok()) return core::Status::Error("--scenes: " + files.message());
     specs = std::move(files).value();
   } else {
     specs = sim::BuiltinSceneSpecs(where == "builtin" ? "paper" : where);

@@ -9,6 +9,7 @@ add_library(gf_core
   geometry2d.cc
   heap_usage.cc
   high_level_action.cc
+  natural_order.cc
   plain_text.cc
   pose2.cc
   random.cc

@@ -14,6 +14,7 @@
 #include <operator_queue/policy.h>
 #include <orchestrator/experiment.h>
 #include <sim/builtin_scenes.h>
+#include <sim/scene_files.h>
 
 namespace gf::orchestrator {
 
@@ -129,10 +130,6 @@ void ReadName(const toml::table& table, const char* key, const std::string& pref
   }
 }
 
-bool NaturalLess(const std::string& a, const std::string& b) {
-  return a.size() != b.size() ? a.size() < b.size() : a < b;
-}
-
 // A directory (its *.json), a glob-free file, a builtin name, or a list of those.
 void ResolveScenes(const toml::node* node, const fs::path& base, const std::string& key,
                    Condition& c, Problems& problems) {
@@ -163,13 +160,12 @@ void ResolveScenes(const toml::node* node, const fs::path& base, const std::stri
     const fs::path path = fs::path(item).is_absolute() ? fs::path(item) : base / item;
     std::error_code ec;
     if (fs::is_directory(path, ec)) {
-      std::vector<std::string> files;
-      for (const auto& entry : fs::directory_iterator(path)) {
-        if (entry.path().extension() == ".json") files.push_back(entry.path().string());
+      auto files = sim::SceneFilesIn(path);
+      if (!files.ok()) {
+        problems.Add(node, key, files.message());
+      } else {
+        c.scene_specs.insert(c.scene_specs.end(), files->begin(), files->end());
       }
-      std::sort(files.begin(), files.end(), NaturalLess);
-      if (files.empty()) problems.Add(node, key, "no .json scene files in " + path.string());
-      c.scene_specs.insert(c.scene_specs.end(), files.begin(), files.end());
     } else if (fs::exists(path, ec)) {
       c.scene_specs.push_back(path.string());
     } else {

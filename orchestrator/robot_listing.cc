@@ -1,6 +1,6 @@
 #include <algorithm>
-#include <cctype>
 
+#include <core/natural_order.h>
 #include <orchestrator/robot_listing.h>
 
 namespace gf::orchestrator {
@@ -33,8 +33,6 @@ bool Shown(const WorkerInfo& w, RobotShow show) {
   return true;
 }
 
-bool IsDigit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
-
 }  // namespace
 
 FleetSummary Summarize(const std::vector<WorkerInfo>& workers) {
@@ -52,31 +50,6 @@ FleetSummary Summarize(const std::vector<WorkerInfo>& workers) {
   return s;
 }
 
-bool NaturalLess(std::string_view a, std::string_view b) {
-  size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    if (IsDigit(a[i]) && IsDigit(b[j])) {
-      size_t ei = i, ej = j;
-      while (ei < a.size() && IsDigit(a[ei])) ++ei;
-      while (ej < b.size() && IsDigit(b[ej])) ++ej;
-      // Numbers compare by value: without leading zeros, the longer is larger.
-      std::string_view x = a.substr(i, ei - i), y = b.substr(j, ej - j);
-      while (x.size() > 1 && x.front() == '0') x.remove_prefix(1);
-      while (y.size() > 1 && y.front() == '0') y.remove_prefix(1);
-      if (x.size() != y.size()) return x.size() < y.size();
-      if (x != y) return x < y;
-      i = ei;
-      j = ej;
-      continue;
-    }
-    if (a[i] != b[j]) return a[i] < b[j];
-    ++i;
-    ++j;
-  }
-  if ((a.size() - i) != (b.size() - j)) return a.size() - i < b.size() - j;
-  return a < b;  // equal up to leading zeros: any fixed order
-}
-
 std::vector<size_t> Listing(const std::vector<WorkerInfo>& workers, const RobotQuery& query) {
   std::vector<size_t> listed;
   for (size_t i = 0; i < workers.size(); ++i) {
@@ -89,7 +62,7 @@ std::vector<size_t> Listing(const std::vector<WorkerInfo>& workers, const RobotQ
   std::sort(listed.begin(), listed.end(), [&](size_t x, size_t y) {
     const int gx = Group(workers[x]), gy = Group(workers[y]);
     if (gx != gy) return gx < gy;
-    return NaturalLess(workers[x].robot_id, workers[y].robot_id);
+    return core::NaturalLess(workers[x].robot_id, workers[y].robot_id);
   });
   return listed;
 }

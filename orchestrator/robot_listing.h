@@ -26,7 +26,4 @@ struct ListedPage {
 };
 ListedPage ListPage(const std::vector<WorkerInfo>& workers, const RobotQuery& query);
 
-// Robot ids in natural order: digit runs compare as numbers ("r2" < "r10"), the rest as text.
-bool NaturalLess(std::string_view a, std::string_view b);
-
 }  // namespace gf::orchestrator

@@ -9,6 +9,7 @@
 
 #include <analytics/run_reader.h>
 #include <core/clock.h>
+#include <core/natural_order.h>
 #include <reports/report.h>
 
 namespace gf::reports {
@@ -259,8 +260,8 @@ void AddGuidanceAndScenes(const std::vector<Run>& runs, Report& report) {
   }
   // Scenes in natural order (paper-s2 before paper-s10), then planner, then condition.
   std::sort(report.scenes.begin(), report.scenes.end(), [](const SceneRow& a, const SceneRow& b) {
-    return std::make_tuple(a.scene.size(), a.scene, a.planner, a.condition) <
-           std::make_tuple(b.scene.size(), b.scene, b.planner, b.condition);
+    if (a.scene != b.scene) return core::NaturalLess(a.scene, b.scene);
+    return std::tie(a.planner, a.condition) < std::tie(b.planner, b.condition);
   });
 }
 

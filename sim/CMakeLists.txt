@@ -26,6 +26,7 @@ add_library(gf_sim
   push_cases.cc
   scene_generator.cc
   scene_check.cc
+  scene_files.cc
   scene_json.cc
   scene_render.cc
   world.cc

@@ -25,16 +25,6 @@ std::vector<std::string> Ids(const std::vector<WorkerInfo>& workers,
   return ids;
 }
 
-TEST(RobotListingTest, NaturalOrderReadsNumbersAsNumbers) {
-  EXPECT_TRUE(NaturalLess("r2", "r10"));
-  EXPECT_FALSE(NaturalLess("r10", "r2"));
-  EXPECT_TRUE(NaturalLess("r9", "r09a"));
-  EXPECT_TRUE(NaturalLess("lab-2/r3", "lab-10/r1"));
-  EXPECT_TRUE(NaturalLess("a", "b"));
-  EXPECT_FALSE(NaturalLess("r1", "r1"));
-  EXPECT_TRUE(NaturalLess("r1", "r1x"));
-}
-
 const std::vector<WorkerInfo> kFleet = {
     Robot("r10", core::RobotState::kPlanning),
     Robot("r2", core::RobotState::kWaiting),

@@ -4,6 +4,7 @@ gf_add_test(NAME sim_tests LABELS unit
     mjcf_test.cc
     scene_fuzz_test.cc
     ../support/scene_mutator.cc
+    scene_files_test.cc
     scene_generator_test.cc
     scene_json_test.cc
     scene_render_test.cc
