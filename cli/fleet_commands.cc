@@ -116,6 +116,7 @@ struct RunArgs {
   int robots = 0;
   std::string workers = "local";
   bool resume = false;
+  int64_t seed = -1;       // >= 0: instead of the file's `seed`
   bool lookahead = false;  // on for every condition
   bool speculate = false;
   bool suggest = false;
@@ -305,6 +306,15 @@ int RunExperiment(const RunArgs& args) {
   if (!experiment.ok()) {
     fmt::print(stderr, "{}\n", experiment.message());
     return 2;
+  }
+  if (args.seed >= 0) {
+    if (args.resume) {
+      fmt::print(stderr,
+                 "guidefleet run: --resume goes on with the seeds the run began with; drop "
+                 "--seed\n");
+      return 2;
+    }
+    experiment->seed = static_cast<uint64_t>(args.seed);
   }
   if (!args.op.kind.empty())
     experiment->operator_kind = *core::kOperatorKindNames.Parse(args.op.kind);
@@ -522,6 +532,10 @@ void RegisterFleetCommands(CLI::App& root, int& exit_code, char** argv) {
       ->check(CLI::IsMember(core::kExecutionPaceNames.Names()));
   run->add_flag("--resume", run_args->resume,
                 "Finish the newest unfinished run of this experiment in --db");
+  run->add_option("--seed", run_args->seed,
+                  "The experiment's seed instead of the file's `seed` (job k of the file gets "
+                  "SEED + k; recorded with the experiment): the same conditions on other draws")
+      ->check(CLI::NonNegativeNumber);
   run->add_option("--worker-log-level", run_args->log_level, "Log level of the local workers")
       ->capture_default_str();
   run_args->dds.Register(*run, "DDS domain id", /*secured=*/true);

@@ -357,6 +357,11 @@ TEST_F(CliTest, RunRefusesABadExperimentFileNamingLineAndKey) {
   const Outcome submit = Guidefleet("submit --db x.db");
   EXPECT_EQ(submit.code, 2);
   EXPECT_THAT(submit.err, HasSubstr("give scenes or --jobs FILE"));
+  // A resumed run keeps the seeds it began with.
+  const Outcome reseeded = Guidefleet("run --seed 3 --resume --db reseeded.db");
+  EXPECT_EQ(reseeded.code, 2);
+  EXPECT_THAT(reseeded.err, HasSubstr("--resume goes on with the seeds the run began with"));
+  EXPECT_FALSE(fs::exists(dir_ / "reseeded.db"));
 }
 
 }  // namespace

@@ -99,13 +99,21 @@ class FleetProcessTest : public ::testing::Test {
 };
 
 TEST_F(FleetProcessTest, QuickExperimentRecordsEveryJobAndEveryRequestsLifecycle) {
-  pid_ = StartRun({"--robots", "2"});
+  pid_ = StartRun({"--robots", "2", "--seed", "7"});
   ASSERT_EQ(Wait(pid_, 400.0), 0) << "see " << (dir_ / "stderr");
   auto db = analytics::Database::Open(db_);
   ASSERT_TRUE(db.ok());
   analytics::Database& d = **db;
   EXPECT_EQ(d.IntegrityCheck(), "ok");
   EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM jobs WHERE status = 'done'"), 4);
+  // --seed 7 instead of the file's 1: job k ran with 7 + k, and the experiment says so.
+  EXPECT_EQ(Count(d, "SELECT seed FROM experiments"), 7);
+  EXPECT_EQ(Count(d, "SELECT MIN(seed) FROM jobs"), 7);
+  EXPECT_EQ(Count(d, "SELECT MAX(seed) FROM jobs"), 10);
+  EXPECT_EQ(Count(d,
+                  "SELECT COUNT(*) FROM job_results r JOIN jobs j ON j.id = r.job_id WHERE "
+                  "json_extract(r.result_json, '$.seed') = j.seed"),
+            4);
   EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM job_results"), 4);
   EXPECT_GT(Count(d, "SELECT COUNT(*) FROM guidance_requests"), 0);
   // Every request was either answered all the way through or withdrawn with a reason.
@@ -171,6 +179,8 @@ TEST_F(FleetProcessTest, QuickExperimentRecordsEveryJobAndEveryRequestsLifecycle
       EXPECT_LT(t.paper_idle_s.mean, 0.5);
     }
     EXPECT_GT(t.operator_s.mean, 0.0) << t.condition;
+    EXPECT_GT(t.busy_s, 0.0) << t.condition;
+    EXPECT_LE(t.unused_answers_s + t.unanswered_s, t.busy_s + 1e-9) << t.condition;
   }
   EXPECT_FALSE(report->timelines.empty());
   ASSERT_TRUE(report->comparison.has_value());
