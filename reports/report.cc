@@ -3,6 +3,7 @@
 #include <map>
 #include <set>
 #include <tuple>
+#include <unordered_map>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -169,8 +170,11 @@ void AddTimeSplit(const std::vector<Run>& runs, const std::vector<Request>& requ
   std::map<std::pair<std::string, std::string>, std::pair<double, std::set<std::string>>> busy;
   // Per condition: the operators' time on answers no robot used, and on requests never answered.
   std::map<std::pair<std::string, std::string>, std::pair<double, double>> unused;
-  std::map<std::string, const Request*> request_by_id;
-  for (const Request& q : requests) request_by_id[q.request_id] = &q;
+  std::unordered_map<std::string, const Request*> request_by_id;  // only when claims need it
+  if (!claims.empty()) {
+    request_by_id.reserve(requests.size());
+    for (const Request& q : requests) request_by_id.emplace(q.request_id, &q);
+  }
   for (const Request& q : requests) {
     auto c = condition_of.find(q.job_id);
     if (c == condition_of.end() || q.answered_ns == 0 || q.operator_id.empty()) continue;
