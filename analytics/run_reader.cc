@@ -122,19 +122,19 @@ core::Result<std::vector<ConditionInfoRecord>> RunReader::Conditions(const RunSe
 }
 
 core::Result<std::vector<RequestTimesRecord>> RunReader::Requests(const RunSelection& s) {
-  auto rows = db_.Query(
-      std::string("SELECT g.request_id, g.job_id, g.robot_id, COALESCE(g.operator_id, ''), "
-                  "g.created_ns, COALESCE(g.claimed_ns, 0), COALESCE(g.answered_ns, 0), "
-                  "COALESCE(g.delivered_ns, g.answered_ns, g.withdrawn_ns, 0), "
-                  "g.outcome IS NOT NULL FROM guidance_requests g WHERE g.job_id IN (") +
-          kSelectedJobs + ") ORDER BY g.created_ns, g.request_id",
-      Bind(s));
+  auto rows =
+      db_.Query(std::string("SELECT g.job_id, g.robot_id, COALESCE(g.operator_id, ''), "
+                            "g.created_ns, COALESCE(g.claimed_ns, 0), COALESCE(g.answered_ns, 0), "
+                            "COALESCE(g.delivered_ns, g.answered_ns, g.withdrawn_ns, 0), "
+                            "g.outcome IS NOT NULL FROM guidance_requests g WHERE g.job_id IN (") +
+                    kSelectedJobs + ") ORDER BY g.created_ns, g.request_id",
+                Bind(s));
   if (!rows.ok()) return rows.status();
   std::vector<RequestTimesRecord> out;
   out.reserve(rows->size());
   for (const Row& r : *rows) {
-    out.push_back({AsText(r[0]), AsText(r[1]), AsText(r[2]), AsText(r[3]), AsInt(r[4]), AsInt(r[5]),
-                   AsInt(r[6]), AsInt(r[7]), AsInt(r[8]) != 0});
+    out.push_back({AsText(r[0]), AsText(r[1]), AsText(r[2]), AsInt(r[3]), AsInt(r[4]), AsInt(r[5]),
+                   AsInt(r[6]), AsInt(r[7]) != 0});
   }
   return out;
 }
@@ -142,8 +142,8 @@ core::Result<std::vector<RequestTimesRecord>> RunReader::Requests(const RunSelec
 core::Result<std::vector<UnansweredClaimTimesRecord>> RunReader::UnansweredClaims(
     const RunSelection& s) {
   auto rows = db_.Query(
-      std::string("SELECT c.request_id, g.job_id, g.robot_id, c.operator_id, c.claimed_ns, "
-                  "c.released_ns, c.why "
+      std::string("SELECT g.job_id, g.robot_id, c.operator_id, c.claimed_ns, c.released_ns, "
+                  "c.why, g.answered_ns IS NOT NULL, g.outcome IS NOT NULL "
                   "FROM unanswered_claims c JOIN guidance_requests g USING (request_id) "
                   "WHERE g.job_id IN (") +
           kSelectedJobs + ") ORDER BY c.claimed_ns, c.id",
@@ -152,8 +152,8 @@ core::Result<std::vector<UnansweredClaimTimesRecord>> RunReader::UnansweredClaim
   std::vector<UnansweredClaimTimesRecord> out;
   out.reserve(rows->size());
   for (const Row& r : *rows) {
-    out.push_back({AsText(r[0]), AsText(r[1]), AsText(r[2]), AsText(r[3]), AsInt(r[4]), AsInt(r[5]),
-                   AsText(r[6])});
+    out.push_back({AsText(r[0]), AsText(r[1]), AsText(r[2]), AsInt(r[3]), AsInt(r[4]), AsText(r[5]),
+                   AsInt(r[6]) != 0, AsInt(r[7]) != 0});
   }
   return out;
 }

@@ -70,7 +70,6 @@ struct ConditionInfoRecord {
 
 // One guidance request's instants; 0 where it has none (yet).
 struct RequestTimesRecord {
-  std::string request_id;
   std::string job_id;
   std::string robot_id;
   std::string operator_id;  // "" when nobody claimed it
@@ -81,15 +80,17 @@ struct RequestTimesRecord {
   bool used = false;     // its robot acted on the answer and reported the outcome
 };
 
-// A claim that ended without an answer (unanswered_claims), with its request's job and robot.
+// A claim that ended without an answer (unanswered_claims), with its request's job and robot
+// and what became of the request.
 struct UnansweredClaimTimesRecord {
-  std::string request_id;
   std::string job_id;
   std::string robot_id;
   std::string operator_id;
   int64_t claimed_ns = 0;
   int64_t released_ns = 0;
   std::string why;
+  bool request_answered = false;  // someone answered it later
+  bool request_used = false;      // and its robot acted on the answer
 };
 
 // A robot's recorded state from start to end (an open interval ends at the reader's `now_ns`).

@@ -3,7 +3,6 @@
 #include <map>
 #include <set>
 #include <tuple>
-#include <unordered_map>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -170,11 +169,6 @@ void AddTimeSplit(const std::vector<Run>& runs, const std::vector<Request>& requ
   std::map<std::pair<std::string, std::string>, std::pair<double, std::set<std::string>>> busy;
   // Per condition: the operators' time on answers no robot used, and on requests never answered.
   std::map<std::pair<std::string, std::string>, std::pair<double, double>> unused;
-  std::unordered_map<std::string, const Request*> request_by_id;  // only when claims need it
-  if (!claims.empty()) {
-    request_by_id.reserve(requests.size());
-    for (const Request& q : requests) request_by_id.emplace(q.request_id, &q);
-  }
   for (const Request& q : requests) {
     auto c = condition_of.find(q.job_id);
     if (c == condition_of.end() || q.answered_ns == 0 || q.operator_id.empty()) continue;
@@ -188,11 +182,9 @@ void AddTimeSplit(const std::vector<Run>& runs, const std::vector<Request>& requ
     busy[c->second].first += HeldSeconds(held);
     busy[c->second].second.insert(held.operator_id);
     // A claim given back on a request answered later is part of that answer's cost.
-    auto q = request_by_id.find(held.request_id);
-    const bool answered = q != request_by_id.end() && q->second->answered_ns != 0;
-    if (!answered) {
+    if (!held.request_answered) {
       unused[c->second].second += HeldSeconds(held);
-    } else if (!q->second->used) {
+    } else if (!held.request_used) {
       unused[c->second].first += HeldSeconds(held);
     }
   }
