@@ -37,7 +37,8 @@ struct DdsOptions {
 };
 
 // The built-in configuration: loopback interface, no multicast, unicast discovery to 127.0.0.1,
-// up to 120 participants on the host.
+// up to 120 participants on the host, each announced every 5 s (Cyclone's default is 30 s: one lost
+// announcement could keep a new participant from an existing one that long).
 std::string LoopbackConfigXml();
 
 class DdsBus final : public Bus {

@@ -110,6 +110,7 @@ std::string LoopbackConfigXml() {
          "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
          "<AllowMulticast>false</AllowMulticast></General>"
          "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
+         "<SPDPInterval>5 s</SPDPInterval>"
          "<MaxAutoParticipantIndex>120</MaxAutoParticipantIndex>"
          "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
          "</Domain></CycloneDDS>";

@@ -42,6 +42,10 @@ TEST(TransportTest, LoopbackConfigurationIsBuiltIn) {
   EXPECT_NE(xml.find("<NetworkInterface name=\"lo\"/>"), std::string::npos);
   EXPECT_NE(xml.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
   EXPECT_NE(xml.find("<Peer address=\"127.0.0.1\"/>"), std::string::npos);
+  // A participant answers another's first announcement once; after that it is announced every
+  // SPDPInterval. 5 s (Cyclone's default is 30 s) bounds how long one lost packet on a loaded
+  // machine can keep two participants apart, such as a robot from its held emergency stop.
+  EXPECT_NE(xml.find("<SPDPInterval>5 s</SPDPInterval>"), std::string::npos);
 }
 
 TEST(TransportTest, MessagesRoundTripBetweenTwoParticipants) {
