@@ -16,6 +16,7 @@ add_library(gf_worker
   grtc/grtc.cc
   grtc/run_result_json.cc
   grtc/speculative_reach.cc
+  guidance/corridor_clearing.cc
   guidance/guidance_factory.cc
   guidance/heuristic_guidance.cc
   guidance/lookahead.cc

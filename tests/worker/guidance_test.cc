@@ -6,6 +6,7 @@
 
 #include <core/statistics.h>
 #include <worker/geometry/corridor.h>
+#include <worker/guidance/corridor_clearing.h>
 #include <worker/guidance/guidance_factory.h>
 #include <worker/guidance/heuristic_guidance.h>
 #include <worker/guidance/namo_guidance.h>
@@ -200,9 +201,41 @@ TEST(SyntheticOperatorTest, TakesASuggestionThatAgreesQuicklyAndSaysHowItAnswere
     // Without a suggestion the same seed decides in the same time as when ignoring one.
     EXPECT_DOUBLE_EQ(SyntheticOperator(seed).Next(plain).extra_time_s, i.extra_time_s);
   }
-  EXPECT_NEAR(core::Mean(taken), 1.2, 0.15);  // the model's assumption (synthetic_operator.h)
+  EXPECT_NEAR(core::Mean(taken), 1.55, 0.15);  // the model's assumption (synthetic_operator.h)
   EXPECT_NEAR(core::Mean(changed), 2.8, 0.4);
   EXPECT_NEAR(core::Mean(ignored), 2.8, 0.4);
+}
+
+// The robots' suggestion is the synthetic operator's own rule: through a run of failed pushes on
+// every paper scene, the suggester (deciding at once, its own memory) proposes what the operator
+// then decides, and the operator takes each one as suggested.
+TEST(CorridorClearingTest, SuggestsWhatTheSyntheticOperatorWouldChooseAndDecidesAtOnce) {
+  int taken = 0;
+  for (int n = 1; n <= 10; ++n) {
+    const core::Scene scene = testing::PaperScene(n);
+    CorridorClearing suggester;
+    SyntheticOperator op(static_cast<uint64_t>(n));
+    Observation obs = Observe(scene);
+    obs.time_left_s = 120.0;
+    for (int k = 0; k < 8; ++k) {
+      const Decision s = suggester.Next(obs);
+      EXPECT_EQ(s.extra_time_s, 0.0);
+      obs.suggestion = s.action;
+      obs.suggestion_note = s.note;
+      const Decision d = op.Next(obs);
+      EXPECT_EQ(d.basis, "suggestion") << scene.name << " request " << k << ": " << s.note;
+      EXPECT_EQ(d.action.is_reach(), s.action.is_reach());
+      if (d.basis == "suggestion") ++taken;
+      if (d.action.is_reach()) break;
+      obs.last_action = d.action;
+      obs.last_outcome = core::ActionOutcome::kPushFailed;
+      obs.actions_so_far++;
+    }
+  }
+  EXPECT_GT(taken, 20);
+  auto made = MakeGuidance("corridor", testing::PaperScene(1), 1);
+  ASSERT_TRUE(made.ok()) << made.message();
+  EXPECT_EQ((*made)->Name(), "corridor");
 }
 
 TEST(NamoGuidanceTest, MovesBlockersOutOfTheSweptVolumeLastPlannedFirst) {

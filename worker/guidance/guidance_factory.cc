@@ -1,3 +1,4 @@
+#include <worker/guidance/corridor_clearing.h>
 #include <worker/guidance/guidance_factory.h>
 #include <worker/guidance/heuristic_guidance.h>
 #include <worker/guidance/namo_guidance.h>
@@ -13,6 +14,8 @@ core::Result<std::unique_ptr<GuidanceSource>> MakeGuidance(const std::string& sp
   if (spec == "none") return std::unique_ptr<GuidanceSource>(std::make_unique<NoGuidance>());
   if (spec == "heuristic")
     return std::unique_ptr<GuidanceSource>(std::make_unique<HeuristicGuidance>(seed));
+  if (spec == "corridor")
+    return std::unique_ptr<GuidanceSource>(std::make_unique<CorridorClearing>());
   if (spec == "namo") return std::unique_ptr<GuidanceSource>(std::make_unique<NamoGuidance>());
   if (spec == "synthetic")
     return std::unique_ptr<GuidanceSource>(std::make_unique<SyntheticOperator>(seed));

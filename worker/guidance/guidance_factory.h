@@ -1,5 +1,5 @@
-// MakeGuidance: a guidance source from its command-line name: none | heuristic | namo | synthetic |
-// scripted:FILE. `seed` seeds the sources that draw random numbers.
+// MakeGuidance: a guidance source from its command-line name: none | heuristic | corridor | namo |
+// synthetic | scripted:FILE. `seed` seeds the sources that draw random numbers.
 #pragma once
 
 #include <memory>
@@ -11,7 +11,8 @@
 
 namespace gf::worker::guidance {
 
-inline constexpr const char* kGuidanceNames = "none, heuristic, namo, synthetic, scripted:FILE";
+inline constexpr const char* kGuidanceNames =
+    "none, heuristic, corridor, namo, synthetic, scripted:FILE";
 
 core::Result<std::unique_ptr<GuidanceSource>> MakeGuidance(const std::string& spec,
                                                            const core::Scene& scene, uint64_t seed);

@@ -34,7 +34,7 @@ struct Observation {
   // With `replaces`: the id of the look-ahead request replaced; the new request takes its place in
   // the operators' queue (the robot has been waiting since then, or was to be served by then).
   std::string replaces_request;
-  // A suggested action, staged for the operator (the paper's heuristic, Algorithm 3), and why;
+  // A suggested action, staged for the operator (CorridorClearing, corridor_clearing.h), and why;
   // none when the robot offers none.
   std::optional<core::HighLevelAction> suggestion;
   std::string suggestion_note;
@@ -86,7 +86,8 @@ struct WaitAccount {
 class GuidanceSource {
  public:
   virtual ~GuidanceSource() = default;
-  virtual std::string Name() const = 0;  // "none", "heuristic", "namo", "synthetic", "scripted"
+  // "none", "heuristic", "corridor", "namo", "synthetic", "scripted"
+  virtual std::string Name() const = 0;
   // The source's parameters, as "key=value" pairs, recorded with every result.
   virtual std::vector<std::pair<std::string, std::string>> Parameters() const = 0;
   virtual Decision Next(const Observation& observation) = 0;

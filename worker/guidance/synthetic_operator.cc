@@ -1,47 +1,12 @@
-#include <algorithm>
 #include <cmath>
-#include <limits>
-#include <numbers>
 #include <tuple>
 
-#include <fmt/format.h>
-
 #include <core/format.h>
-#include <core/robot_geometry.h>
-#include <worker/geometry/approach_states.h>
-#include <worker/geometry/corridor.h>
 #include <worker/guidance/synthetic_operator.h>
 
 namespace gf::worker::guidance {
 
-using geometry::Blocker;
-using geometry::FreePlacement;
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
-constexpr double kSameTarget_m = 0.05;
-constexpr double kPushStep_m = 0.01;
-constexpr double kMinPush_m = 0.06;
-constexpr double kPlacementMargin_m = 0.003;
-
-// Whether pushing `object` to `target` has an approaching state (clear of the shelf and, if
-// `free`, of every other object).
-bool Approachable(const core::Scene& scene, const std::vector<core::Pose2>& poses, size_t object,
-                  const core::Vec2& target, bool free) {
-  for (const geometry::ApproachState& state :
-       geometry::ApproachStates(scene, object, poses[object], target)) {
-    if (!free) return true;
-    bool clear = true;
-    for (const core::OrientedBox& part : core::RobotFootprint(scene.hand, state.pose)) {
-      for (size_t j = 0; j < scene.objects.size() && clear; ++j) {
-        if (j != object && core::Gap(part, core::FootprintAt(scene.objects[j], poses[j])) < 0.0)
-          clear = false;
-      }
-    }
-    if (clear) return true;
-  }
-  return false;
-}
 
 // The parameters (mu, sigma) of a log-normal with mean m and standard deviation s.
 std::pair<double, double> LogNormal(double m, double s) {
@@ -52,25 +17,27 @@ std::pair<double, double> LogNormal(double m, double s) {
 }  // namespace
 
 SyntheticOperator::SyntheticOperator(uint64_t seed, Options options)
-    : options_(options), seed_(seed), rng_(seed), accept_rng_(seed + 0x5eed) {
+    : options_(options),
+      seed_(seed),
+      rng_(seed),
+      accept_rng_(seed + 0x5eed),
+      policy_(options.policy) {
   std::tie(log_mu_, log_sigma_) = LogNormal(options_.mean_decision_s, options_.sd_decision_s);
   std::tie(accept_log_mu_, accept_log_sigma_) =
       LogNormal(options_.accept_mean_s, options_.accept_sd_s);
 }
 
 std::vector<std::pair<std::string, std::string>> SyntheticOperator::Parameters() const {
-  return {{"seed", std::to_string(seed_)},
-          {"mean_decision_s", core::FormatNumber(options_.mean_decision_s)},
-          {"sd_decision_s", core::FormatNumber(options_.sd_decision_s)},
-          {"switching_cost_s", core::FormatNumber(options_.switching_cost_s)},
-          {"clearance_m", core::FormatNumber(options_.clearance_m)},
-          {"corridor_margin_m", core::FormatNumber(options_.corridor_margin_m)},
-          {"tries_per_object", std::to_string(options_.tries_per_object)},
-          {"max_push_m", core::FormatNumber(options_.max_push_m)},
-          {"reach_budget_fraction", core::FormatNumber(options_.reach_budget_fraction)},
-          {"accept_mean_s", core::FormatNumber(options_.accept_mean_s)},
-          {"accept_sd_s", core::FormatNumber(options_.accept_sd_s)},
-          {"agree_m", core::FormatNumber(options_.agree_m)}};
+  std::vector<std::pair<std::string, std::string>> p = {
+      {"seed", std::to_string(seed_)},
+      {"mean_decision_s", core::FormatNumber(options_.mean_decision_s)},
+      {"sd_decision_s", core::FormatNumber(options_.sd_decision_s)},
+      {"switching_cost_s", core::FormatNumber(options_.switching_cost_s)}};
+  for (auto& kv : policy_.Parameters()) p.push_back(std::move(kv));
+  p.insert(p.end(), {{"accept_mean_s", core::FormatNumber(options_.accept_mean_s)},
+                     {"accept_sd_s", core::FormatNumber(options_.accept_sd_s)},
+                     {"agree_m", core::FormatNumber(options_.agree_m)}});
+  return p;
 }
 
 double SyntheticOperator::DrawDecisionTime() {
@@ -83,7 +50,7 @@ Decision SyntheticOperator::Next(const Observation& obs) {
   if (!last_robot_.empty() && obs.robot_id != last_robot_) switching = options_.switching_cost_s;
   time += switching;
   last_robot_ = obs.robot_id;
-  Decision d = Decide(obs, time);
+  Decision d = policy_.Decide(obs, time);
   if (obs.suggestion) {
     Weigh(obs, d);
     if (d.basis == "suggestion")
@@ -102,97 +69,12 @@ void SyntheticOperator::Weigh(const Observation& obs, Decision& d) {
     d.basis = (s.target - own.target).norm() <= options_.agree_m ? "suggestion" : "changed";
     if (d.basis == "suggestion") {
       d.action = s;
-      last_target_ = s.target;
+      policy_.Proposed(s);
     }
   } else {
     d.basis = "own";
   }
   if (d.basis == "suggestion") d.note = "took the suggestion; " + d.note;
-}
-
-Decision SyntheticOperator::Decide(const Observation& obs, double time) {
-  // Learn from the previous action's outcome: the observation says which push it was (with
-  // look-ahead requests, the last one this operator decided may be a later one); older
-  // observations do not, and then it is the last one decided.
-  // A run's first request (no action done yet) starts afresh: what failed in the robot's earlier
-  // runs, on other scenes, says nothing about this one.
-  if (obs.actions_so_far == 0) {
-    failures_.clear();
-    failed_targets_.clear();
-    last_object_.reset();
-    last_target_.reset();
-  }
-  std::optional<core::HighLevelAction> previous = obs.last_action;
-  if (!previous && last_object_ && last_target_)
-    previous = core::HighLevelAction::Push(*last_object_, *last_target_);
-  if (previous && !previous->is_reach() && obs.last_outcome &&
-      *obs.last_outcome != core::ActionOutcome::kSucceeded) {
-    ++failures_[previous->object];
-    failed_targets_[previous->object].push_back(previous->target);
-  }
-  last_object_.reset();
-  last_target_.reset();
-
-  const core::Scene& scene = *obs.scene;
-  const auto goal = core::GoalIndex(scene);
-  if (!goal) return {core::HighLevelAction::Reach(), time, "no goal object"};
-  if (obs.time_left_s > last_time_left_s_) run_budget_s_ = obs.time_left_s;
-  last_time_left_s_ = obs.time_left_s;
-  const double left_after = obs.time_left_s - time;
-  if (left_after < options_.reach_budget_fraction * run_budget_s_) {
-    return {core::HighLevelAction::Reach(), time,
-            fmt::format("{:.0f} s of {:.0f} s left: reaching for the goal now",
-                        std::max(left_after, 0.0), run_budget_s_)};
-  }
-  const geometry::Corridor corridor = geometry::StraightReach(
-      scene, obs.robot, obs.objects[*goal].position(), geometry::SweptParts::kHand);
-  const std::vector<Blocker> blockers =
-      Blockers(scene, obs.objects, corridor, options_.corridor_margin_m);
-  if (blockers.empty())
-    return {core::HighLevelAction::Reach(), time, "the corridor to the goal is clear"};
-
-  const core::Vec2 along = (corridor.to.position() - corridor.from.position()).normalized();
-  // First only pushes whose approaching state the gripper can take without touching another object,
-  // as an operator would pick them; failing that, any push with an approaching state.
-  for (const bool need_free_approach : {true, false}) {
-    for (const Blocker& blocker : blockers) {
-      const size_t b = blocker.object;
-      if (failures_[b] >= options_.tries_per_object) continue;
-      const core::Vec2 at = obs.objects[b].position();
-      double best_push = std::numeric_limits<double>::infinity();
-      core::Vec2 best(0.0, 0.0);
-      for (double angle : {90.0, -90.0, 60.0, -60.0, 45.0, -45.0}) {
-        const double a = angle * kDegree;
-        const core::Vec2 dir(std::cos(a) * along.x() - std::sin(a) * along.y(),
-                             std::sin(a) * along.x() + std::cos(a) * along.y());
-        for (double push = kMinPush_m; push <= options_.max_push_m && push < best_push;
-             push += kPushStep_m) {
-          const core::Vec2 target = at + push * dir;
-          bool tried = false;
-          for (const core::Vec2& f : failed_targets_[b])
-            tried = tried || (f - target).norm() < kSameTarget_m;
-          if (tried) continue;
-          if (!FreePlacement(scene, obs.objects, b, target, kPlacementMargin_m, {&corridor},
-                             options_.clearance_m)) {
-            continue;
-          }
-          if (!Approachable(scene, obs.objects, b, target, need_free_approach))
-            break;  // farther is no better
-          best_push = push;
-          best = target;
-          break;
-        }
-      }
-      if (std::isfinite(best_push)) {
-        last_object_ = b;
-        last_target_ = best;
-        return {core::HighLevelAction::Push(b, best), time,
-                fmt::format("{} blocks the corridor {:.2f} m along; pushing it {:.2f} m aside",
-                            scene.objects[b].name, blocker.along_m, best_push)};
-      }
-    }
-  }
-  return {core::HighLevelAction::Reach(), time, "no blocker left to try; reaching"};
 }
 
 }  // namespace gf::worker::guidance

@@ -1,19 +1,9 @@
 // SyntheticOperator: a stand-in for a trained human operator, for scripted experiments and tests.
 // It sees only an Observation (what the operator terminal shows), never the planner's internals.
 //
-// Policy. Find the objects that block the straight corridor from the gripper to the goal (the
-// robot's swept footprint, corridor.h), first met first. When there are none, reach. Otherwise push
-// the first blocker sideways, off the corridor, into free space inside the shelf: for directions at
-// 90, 60 and 45 degrees either side of the corridor's (deeper first), the shortest push that leaves
-// the object `clearance_m` clear of the corridor, touching nothing, wholly on the shelf; the
-// shortest such push wins. After a failed action, the next best target for that object (targets
-// within 5 cm of a failed one are not proposed again); after `tries_per_object` failures, the next
-// blocker; when every blocker has failed that often, reach. A run's first request (no action done
-// yet) forgets the failures of the robot's earlier runs. And like a person watching the
-// robot's clock, reach once less than `reach_budget_fraction` of the run's budget would be left
-// after deciding, cleared or not: the reach planner pushes through what remains, and a run still
-// clearing when its time runs out has certainly failed. The budget is the time left it saw at the
-// run's first request (a request with more time left than the last one starts a new run).
+// Policy: CorridorClearing (corridor_clearing.h), the straight reach cleared one blocker at a time,
+// with a time rule that reaches once half of the run's budget is gone. This class adds the
+// person's timing, and how the person weighs a suggestion.
 //
 // Timing. Each decision takes a seeded, log-normally distributed time, mean `mean_decision_s` and
 // standard deviation `sd_decision_s`: calibrated to the paper (13.6 s of guidance over 4.9 proposed
@@ -26,13 +16,13 @@
 // time of mean `accept_mean_s`, sd `accept_sd_s`, drawn from a stream of its own; a push of the
 // suggested object elsewhere is "changed", anything else "own", both in the full decision time.
 // These times are a model of a person, not measurements: the paper gives only the 2.8 s a full
-// decision takes; 1.2 s to confirm a staged action (look at the scene, see the suggestion is
-// right, press Enter) is our assumption, and so is the full time for an edited one.
+// decision takes. Confirming a staged action is one look and one key: the Keystroke-Level Model's
+// mental act (1.35 s) and keystroke (0.2 s) (Card, Moran & Newell 1980), 1.55 s; that it applies
+// here, and the full time for an edited one, are our assumptions.
 #pragma once
 
-#include <map>
-
 #include <core/random.h>
+#include <worker/guidance/corridor_clearing.h>
 #include <worker/guidance/guidance_source.h>
 
 namespace gf::worker::guidance {
@@ -43,12 +33,8 @@ class SyntheticOperator : public GuidanceSource {
     double mean_decision_s = 2.8;
     double sd_decision_s = 2.0;
     double switching_cost_s = 0.0;
-    double clearance_m = 0.04;        // between the pushed object and the corridor
-    double corridor_margin_m = 0.03;  // an object closer than this to the sweep blocks it
-    int tries_per_object = 2;
-    double max_push_m = 0.35;
-    double reach_budget_fraction = 0.5;  // with less of the budget left, go for the goal
-    double accept_mean_s = 1.2;          // taking a suggestion that agrees
+    CorridorClearing::Options policy;  // what it chooses
+    double accept_mean_s = 1.55;       // taking a suggestion that agrees (KLM: M + K)
     double accept_sd_s = 0.6;
     double agree_m = 0.05;  // suggested and own targets this close agree
   };
@@ -64,8 +50,6 @@ class SyntheticOperator : public GuidanceSource {
   double DrawDecisionTime();
 
  private:
-  // The policy's decision on `observation`, taking `time` (s).
-  Decision Decide(const Observation& observation, double time);
   // Compares `d` with the observation's suggestion and sets its basis; an agreeing suggestion
   // becomes the action (Next draws the time taking it takes).
   void Weigh(const Observation& observation, Decision& d);
@@ -77,12 +61,7 @@ class SyntheticOperator : public GuidanceSource {
   double log_mu_, log_sigma_;
   double accept_log_mu_, accept_log_sigma_;
   std::string last_robot_;
-  double run_budget_s_ = 0.0;  // the time left at this run's first request
-  double last_time_left_s_ = 0.0;
-  std::optional<size_t> last_object_;
-  std::optional<core::Vec2> last_target_;
-  std::map<size_t, int> failures_;
-  std::map<size_t, std::vector<core::Vec2>> failed_targets_;
+  CorridorClearing policy_;
 };
 
 }  // namespace gf::worker::guidance

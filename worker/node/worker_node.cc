@@ -10,8 +10,8 @@
 #include <sim/scene_json.h>
 #include <worker/grtc/grtc.h>
 #include <worker/grtc/run_result_json.h>
+#include <worker/guidance/corridor_clearing.h>
 #include <worker/guidance/guidance_factory.h>
-#include <worker/guidance/heuristic_guidance.h>
 #include <worker/node/worker_node.h>
 
 #ifndef GUIDEFLEET_VERSION
@@ -306,7 +306,7 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     const bool remote = job.guidance == core::JobGuidance::kOperator;
     if (remote) {
       guidance::GuidanceChannel& channel = *this;
-      if (job.suggest) suggester = std::make_unique<guidance::HeuristicGuidance>(job.seed);
+      if (job.suggest) suggester = std::make_unique<guidance::CorridorClearing>();
       source = std::make_unique<guidance::RemoteGuidance>(channel, job.budget_clock,
                                                           suggester.get(), job.fallback_after_s);
     } else {
