@@ -57,7 +57,7 @@ void CorridorClearing::Proposed(const core::HighLevelAction& action) {
   last_target_ = action.target;
 }
 
-Decision CorridorClearing::Decide(const Observation& obs, double time) {
+Decision CorridorClearing::Decide(const Observation& obs, double decision_time_s) {
   // Learn from the previous action's outcome: the observation says which push it was (with
   // look-ahead requests, the last one decided may be a later one); older observations do not,
   // and then it is the last one decided.
@@ -82,12 +82,12 @@ Decision CorridorClearing::Decide(const Observation& obs, double time) {
 
   const core::Scene& scene = *obs.scene;
   const auto goal = core::GoalIndex(scene);
-  if (!goal) return {core::HighLevelAction::Reach(), time, "no goal object"};
+  if (!goal) return {core::HighLevelAction::Reach(), decision_time_s, "no goal object"};
   if (obs.time_left_s > last_time_left_s_) run_budget_s_ = obs.time_left_s;
   last_time_left_s_ = obs.time_left_s;
-  const double left_after = obs.time_left_s - time;
+  const double left_after = obs.time_left_s - decision_time_s;
   if (left_after < options_.reach_budget_fraction * run_budget_s_) {
-    return {core::HighLevelAction::Reach(), time,
+    return {core::HighLevelAction::Reach(), decision_time_s,
             fmt::format("{:.0f} s of {:.0f} s left: reaching for the goal now",
                         std::max(left_after, 0.0), run_budget_s_)};
   }
@@ -96,7 +96,7 @@ Decision CorridorClearing::Decide(const Observation& obs, double time) {
   const std::vector<Blocker> blockers =
       Blockers(scene, obs.objects, corridor, options_.corridor_margin_m);
   if (blockers.empty())
-    return {core::HighLevelAction::Reach(), time, "the corridor to the goal is clear"};
+    return {core::HighLevelAction::Reach(), decision_time_s, "the corridor to the goal is clear"};
 
   const core::Vec2 along = (corridor.to.position() - corridor.from.position()).normalized();
   // First only pushes whose approaching state the gripper can take without touching another object,
@@ -133,13 +133,13 @@ Decision CorridorClearing::Decide(const Observation& obs, double time) {
       if (std::isfinite(best_push)) {
         last_object_ = b;
         last_target_ = best;
-        return {core::HighLevelAction::Push(b, best), time,
+        return {core::HighLevelAction::Push(b, best), decision_time_s,
                 fmt::format("{} blocks the corridor {:.2f} m along; pushing it {:.2f} m aside",
                             scene.objects[b].name, blocker.along_m, best_push)};
       }
     }
   }
-  return {core::HighLevelAction::Reach(), time, "no blocker left to try; reaching"};
+  return {core::HighLevelAction::Reach(), decision_time_s, "no blocker left to try; reaching"};
 }
 
 }  // namespace gf::worker::guidance
