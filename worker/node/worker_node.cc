@@ -366,7 +366,10 @@ void WorkerNode::Run(const std::atomic<bool>& stop) {
   PublishStatus(core::RobotState::kIdle, "", 0.0, 0.0, 0);
   if (options_.robot != nullptr) health_thread_ = std::thread([this] { WatchHealth(); });
   // While idle, the worker says hello again every few seconds: an orchestrator that lost it (a cut
-  // link, its liveliness lapsed) takes it back; one that knows it ignores the repeat.
+  // link, its liveliness lapsed) takes it back; one that knows it ignores the repeat. While
+  // halted it says so again too, jobs queued or not: a status sent before the orchestrator had
+  // matched the worker is lost, and an orchestrator that missed the stop would take the robot for
+  // idle and give it jobs (which wait for the release).
   constexpr auto kHelloAgain = std::chrono::seconds(2);
   auto said_hello = std::chrono::steady_clock::now();
   while (!stop) {
@@ -375,9 +378,13 @@ void WorkerNode::Run(const std::atomic<bool>& stop) {
       std::unique_lock<std::mutex> lock(mutex_);
       changed_.wait_for(lock, std::chrono::milliseconds(100),
                         [&] { return (!jobs_.empty() && !health_.halted) || stop.load(); });
-      if (jobs_.empty() && std::chrono::steady_clock::now() - said_hello >= kHelloAgain) {
+      if ((jobs_.empty() || health_.halted) &&
+          std::chrono::steady_clock::now() - said_hello >= kHelloAgain) {
+        const bool halted = health_.halted;
+        const idl::RobotStatus status = WithHealth(last_status_, health_);
         lock.unlock();
         bus_->Publish(hello);
+        if (halted) bus_->Publish(status);
         said_hello = std::chrono::steady_clock::now();
         continue;
       }
