@@ -380,11 +380,11 @@ void WorkerNode::Run(const std::atomic<bool>& stop) {
                         [&] { return (!jobs_.empty() && !health_.halted) || stop.load(); });
       if ((jobs_.empty() || health_.halted) &&
           std::chrono::steady_clock::now() - said_hello >= kHelloAgain) {
-        const bool halted = health_.halted;
-        const idl::RobotStatus status = WithHealth(last_status_, health_);
+        std::optional<idl::RobotStatus> halted;
+        if (health_.halted) halted = WithHealth(last_status_, health_);
         lock.unlock();
         bus_->Publish(hello);
-        if (halted) bus_->Publish(status);
+        if (halted) bus_->Publish(*halted);
         said_hello = std::chrono::steady_clock::now();
         continue;
       }
