@@ -329,9 +329,17 @@ TEST_F(HostileClientTest, ASlowClientHoldingAPlaceIsCutOffAfterTheRequestTime) {
   EXPECT_TRUE(closed_within(silent));
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(took, 5.0);
-  const auto refused = quick->refusals();
-  ASSERT_TRUE(refused.count("idle"));
-  EXPECT_EQ(refused.at("idle"), 1u);  // the slow one; the silent one only idled
+  // Beast's timer closes the socket before the read handler runs and counts the refusal, so
+  // the client can see the close first: wait for the count (bounded), then check it exactly.
+  auto idle_refusals = [&] {
+    const auto all = quick->refusals();
+    const auto it = all.find("idle");
+    return it == all.end() ? uint64_t{0} : it->second;
+  };
+  for (int i = 0; i < 100 && idle_refusals() < 1; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_EQ(idle_refusals(), 1u);  // the slow one; the silent one only idled
   auto r = HttpCall("127.0.0.1", quick->port(), "GET", "/api/snapshot", "", 5.0, Alice());
   ASSERT_TRUE(r.ok()) << r.message();
   EXPECT_EQ(r->status, 200);

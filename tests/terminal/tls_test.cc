@@ -1,6 +1,8 @@
 // The terminal over TLS (required beyond loopback): with a certificate from the lab authority it
 // serves https only; a client that trusts the authority is served, one that trusts another
 // authority or speaks plain http is not.
+#include <chrono>
+#include <thread>
 #include <utility>  // before Boost.Asio 1.74, whose awaitable.hpp uses std::exchange unincluded
 
 #include <gmock/gmock.h>
@@ -78,6 +80,10 @@ TEST(TerminalTlsTest, ServesHttpsToClientsThatTrustItsAuthorityOnly) {
   EXPECT_THAT(untrusted.message(), HasSubstr("certificate verify failed"));
   auto plain = HttpCall("127.0.0.1", port, "GET", "/api/snapshot", "", 5.0, BearerToken(kAlice));
   EXPECT_TRUE(!plain.ok() || plain->status != 200) << "plain http was served";
+  // The client can give up before the server's handshake handler has counted the refusal.
+  for (int i = 0; i < 100 && server->refusals().count("tls") == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   EXPECT_GE(server->refusals().count("tls"), 1u);
   // TLS does not replace the token.
   auto no_token = HttpCall("127.0.0.1", port, "GET", "/api/snapshot", "", 10.0, {}, {true, lab.ca});
