@@ -56,6 +56,16 @@ void Dispatcher::Step(double timeout_s) {
     progress_("worker " + lost->robot_id + " lost while running " + d.job.id +
               (rerun_on_loss_ ? "; it will run again" : ""));
     if (rerun_on_loss_) pending_.push_front(std::move(d));
+  } else if (const auto* returned = std::get_if<JobReturned>(&*event)) {
+    auto it = running_.find(returned->robot_id);
+    if (it == running_.end() || it->second.job.id != returned->job_id) return;
+    Dispatch d = std::move(it->second);
+    running_.erase(it);
+    // Never started, so never interrupted: recorded with the reason, and first to run again.
+    d.job.status = "pending";
+    ledger_.MarkInterrupted(d.job, returned->robot_id, returned->reason);
+    progress_(d.job.id + " back to the jobs to run: " + returned->reason);
+    pending_.push_front(std::move(d));
   }
 }
 

@@ -1,7 +1,8 @@
 // Dispatcher: runs jobs on the fleet's idle workers and keeps the ledger of what becomes of them -
 // the loop that both the experiment runner and the service turn. Add jobs; Step() assigns pending
 // ones to idle workers and handles one fleet event (a finished job is recorded as done; a job whose
-// worker is lost is recorded as interrupted and, with `rerun_on_loss`, queued again at the front).
+// worker is lost is recorded as interrupted and, with `rerun_on_loss`, queued again at the front;
+// a job a halted robot never started is queued again at the front, whatever `rerun_on_loss`).
 // Not thread-safe: its owner turns it.
 #pragma once
 

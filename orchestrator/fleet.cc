@@ -142,16 +142,28 @@ void Fleet::OnLost(const std::string& robot_id) {
 }
 
 void Fleet::OnStatus(const idl::RobotStatus& m) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<JobReturned> returned;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    returned = ApplyStatus(m);
+  }
+  if (returned) {
+    spdlog::warn("robot {} is halted and never started {}: it goes back to the jobs to run",
+                 returned->robot_id, returned->job_id);
+    Cancel(returned->job_id, returned->robot_id, returned->reason);
+  }
+}
+
+std::optional<JobReturned> Fleet::ApplyStatus(const idl::RobotStatus& m) {
   const std::string& robot = m.header.robot_id;
   const std::optional<StatusChange> change =
-      workers_.Report(robot, m.state, m.phase, m.used_s, m.budget_s, m.actions, m.fault);
+      workers_.Report(robot, m.job_id, m.state, m.phase, m.used_s, m.budget_s, m.actions, m.fault);
   if (!change) {
     // Often only early: its announcement may come after it (unannounced_senders.h).
     if (!unannounced_.Hold(robot, clock_.NowNs()))
       refused_.Count("unknown_robot", "status from unknown robot '" + robot + "'");
     RefuseUnannounced();
-    return;
+    return std::nullopt;
   }
   ObserveClock(robot, m.header.stamp_ns, clock_.NowNs());
   if (change->fault) {
@@ -167,6 +179,17 @@ void Fleet::OnStatus(const idl::RobotStatus& m) {
     log_.RobotStateEntered({robot, m.job_id, std::string(core::kRobotStateNames.Name(m.state)),
                             m.phase, clock_.NowNs()});
   }
+  if (m.state != core::RobotState::kHalted) return std::nullopt;
+  const std::optional<std::string> unstarted = workers_.UnstartedJobOf(robot);
+  if (!unstarted) return std::nullopt;
+  JobReturned returned{robot, *unstarted,
+                       "robot " + robot + " is halted (" + m.fault + ") and had not started it"};
+  workers_.ClearJob(robot);
+  (void)jobs_.Finish(returned.job_id);
+  Event("job_returned", robot, returned.job_id, returned.reason);
+  events_.push_back(returned);
+  FleetChanged();
+  return returned;
 }
 
 void Fleet::OnRequest(const idl::GuidanceRequest& m) {

@@ -55,7 +55,16 @@ struct WorkerLost {
   std::string job_id;  // the job it was running, if any
 };
 
-using FleetEvent = std::variant<JobFinished, WorkerLost>;
+// A job given to a robot that reported halted (an emergency stop) without having started it: the
+// orchestrator assigned it before hearing of the stop. The fleet has taken it back (the worker is
+// told to drop it) so that another robot, or this one once released, runs it.
+struct JobReturned {
+  std::string robot_id;
+  std::string job_id;
+  std::string reason;
+};
+
+using FleetEvent = std::variant<JobFinished, WorkerLost, JobReturned>;
 
 class Fleet : public OperatorClient, public FleetView {
  public:
@@ -114,6 +123,9 @@ class Fleet : public OperatorClient, public FleetView {
   void OnAnnouncement(const idl::WorkerAnnouncement& m);
   void OnLost(const std::string& robot_id);
   void OnStatus(const idl::RobotStatus& m);
+  // OnStatus under the lock: records the report; returns the job taken back from a robot that
+  // reports halted before starting it (the caller tells the worker to drop it).
+  std::optional<JobReturned> ApplyStatus(const idl::RobotStatus& m);
   void OnRequest(const idl::GuidanceRequest& m);
   // A robot withdraws its own request (solved on its own, a stale look-ahead); refused for a
   // request it did not ask.

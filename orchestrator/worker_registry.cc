@@ -10,6 +10,7 @@ bool WorkerRegistry::Join(const std::string& robot_id, const std::string& backen
   w.pid = pid;
   w.alive = true;
   w.job_id.clear();
+  unstarted_.erase(robot_id);
   w.state = core::RobotState::kIdle;
   return rejoined;
 }
@@ -27,10 +28,12 @@ std::optional<std::string> WorkerRegistry::Lose(const std::string& robot_id) {
   it->second.alive = false;
   std::string job = std::move(it->second.job_id);
   it->second.job_id.clear();
+  unstarted_.erase(robot_id);
   return job;
 }
 
 std::optional<StatusChange> WorkerRegistry::Report(const std::string& robot_id,
+                                                   const std::string& job_id,
                                                    core::RobotState state, const std::string& phase,
                                                    double used_s, double budget_s, uint32_t actions,
                                                    const std::string& fault) {
@@ -47,6 +50,7 @@ std::optional<StatusChange> WorkerRegistry::Report(const std::string& robot_id,
   w.budget_s = budget_s;
   w.actions = actions;
   w.fault = fault;
+  if (!w.job_id.empty() && job_id == w.job_id) unstarted_.erase(robot_id);
   return change;
 }
 
@@ -67,9 +71,20 @@ std::optional<std::string> WorkerRegistry::JobOf(const std::string& robot_id) co
   return it->second.job_id;
 }
 
+std::optional<std::string> WorkerRegistry::UnstartedJobOf(const std::string& robot_id) const {
+  const std::optional<std::string> job = JobOf(robot_id);
+  if (!job || job->empty() || unstarted_.count(robot_id) == 0) return std::nullopt;
+  return job;
+}
+
 void WorkerRegistry::SetJob(const std::string& robot_id, const std::string& job_id) {
   auto it = workers_.find(robot_id);
-  if (it != workers_.end()) it->second.job_id = job_id;
+  if (it == workers_.end()) return;
+  it->second.job_id = job_id;
+  if (job_id.empty())
+    unstarted_.erase(robot_id);
+  else
+    unstarted_.insert(robot_id);
 }
 
 void WorkerRegistry::ClearJob(const std::string& robot_id) { SetJob(robot_id, ""); }

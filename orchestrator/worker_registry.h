@@ -5,6 +5,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -27,10 +28,12 @@ class WorkerRegistry {
   // The worker is gone: not alive, no job. Returns the job it was running ("" for none), or
   // nullopt when it was unknown or already gone.
   std::optional<std::string> Lose(const std::string& robot_id);
-  // Applies a status report of a known worker; nullopt for an unknown one.
-  std::optional<StatusChange> Report(const std::string& robot_id, core::RobotState state,
-                                     const std::string& phase, double used_s, double budget_s,
-                                     uint32_t actions, const std::string& fault);
+  // Applies a status report of a known worker; nullopt for an unknown one. A report naming the
+  // job the worker was given marks that job started.
+  std::optional<StatusChange> Report(const std::string& robot_id, const std::string& job_id,
+                                     core::RobotState state, const std::string& phase,
+                                     double used_s, double budget_s, uint32_t actions,
+                                     const std::string& fault);
 
   bool IsAlive(const std::string& robot_id) const;
   // Alive as this very worker process (the same backend and pid): its announcement says nothing
@@ -41,6 +44,9 @@ class WorkerRegistry {
   std::optional<int64_t> PidOf(const std::string& robot_id) const;
   // The job `robot_id` runs ("" when idle); nullopt when it is not alive.
   std::optional<std::string> JobOf(const std::string& robot_id) const;
+  // The job `robot_id` was given and has not yet reported running (nullopt when none, or when it
+  // is not alive). A worker holds a job it is given while halted until the stop is released.
+  std::optional<std::string> UnstartedJobOf(const std::string& robot_id) const;
   void SetJob(const std::string& robot_id, const std::string& job_id);
   void ClearJob(const std::string& robot_id);
 
@@ -53,6 +59,7 @@ class WorkerRegistry {
 
  private:
   std::map<std::string, WorkerInfo> workers_;
+  std::set<std::string> unstarted_;  // robots given a job no report of theirs has named yet
 };
 
 }  // namespace gf::orchestrator

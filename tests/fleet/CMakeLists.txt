@@ -4,6 +4,12 @@ gf_add_test(NAME overlap_fleet_tests LABELS integration
   SOURCES overlap_fleet_test.cc ../worker/worker_scenes.cc
   LIBS gf_orchestrator gf_worker nlohmann_json::nlohmann_json)
 
+# A worker whose robot is halted and the Fleet over real DDS on loopback: a job given before the
+# stop was heard is taken back and dropped (seconds).
+gf_add_test(NAME halted_worker_tests LABELS integration
+  SOURCES halted_worker_test.cc ../worker/worker_scenes.cc
+  LIBS gf_orchestrator gf_worker nlohmann_json::nlohmann_json)
+
 # Workers whose wall clocks are an hour ahead and an hour behind the orchestrator's (libfaketime),
 # as real processes over DDS on loopback: a minute or two.
 gf_add_test(NAME clock_skew_tests LABELS integration

@@ -215,9 +215,14 @@ TEST_F(HardwareProcessTest, AWorkerStartedWhileTheStopIsHeldStartsHalted) {
   json robot = RobotUntil([](const json& r) { return r["state"] == "halted"; }, 30.0);
   EXPECT_EQ(robot["state"], "halted") << robot.dump();
   EXPECT_EQ(robot["fault"], "emergency stop on /h1/estop") << robot.dump();
+  // A job given before the orchestrator heard of the stop (the worker's first statuses can go out
+  // before the orchestrator matches it) is taken back at the worker's next halted report.
   std::this_thread::sleep_for(std::chrono::seconds(2));
+  robot = RobotUntil([](const json& r) { return r["job_id"] == ""; }, 10.0);
+  EXPECT_EQ(robot["job_id"], "") << "a halted robot kept a job: " << robot.dump();
+  std::this_thread::sleep_for(std::chrono::seconds(3));
   robot = RobotUntil([](const json&) { return true; }, 5.0);
-  EXPECT_EQ(robot["job_id"], "") << "a halted robot took a job: " << robot.dump();
+  EXPECT_EQ(robot["job_id"], "") << "a halted robot was given a job: " << robot.dump();
   ASSERT_EQ(
       Run("estop-release", {"estop", "--namespace", "h1", "--release", "--domain", domain()}, 30.0),
       0)
@@ -225,6 +230,9 @@ TEST_F(HardwareProcessTest, AWorkerStartedWhileTheStopIsHeldStartsHalted) {
   robot = RobotUntil([](const json& r) { return r["state"] != "halted"; }, 15.0);
   EXPECT_NE(robot["state"], "halted") << robot.dump();
   EXPECT_EQ(robot["fault"], "") << robot.dump();
+  // Released, it runs the job, which was kept.
+  robot = RobotUntil([](const json& r) { return r["job_id"] != ""; }, 15.0);
+  EXPECT_NE(robot["job_id"], "") << "the job was lost: " << robot.dump();
 }
 
 TEST_F(HardwareProcessTest, BadHardwareOptionsAreRefusedWithTheReason) {

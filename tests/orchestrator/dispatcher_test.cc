@@ -106,5 +106,66 @@ TEST_F(DispatcherTest, AMalformedResultInterruptsTheJobWithTheReasonAndResumeRun
   EXPECT_EQ(again[0].attempts, 1);
 }
 
+// A job given to a robot whose emergency stop the orchestrator had not yet heard of: the robot's
+// halted report, naming no job, gives it back; the ledger says why, the worker is told to drop
+// it, and it is the first to run again once the robot is released (even without rerun on loss).
+TEST_F(DispatcherTest, AJobAHaltedRobotNeverStartedRunsAgainOnceItIsReleased) {
+  std::vector<std::string> progress, dropped;
+  robot_->Subscribe([&](const idl::JobCancel& c) { dropped.push_back(c.job_id); });
+  Dispatcher dispatcher(*fleet_, *ledger_, /*rerun_on_loss=*/false,
+                        [&](const std::string& l) { progress.push_back(l); });
+  dispatcher.Add(First());
+  dispatcher.Step(0.0);  // assigns it: the orchestrator has not heard of the stop yet
+  ASSERT_EQ(assigned_, std::vector<std::string>{jobs_[0].id});
+  idl::RobotStatus halted;
+  halted.state = core::RobotState::kHalted;
+  halted.fault = "emergency stop on /h1/estop";
+  ASSERT_TRUE(robot_->Publish(halted).ok());
+  dispatcher.Step(0.0);  // the job comes back
+  EXPECT_EQ(dropped, std::vector<std::string>{jobs_[0].id});
+  EXPECT_EQ(dispatcher.pending(), 1u);
+  EXPECT_EQ(dispatcher.interrupted(), 0);
+  EXPECT_EQ(Status(jobs_[0].id), "pending");
+  auto db = analytics::Database::Open(dir_ / "fleet.db");
+  ASSERT_TRUE(db.ok()) << db.message();
+  auto why = (*db)->Query("SELECT reason FROM job_interruptions WHERE job_id = ?", {jobs_[0].id});
+  ASSERT_TRUE(why.ok()) << why.message();
+  ASSERT_EQ(why->size(), 1u);
+  EXPECT_THAT(analytics::AsText((*why)[0][0]), HasSubstr("halted"));
+  dispatcher.Step(0.0);  // still halted: not given again
+  EXPECT_EQ(assigned_.size(), 1u);
+  ASSERT_TRUE(robot_->Publish(halted).ok());  // its repeat takes back nothing more
+  EXPECT_EQ(dropped.size(), 1u);
+  idl::RobotStatus released;
+  released.state = core::RobotState::kIdle;
+  ASSERT_TRUE(robot_->Publish(released).ok());
+  dispatcher.Step(0.0);
+  EXPECT_EQ(assigned_, (std::vector<std::string>{jobs_[0].id, jobs_[0].id}));
+  EXPECT_EQ(Status(jobs_[0].id), "running");
+}
+
+// A halted report that names the job is of a job that started (the stop cancels it, and its
+// result says so): it is not taken back.
+TEST_F(DispatcherTest, AJobHaltedWhileRunningIsNotTakenBack) {
+  std::vector<std::string> dropped;
+  robot_->Subscribe([&](const idl::JobCancel& c) { dropped.push_back(c.job_id); });
+  Dispatcher dispatcher(*fleet_, *ledger_, false, [](const std::string&) {});
+  dispatcher.Add(First());
+  dispatcher.Step(0.0);
+  idl::RobotStatus planning;
+  planning.job_id = jobs_[0].id;
+  planning.state = core::RobotState::kPlanning;
+  ASSERT_TRUE(robot_->Publish(planning).ok());
+  idl::RobotStatus halted = planning;
+  halted.state = core::RobotState::kHalted;
+  ASSERT_TRUE(robot_->Publish(halted).ok());
+  halted.job_id.clear();  // after its result, which may come later (topics are not ordered)
+  ASSERT_TRUE(robot_->Publish(halted).ok());
+  dispatcher.Step(0.0);
+  EXPECT_TRUE(dropped.empty());
+  EXPECT_EQ(Status(jobs_[0].id), "running");
+  EXPECT_EQ(dispatcher.pending(), 0u);
+}
+
 }  // namespace
 }  // namespace gf::orchestrator

@@ -126,19 +126,29 @@ core::Result<std::unique_ptr<WorkerNode>> WorkerNode::Create(const WorkerOptions
       return;
     }
     std::lock_guard<std::mutex> lock(self->mutex_);
-    if (!self->seen_jobs_.insert(job.job_id).second) return;
+    // A job taken back and given again is a new assignment; the same one delivered again (the
+    // writer's history, after a cut link) is not.
+    if (!self->seen_jobs_.insert(job.job_id + "#" + std::to_string(job.header.seq)).second) return;
     self->jobs_.push_back(job);
     self->changed_.notify_all();
   });
   node->bus_->Subscribe([self, me](const idl::JobCancel& cancel) {
     if (cancel.header.robot_id != me) return;
     std::lock_guard<std::mutex> lock(self->mutex_);
-    if (cancel.job_id == self->job_id_) {
+    if (cancel.job_id == self->job_id_ && cancel.header.stamp_ns >= self->job_assigned_ns_) {
       spdlog::info("{}: job {} cancelled: {}", me, cancel.job_id, cancel.reason);
       self->cancel_reason_ = cancel.reason;
       self->cancel_ = true;
       self->changed_.notify_all();
     }
+    // A job not started yet (held while halted) is dropped: the orchestrator took it back. A
+    // cancel older than the assignment (the writer's history, after a cut link) is not for it.
+    const auto before = self->jobs_.size();
+    std::erase_if(self->jobs_, [&](const idl::JobAssignment& queued) {
+      return queued.job_id == cancel.job_id && cancel.header.stamp_ns >= queued.header.stamp_ns;
+    });
+    if (self->jobs_.size() != before)
+      spdlog::info("{}: job {} dropped before it started: {}", me, cancel.job_id, cancel.reason);
   });
   node->bus_->Subscribe([self, me](const idl::GuidanceAnswer& answer) {
     if (answer.header.robot_id != me) return;
@@ -275,6 +285,7 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_id_ = job.job_id;
+    job_assigned_ns_ = job.header.stamp_ns;
   }
   cancel_ = false;
   {

@@ -75,8 +75,9 @@ class WorkerNode : private guidance::GuidanceChannel {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<idl::JobAssignment> jobs_;
-  std::set<std::string> seen_jobs_;
-  std::string job_id_;  // the job running now (only the job thread writes it)
+  std::set<std::string> seen_jobs_;  // "job#seq" of every assignment taken
+  std::string job_id_;               // the job running now (only the job thread writes it)
+  int64_t job_assigned_ns_ = 0;      // its assignment's stamp: an older cancel is not for it
   std::atomic<bool> cancel_{false};
   std::string cancel_reason_;  // why cancel_ was set (the orchestrator's reason, an e-stop)
   const std::atomic<bool>* stop_ = nullptr;
