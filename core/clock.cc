@@ -1,3 +1,4 @@
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -7,13 +8,27 @@
 
 namespace gf::core {
 
+namespace {
+std::atomic<double> wall_time_scale{1.0};
+}  // namespace
+
 double WallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+             .count() /
+         wall_time_scale.load(std::memory_order_relaxed);
 }
 
 void SleepUntil(double wall_s) {
   const double wait = wall_s - WallSeconds();
-  if (wait > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+  if (wait > 0.0) std::this_thread::sleep_for(RealDuration(wait));
+}
+
+void SetWallTimeScale(double slower) { wall_time_scale = slower >= 1.0 ? slower : 1.0; }
+
+double WallTimeScale() { return wall_time_scale.load(std::memory_order_relaxed); }
+
+std::chrono::duration<double> RealDuration(double wall_s) {
+  return std::chrono::duration<double>(wall_s * WallTimeScale());
 }
 
 int64_t UnixTimeNs() {
