@@ -13,7 +13,9 @@ add_library(gf_orchestrator
   ledger.cc
   live_view.cc
   robot_listing.cc
+  cpu_caps.cc
   local_workers.cc
+  scale_model.cc
   request_router.cc
   running_jobs.cc
   service.cc

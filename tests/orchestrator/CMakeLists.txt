@@ -2,7 +2,7 @@ gf_add_test(NAME orchestrator_tests LABELS unit
   SOURCES clock_offsets_test.cc dispatcher_test.cc experiment_test.cc fleet_test.cc jobs_file_test.cc
           ledger_test.cc
           robot_listing_test.cc
-          time_left_test.cc
+          time_left_test.cc scale_model_test.cc
   LIBS gf_orchestrator)
 
 # Real processes: an orchestrator and its workers over DDS on loopback, recording to SQLite.
