@@ -21,6 +21,7 @@
 #include <cli/report_source.h>
 #include <cli/stop_signal.h>
 #include <cli/terminal_launch.h>
+#include <core/clock.h>
 #include <core/heap_usage.h>
 #include <core/statistics.h>
 #include <hardware/ros_access.h>
@@ -29,6 +30,7 @@
 #include <orchestrator/experiment_runner.h>
 #include <orchestrator/jobs_file.h>
 #include <orchestrator/local_workers.h>
+#include <orchestrator/scale_model.h>
 #include <orchestrator/service.h>
 #include <reports/report_html.h>
 #include <reports/report_json.h>
@@ -149,6 +151,11 @@ void PrintSummary(analytics::JobStore& store, int64_t experiment_id) {
 // the DDS domain, the operator terminal, local workers (unless external), the synthetic operator
 // (unless a person answers).
 struct Session {
+  // A scale model's model time (declared first: everything below holds it); null: real time.
+  std::unique_ptr<core::ScaledClock> model_clock;
+  const core::Clock& clock() const {
+    return model_clock ? static_cast<const core::Clock&>(*model_clock) : core::SystemClock();
+  }
   std::unique_ptr<analytics::Recorder> recorder;
   std::unique_ptr<analytics::SqliteFleetLog> log;
   std::unique_ptr<orchestrator::Ledger> ledger;
@@ -187,8 +194,15 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
                                      const std::vector<orchestrator::RobotSpec>& specs,
                                      const std::string& log_level, uint64_t seed,
                                      double switching_cost_s, const OperatorArgs& op,
-                                     int& exit_code) {
+                                     int& exit_code, const orchestrator::ScaleModel& model = {}) {
   auto session = std::make_unique<Session>();
+  if (model.time_scale > 1.0) {
+    // Every clock of the run slows down together: this process's (the synthetic operator's
+    // thinking, the record) and the workers' (--time-scale).
+    core::SetWallTimeScale(model.time_scale);
+    session->model_clock = std::make_unique<core::ScaledClock>(
+        core::SystemClock(), core::UnixTimeNs(), model.time_scale);
+  }
   auto fail = [&](const std::string& message) {
     fmt::print(stderr, "{}\n", message);
     exit_code = 1;
@@ -197,7 +211,7 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
   auto recorder = analytics::Recorder::Open(db);
   if (!recorder.ok()) return fail(recorder.message());
   session->recorder = std::move(recorder).value();
-  auto ledger = orchestrator::Ledger::Open(db);
+  auto ledger = orchestrator::Ledger::Open(db, session->clock());
   if (!ledger.ok()) return fail(ledger.message());
   session->ledger = std::move(ledger).value();
   operator_queue::QueueOptions queue;
@@ -219,11 +233,12 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
   auto bus = idl::DdsBus::Create(dds.Options("orchestrator"), idl::WireRole::kOrchestrator,
                                  "orchestrator");
   if (!bus.ok()) return fail(bus.message());
-  auto fleet = orchestrator::Fleet::Create(std::move(bus).value(), *session->log,
-                                           core::SystemClock(), queue);
+  auto fleet = orchestrator::Fleet::Create(std::move(bus).value(), *session->log, session->clock(),
+                                           queue, &core::SystemClock());
   if (!fleet.ok()) return fail(fleet.message());
   session->fleet = std::move(fleet).value();
   terminal::TerminalOptions options;
+  options.clock = &session->clock();
   options.reports =
       [db, experiment = op.experiment](const std::string& format) -> core::Result<std::string> {
     reports::ReportQuery query;
@@ -270,7 +285,7 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
   }
   if (workers == "local") {
     auto started = orchestrator::LocalWorkers::Start(robots, specs, dds.Options(), log_level,
-                                                     dds.keystore, seed);
+                                                     dds.keystore, seed, model);
     if (!started.ok()) return fail(started.message());
     session->local.emplace(std::move(started).value());
   }
@@ -342,12 +357,34 @@ int RunExperiment(const RunArgs& args) {
   CatchStopSignals();
   int robots = args.robots;
   for (const auto& c : experiment->conditions) robots = std::max(robots, c.robots);
+  orchestrator::ScaleModel model;
+  if (experiment->robot_cores > 0.0) {
+    if (args.workers != "local") {
+      fmt::print(stderr,
+                 "guidefleet run: a scale model (robot_cores) holds local workers to their share "
+                 "of this machine; drop --workers {}\n",
+                 args.workers);
+      return 2;
+    }
+    const int cores = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
+    auto planned = orchestrator::PlanScaleModel(experiment->robot_cores, robots, cores);
+    if (!planned.ok()) {
+      fmt::print(stderr, "guidefleet run: {}\n", planned.message());
+      return 2;
+    }
+    model = *planned;
+    fmt::print(stderr,
+               "scale model: {} robots of {:g} cores each on {} cores here: each worker is held to "
+               "{:g} cores and every clock of the run goes {:g} times slower than real time; the "
+               "times below and in the record are the modelled fleet's\n",
+               robots, model.robot_cores, cores, model.share_cores, model.time_scale);
+  }
   int exit_code = 0;
   fmt::print(stderr, "{}: {} conditions from {}\n", experiment->name, experiment->conditions.size(),
              experiment->source);
   auto session =
       OpenSession(args.db, args.dds, args.workers, robots, experiment->robots, args.log_level,
-                  experiment->seed, experiment->operator_switching_cost_s, op, exit_code);
+                  experiment->seed, experiment->operator_switching_cost_s, op, exit_code, model);
   if (!session) return exit_code;
   orchestrator::ExperimentRunner runner(*session->fleet, *session->ledger,
                                         [&](const std::string& line) { session->Progress(line); });
@@ -361,6 +398,10 @@ int RunExperiment(const RunArgs& args) {
   fmt::print("{}: {} of {} jobs done in {:.0f} s ({} interrupted){}; recorded to {}\n",
              experiment->name, report->done, report->jobs, report->wall_s, report->interrupted,
              report->stopped ? ", stopped" : "", args.db);
+  if (model.time_scale > 1.0) {
+    fmt::print("scale model: {:.0f} s of the modelled fleet took {:.0f} s of real time here\n",
+               report->wall_s, report->wall_s * model.time_scale);
+  }
   for (const auto& o : session->synthetic) {
     fmt::print("operator {}: {} answers, busy {:.1f} s of {:.1f} s", o->id(), o->answered(),
                o->busy_s(), report->wall_s);

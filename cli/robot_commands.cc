@@ -17,6 +17,7 @@
 #include <cli/dds_args.h>
 #include <cli/positive.h>
 #include <cli/stop_signal.h>
+#include <core/clock.h>
 #include <hardware/ros2_link.h>
 #include <hardware/ros_access.h>
 #include <hardware/topics.h>
@@ -42,6 +43,7 @@ struct WorkerArgs {
   int64_t parent_pid = 0;
   bool lookahead = false;
   bool speculate = false;
+  double time_scale = 1.0;  // a scale model's: its wall clock runs this much slower
   // ros2
   std::string ns;
   std::optional<uint32_t> ros_domain;
@@ -60,6 +62,11 @@ int RunWorker(WorkerArgs args) {
     fmt::print(stderr, "guidefleet worker: --namespace is for --backend ros2\n");
     return 2;
   }
+  if (args.time_scale > 1.0 && args.backend != "sim") {
+    fmt::print(stderr, "guidefleet worker: --time-scale is for simulated robots (a scale model)\n");
+    return 2;
+  }
+  core::SetWallTimeScale(args.time_scale);
   CatchStopSignals();
   worker::node::WorkerOptions options;
   options.robot_id = args.robot_id;
@@ -240,6 +247,12 @@ void RegisterRobotCommands(CLI::App& root, int& exit_code) {
                    "Plan the reach while waiting for an answer, in every job");
   worker
       ->add_option("--parent-pid", w->parent_pid, "Exit when this process (the orchestrator) exits")
+      ->group("");
+  worker
+      ->add_option("--time-scale", w->time_scale,
+                   "A scale model's time: the worker's clock runs this many times slower than real "
+                   "time (its orchestrator passes it; docs/benchmarks.md, \"A core per robot\")")
+      ->check(CLI::Range(1.0, 1000.0))
       ->group("");
   const std::string ros2 = "ros2 backend (docs/hardware.md)";
   worker->add_option("--namespace", w->ns, "The robot's ROS 2 namespace NS: /NS/cmd_vel, ...")

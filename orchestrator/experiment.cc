@@ -271,12 +271,12 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   Experiment x;
   x.source = origin;
   x.text = text;
-  RejectUnknown(
-      root,
-      {"name", "seed", "time_limit_s", "push_time_limit_s", "planner", "budget_clock", "physics",
-       "lookahead", "speculate", "suggest", "fallback_after_s", "reach_first_s", "execution",
-       "repetitions", "max_iterations", "rerun_on_worker_loss", "operator", "condition", "robot"},
-      "", problems);
+  RejectUnknown(root, {"name",        "seed",         "time_limit_s",     "push_time_limit_s",
+                       "planner",     "budget_clock", "physics",          "lookahead",
+                       "speculate",   "suggest",      "fallback_after_s", "reach_first_s",
+                       "execution",   "repetitions",  "max_iterations",   "rerun_on_worker_loss",
+                       "robot_cores", "operator",     "condition",        "robot"},
+                "", problems);
   if (auto name = root["name"].value<std::string>()) {
     x.name = *name;
   } else {
@@ -298,6 +298,9 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
   Read(root, "repetitions", "", x.repetitions, problems, "a positive integer");
   Read(root, "max_iterations", "", x.max_iterations, problems, "a non-negative integer");
   Read(root, "rerun_on_worker_loss", "", x.rerun_on_worker_loss, problems, "true or false");
+  Read(root, "robot_cores", "", x.robot_cores, problems, "a number of cores");
+  if (root.contains("robot_cores") && !(x.robot_cores > 0.0 && x.robot_cores <= 64.0))
+    problems.Add(root.get("robot_cores"), "robot_cores", "must be more than 0 and at most 64");
   if (x.time_limit_s <= 0.0)
     problems.Add(root.get("time_limit_s"), "time_limit_s", "must be positive");
   if (x.push_time_limit_s <= 0.0)
@@ -389,6 +392,9 @@ core::Result<Experiment> ParseExperiment(const std::string& text, const std::str
     }
   }
   ReadRobots(root, x, problems);
+  if (x.robot_cores > 0.0 && !x.robots.empty())
+    problems.Add(root.get("robot_cores"), "robot_cores",
+                 "a scale model is for simulated robots; drop the [[robot]] tables");
   if (!problems.empty()) return core::Status::Error(problems.Join());
   return x;
 }

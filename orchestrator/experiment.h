@@ -58,6 +58,9 @@ struct Experiment {
   int repetitions = 1;
   uint64_t max_iterations = 0;
   bool rerun_on_worker_loss = true;
+  // > 0: a scale model of a fleet whose robots have this many cores each (scale_model.h); 0: the
+  // local workers share this machine freely.
+  double robot_cores = 0.0;
   core::OperatorKind operator_kind = core::OperatorKind::kSynthetic;
   std::string policy = "fifo";
   double operator_switching_cost_s = 0.0;

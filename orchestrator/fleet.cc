@@ -19,8 +19,10 @@ constexpr double kMaxTimeLeft_s = 365.0 * 24 * 3600;
 core::Result<std::unique_ptr<Fleet>> Fleet::Create(std::unique_ptr<idl::Bus> bus,
                                                    analytics::FleetLog& log,
                                                    const core::Clock& clock,
-                                                   const operator_queue::QueueOptions& queue) {
-  std::unique_ptr<Fleet> fleet(new Fleet(log, clock, queue));
+                                                   const operator_queue::QueueOptions& queue,
+                                                   const core::Clock* stamp_clock) {
+  std::unique_ptr<Fleet> fleet(
+      new Fleet(log, clock, queue, stamp_clock != nullptr ? *stamp_clock : clock));
   fleet->bus_ = std::move(bus);
   Fleet* f = fleet.get();
   idl::Bus& b = *fleet->bus_;
@@ -73,7 +75,7 @@ void Fleet::OnAnnouncement(const idl::WorkerAnnouncement& m) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (workers_.AliveAs(robot, m.backend, m.pid)) {  // an idle worker's periodic hello
-      ObserveClock(robot, m.header.stamp_ns, clock_.NowNs());
+      ObserveClock(robot, m.header.stamp_ns, stamp_clock_.NowNs());
       return;
     }
     // Another process speaking for a live robot. Sequence numbers start at a process's start time
@@ -92,7 +94,7 @@ void Fleet::OnAnnouncement(const idl::WorkerAnnouncement& m) {
     const int64_t now = clock_.NowNs();
     clocks_.Forget(robot);
     // Recorded once measured (ObserveClock); one sample is not a measure.
-    (void)clocks_.Observe(robot, m.header.stamp_ns, now);
+    (void)clocks_.Observe(robot, m.header.stamp_ns, stamp_clock_.NowNs());
     log_.WorkerJoined({experiment_id_, robot, m.backend, m.version, m.pid, now});
     if (rejoined) spdlog::info("worker {} rejoined", robot);
     view_.Forget(robot);
@@ -165,7 +167,7 @@ std::optional<JobReturned> Fleet::ApplyStatus(const idl::RobotStatus& m) {
     RefuseUnannounced();
     return std::nullopt;
   }
-  ObserveClock(robot, m.header.stamp_ns, clock_.NowNs());
+  ObserveClock(robot, m.header.stamp_ns, stamp_clock_.NowNs());
   if (change->fault) {
     if (!m.fault.empty()) spdlog::warn("robot {}: {}", robot, m.fault);
     Event(m.fault.empty() ? "robot_fault_cleared" : "robot_fault", robot, m.job_id,

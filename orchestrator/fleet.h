@@ -69,9 +69,13 @@ using FleetEvent = std::variant<JobFinished, WorkerLost, JobReturned>;
 class Fleet : public OperatorClient, public FleetView {
  public:
   // Subscribes to `bus` (not yet started) and starts it. `log` and `clock` must outlive the Fleet.
-  static core::Result<std::unique_ptr<Fleet>> Create(
-      std::unique_ptr<idl::Bus> bus, analytics::FleetLog& log, const core::Clock& clock,
-      const operator_queue::QueueOptions& queue = {});
+  // `stamp_clock`: the clock the bus stamps samples with, which the workers' clock offsets are
+  // measured against; null: `clock` (a scale model's `clock` runs slower than its stamps').
+  static core::Result<std::unique_ptr<Fleet>> Create(std::unique_ptr<idl::Bus> bus,
+                                                     analytics::FleetLog& log,
+                                                     const core::Clock& clock,
+                                                     const operator_queue::QueueOptions& queue = {},
+                                                     const core::Clock* stamp_clock = nullptr);
   ~Fleet() override;
 
   void SetExperiment(int64_t experiment_id);
@@ -118,8 +122,8 @@ class Fleet : public OperatorClient, public FleetView {
 
  private:
   Fleet(analytics::FleetLog& log, const core::Clock& clock,
-        const operator_queue::QueueOptions& queue)
-      : log_(log), clock_(clock), router_(log, queue) {}
+        const operator_queue::QueueOptions& queue, const core::Clock& stamp_clock)
+      : log_(log), clock_(clock), stamp_clock_(stamp_clock), router_(log, queue) {}
   void OnAnnouncement(const idl::WorkerAnnouncement& m);
   void OnLost(const std::string& robot_id);
   void OnStatus(const idl::RobotStatus& m);
@@ -148,6 +152,7 @@ class Fleet : public OperatorClient, public FleetView {
 
   analytics::FleetLog& log_;
   const core::Clock& clock_;
+  const core::Clock& stamp_clock_;  // the bus's stamps' (Create)
   std::unique_ptr<idl::Bus> bus_;
   std::mutex mutex_;
   std::condition_variable changed_;  // any change (queue or fleet)

@@ -38,12 +38,25 @@ core::Status LocalWorkers::Spawn(std::vector<std::string> args) {
 core::Result<LocalWorkers> LocalWorkers::Start(int count, const std::vector<RobotSpec>& specs,
                                                const idl::DdsOptions& dds,
                                                const std::string& log_level,
-                                               const std::string& keystore, uint64_t seed) {
+                                               const std::string& keystore, uint64_t seed,
+                                               const ScaleModel& model) {
+  if (model.on()) {
+    for (const RobotSpec& s : specs) {
+      if (s.backend == "ros2")
+        return core::Status::Error("a scale model (robot_cores) is for simulated robots; " + s.id +
+                                   " is a ros2 robot");
+    }
+  }
   char exe[PATH_MAX] = {};
   const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
   if (n <= 0) return core::Status::Error("cannot find this program's path to start workers");
   LocalWorkers workers;
   workers.exe_ = exe;
+  if (model.on()) {
+    auto caps = CpuCaps::Create();
+    if (!caps.ok()) return caps.status();
+    workers.caps_.emplace(std::move(caps).value());
+  }
   std::vector<std::string> common = {"--domain", std::to_string(dds.domain_id), "--parent-pid",
                                      std::to_string(getpid())};
   if (!dds.config_file.empty()) {
@@ -65,6 +78,8 @@ core::Result<LocalWorkers> LocalWorkers::Start(int count, const std::vector<Robo
     }
     std::vector<std::string> worker = {"worker", "--robot-id", id};
     if (!keystore.empty()) worker.insert(worker.end(), {"--security", keystore});
+    if (model.time_scale > 1.0)
+      worker.insert(worker.end(), {"--time-scale", fmt::format("{}", model.time_scale)});
     if (spec.backend == "ros2") {
       worker.insert(worker.end(), {"--backend", "ros2", "--namespace", spec.ns});
       if (spec.twin) {
@@ -98,6 +113,14 @@ core::Result<LocalWorkers> LocalWorkers::Start(int count, const std::vector<Robo
     if (core::Status s = workers.Spawn(with(worker)); !s.ok()) {
       workers.Stop(0.0);
       return s;
+    }
+    // Capped a few milliseconds after it starts: long before its first job.
+    if (workers.caps_) {
+      if (core::Status s = workers.caps_->Cap(workers.pids_.back(), id, model.share_cores);
+          !s.ok()) {
+        workers.Stop(0.0);
+        return s;
+      }
     }
     workers.ids_.push_back(id);
   }

@@ -4,6 +4,7 @@
 // (`guidefleet twin`) standing in for the robot and its motion capture.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,9 @@
 
 #include <core/status.h>
 #include <idl/dds_bus.h>
+#include <orchestrator/cpu_caps.h>
 #include <orchestrator/robot_spec.h>
+#include <orchestrator/scale_model.h>
 
 namespace gf::orchestrator {
 
@@ -21,10 +24,12 @@ class LocalWorkers {
   // `log_level` is passed on; a non-empty `keystore` (a DDS Security keystore folder,
   // security/keystore.h) is passed to each worker and twin as --security, so that robot rK speaks
   // as the participant rK of it (its ROS 2 link as link-NS, its twin as ros-NS); twin k is seeded
-  // with `seed` + k.
+  // with `seed` + k. With a scale `model` (simulated robots only), each worker is held to the
+  // model's share of the CPU and its clock slowed by the model's time scale (scale_model.h).
   static core::Result<LocalWorkers> Start(int count, const std::vector<RobotSpec>& specs,
                                           const idl::DdsOptions& dds, const std::string& log_level,
-                                          const std::string& keystore = "", uint64_t seed = 1);
+                                          const std::string& keystore = "", uint64_t seed = 1,
+                                          const ScaleModel& model = {});
   LocalWorkers(LocalWorkers&&) = default;
   ~LocalWorkers();
 
@@ -39,6 +44,7 @@ class LocalWorkers {
   std::string exe_;
   std::vector<pid_t> pids_;  // workers and twins
   std::vector<std::string> ids_;
+  std::optional<CpuCaps> caps_;  // a scale model's; destroyed after Stop() has reaped the workers
 };
 
 }  // namespace gf::orchestrator

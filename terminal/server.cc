@@ -254,6 +254,7 @@ class Server final : public TerminalServer {
   std::atomic<int> connections_{0};
   std::function<core::Result<std::string>(const std::string&)> reports_;
   std::function<nlohmann::json()> health_;
+  const core::Clock* clock_ = &core::SystemClock();  // the fleet's (TerminalOptions::clock)
   std::set<std::shared_ptr<PageSession>> sessions_;
   std::mutex pages_mutex_;
   std::vector<std::shared_ptr<PageState>> pages_;  // guarded by pages_mutex_
@@ -603,6 +604,7 @@ core::Status Server::Listen(const TerminalOptions& options) {
   page_idle_time_ = Duration(options.page_idle_timeout_s);
   reports_ = options.reports;
   health_ = options.health;
+  if (options.clock != nullptr) clock_ = options.clock;
   rules_.tokens = options.tokens;
   rules_.port = port_;
   rules_.tls = tls_.has_value();
@@ -707,7 +709,7 @@ void Server::SendFrame(PageState& page, const operator_queue::QueueView& queue,
   std::optional<orchestrator::RobotPage> robots;
   if (with_robots) robots = view_.Page(query);
   auto frame = std::make_shared<const std::string>(JsonText(Snapshot(
-      {queue, robots ? &*robots : nullptr, query, policy, core::UnixTimeNs()}, &page.memory)));
+      {queue, robots ? &*robots : nullptr, query, policy, clock_->NowNs()}, &page.memory)));
   ++frames_sent_;
   for (uint64_t seen = frame_bytes_max_.load();
        frame->size() > seen && !frame_bytes_max_.compare_exchange_weak(seen, frame->size());) {
@@ -813,7 +815,7 @@ core::Result<std::string> Server::HttpSnapshot(std::string_view target) {
   const operator_queue::QueueView queue = client_.Queue(query);
   const orchestrator::RobotPage page = view_.Page(robot_query);
   return JsonText(
-      Snapshot({queue, &page, robot_query, client_.policy(), core::UnixTimeNs()}, nullptr));
+      Snapshot({queue, &page, robot_query, client_.policy(), clock_->NowNs()}, nullptr));
 }
 
 std::string Server::Health() {

@@ -26,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <core/clock.h>
 #include <core/status.h>
 #include <orchestrator/fleet_view.h>
 #include <orchestrator/operator_client.h>
@@ -56,6 +57,9 @@ struct TerminalOptions {
   // The fleet's figures for GET /api/health (the recorder's backlog, the wire's counts); the
   // terminal adds its own under "terminal". None if unset.
   std::function<nlohmann::json()> health;
+  // The fleet's clock, which its requests' times are on (a scale model's runs slower); null: the
+  // system clock. Must outlive the server.
+  const core::Clock* clock = nullptr;
 };
 
 class TerminalServer {

@@ -72,6 +72,31 @@ TEST(ExperimentTest, OverlapOptionsAreReadPerConditionAndInherited) {
   EXPECT_NE(bad.message().find("condition[0].lookahead"), std::string::npos) << bad.message();
 }
 
+// `robot_cores`: a scale model of robots with that many cores each (scale_model.h); off unless
+// given, refused when not a positive number of cores or beside ros2 robots.
+TEST(ExperimentTest, RobotCoresAskForAScaleModelOfSimulatedRobots) {
+  const std::string conditions = "[[condition]]\nname = \"a\"\nscenes = \"builtin:paper-s1\"\n";
+  const auto off = ParseExperiment("name = \"x\"\n" + conditions, "x.toml", "/tmp");
+  ASSERT_TRUE(off.ok()) << off.message();
+  EXPECT_EQ(off->robot_cores, 0.0);
+  const auto one =
+      ParseExperiment("name = \"x\"\nrobot_cores = 1\n" + conditions, "x.toml", "/tmp");
+  ASSERT_TRUE(one.ok()) << one.message();
+  EXPECT_EQ(one->robot_cores, 1.0);
+  for (const char* bad : {"0", "-1", "65", "\"one\""}) {
+    const auto refused = ParseExperiment(
+        "name = \"x\"\nrobot_cores = " + std::string(bad) + "\n" + conditions, "x.toml", "/tmp");
+    ASSERT_FALSE(refused.ok()) << bad;
+    EXPECT_THAT(refused.message(), HasSubstr("robot_cores")) << bad;
+  }
+  const auto ros2 =
+      ParseExperiment("name = \"x\"\nrobot_cores = 1\n" + conditions +
+                          "[[robot]]\nid = \"r1\"\nbackend = \"ros2\"\nnamespace = \"h1\"\n",
+                      "x.toml", "/tmp");
+  ASSERT_FALSE(ros2.ok());
+  EXPECT_THAT(ros2.message(), HasSubstr("a scale model is for simulated robots")) << ros2.message();
+}
+
 TEST(ExperimentTest, ParallelScenesAreDealtIntoGroupsOfFour) {
   const auto x = LoadExperiment(kExperiments / "paper-parallel.toml");
   ASSERT_TRUE(x.ok()) << x.message();

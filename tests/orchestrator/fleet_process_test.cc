@@ -1,7 +1,11 @@
 // The fleet as it runs: `guidefleet run` with its worker processes over DDS on loopback, recording
 // to a real SQLite file; workers and the orchestrator killed with SIGKILL.
+#include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <thread>
 
@@ -259,6 +263,62 @@ TEST_F(FleetProcessTest, ResumingAfterTheOrchestratorIsKilledRepeatsNoCompletedJ
   }
   auto status = d.Query("SELECT status FROM experiments");
   EXPECT_EQ(AsText((*status)[0][0]), "finished");
+}
+
+// A scale model (`robot_cores`): two robots of 2 cores each on this machine. While it runs, each
+// worker is in a cgroup of its own held to its share; the record is in model time (the run's
+// recorded span times the time scale is the real time it took, less the start); every result says
+// its time scale; the cgroups are gone when it ends.
+TEST_F(FleetProcessTest, AScaleModelHoldsEachWorkerToItsShareAndRecordsModelTime) {
+  const int cores = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
+  const double share = std::min(2.0, cores / 2.0);
+  const double scale = 2.0 / share;
+  const std::string scenes = std::string(GUIDEFLEET_SOURCE_DIR) + "/scenes/quick/";
+  const fs::path file = dir_ / "scale.toml";
+  std::ofstream(file) << "name = \"scale\"\nseed = 3\ntime_limit_s = 20\npush_time_limit_s = 5\n"
+                         "budget_clock = \"wall\"\nrobot_cores = 2\n[operator]\nkind = "
+                         "\"synthetic\"\n[[condition]]\nname = \"pair\"\nrobots = 2\n"
+                         "guidance = \"operator\"\nscenes = [\""
+                      << scenes << "quick-1.json\", \"" << scenes << "quick-2.json\"]\n";
+  const auto started = Clock::now();
+  pid_ = Start({"run", file.string()});
+  const std::string name = "guidefleet-" + std::to_string(pid_);
+  const fs::path v1 = fs::path("/sys/fs/cgroup/cpu") / name, v2 = fs::path("/sys/fs/cgroup") / name;
+  // The quota of r2's cgroup, once set (its first number; "-1" or "max" before: unlimited).
+  auto quota_us = [&]() -> long long {
+    std::string text = testing::ReadFile((v1 / "r2" / "cpu.cfs_quota_us").string());
+    if (text.empty()) text = testing::ReadFile((v2 / "r2" / "cpu.max").string());
+    return text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) ? 0
+                                                                              : std::stoll(text);
+  };
+  long long quota = 0;
+  for (int i = 0; i < 300 && quota == 0; ++i) {
+    const std::string said = testing::ReadFile((dir_ / "stderr").string());
+    if (said.find("no cgroup cpu controller") != std::string::npos ||
+        said.find("cannot make the cgroup") != std::string::npos)
+      GTEST_SKIP() << said;
+    quota = quota_us();
+    if (quota == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_EQ(quota, std::llround(share * 100'000));
+  ASSERT_EQ(Wait(pid_, 400.0), 0) << "see " << (dir_ / "stderr");
+  const double real_s = std::chrono::duration<double>(Clock::now() - started).count();
+  EXPECT_FALSE(fs::exists(v1) || fs::exists(v2)) << "its cgroups were left behind";
+  EXPECT_NE(testing::ReadFile((dir_ / "stderr").string()).find("scale model: 2 robots of 2 cores"),
+            std::string::npos);
+  auto db = analytics::Database::Open(db_);
+  ASSERT_TRUE(db.ok());
+  analytics::Database& d = **db;
+  EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM jobs WHERE status = 'done'"), 2);
+  auto span = d.Query("SELECT finished_ns - started_ns FROM experiments");
+  ASSERT_TRUE(span.ok() && span->size() == 1u);
+  const double model_s = static_cast<double>(AsInt((*span)[0][0])) * 1e-9;
+  EXPECT_LE(model_s * scale, real_s + 0.5) << model_s << " s recorded, " << real_s << " s real";
+  EXPECT_GE(model_s * scale, 0.6 * real_s) << model_s << " s recorded, " << real_s << " s real";
+  const std::string scaled =
+      scale > 1.0 ? "json_extract(result_json, '$.time_scale') = " + std::to_string(scale)
+                  : "json_extract(result_json, '$.time_scale') IS NULL";
+  EXPECT_EQ(Count(d, "SELECT COUNT(*) FROM job_results WHERE " + scaled), 2);
 }
 
 TEST_F(FleetProcessTest, ServeRunsSubmittedJobsAndStopsCleanlyOnCtrlC) {

@@ -130,7 +130,10 @@ struct RunResult {
   PhaseTimes phases;
   double wall_time_s = 0.0;
   double idle_time_s = 0.0;  // waiting for an operator's answer (wall clock): waiting.waiting_s
-  bool lookahead = false;    // the options it ran with
+  // > 1 in a scale model (core::SetWallTimeScale): every wall-clock figure is model time, this many
+  // times shorter than the real time it took.
+  double time_scale = 1.0;
+  bool lookahead = false;  // the options it ran with
   bool speculate = false;
   bool suggest = false;        // its requests carried suggestions (set by whoever made the source)
   double reach_first_s = 0.0;  // the reach tried first for up to this long; 0: not tried

@@ -64,6 +64,7 @@ std::string RunResultJson(const RunResult& r, const core::Scene& scene, int inde
                    {"reach_s", r.phases.reach_s}};
   doc["wall_time_s"] = r.wall_time_s;
   doc["idle_time_s"] = r.idle_time_s;
+  if (r.time_scale > 1.0) doc["time_scale"] = r.time_scale;
   // Where the robot's time went, and how its requests went (docs/metrics.md).
   const guidance::WaitAccount& w = r.waiting;
   doc["overlap"] = {{"lookahead", r.lookahead}, {"speculate", r.speculate}, {"suggest", r.suggest}};

@@ -241,7 +241,8 @@ std::string WorkerNode::Send(const guidance::Observation& observation,
 
 guidance::GuidanceChannel::Reply WorkerNode::Wait(const std::string& request_id, double timeout_s,
                                                   const std::atomic<bool>* not_needed) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  // `timeout_s` is on WallSeconds() (model time in a scale model): its real length is longer.
+  const auto deadline = std::chrono::steady_clock::now() + core::RealDuration(timeout_s);
   std::unique_lock<std::mutex> lock(mutex_);
   Reply reply;
   while (true) {
@@ -348,6 +349,7 @@ void WorkerNode::RunJob(const idl::JobAssignment& job) {
     JobObserver observer(*this, scene, remote);
     grtc::RunResult result = grtc::RunGrtc(**model, *source, o, &observer);
     result.suggest = suggester != nullptr;
+    result.time_scale = core::WallTimeScale();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (result.failure == grtc::RunFailure::kCancelled && !cancel_reason_.empty() &&
