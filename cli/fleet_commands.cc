@@ -239,10 +239,11 @@ std::unique_ptr<Session> OpenSession(const std::string& db, const DdsArgs& dds,
   session->fleet = std::move(fleet).value();
   terminal::TerminalOptions options;
   options.clock = &session->clock();
-  options.reports =
-      [db, experiment = op.experiment](const std::string& format) -> core::Result<std::string> {
+  options.reports = [db, experiment = op.experiment, clock = &session->clock()](
+                        const std::string& format) -> core::Result<std::string> {
     reports::ReportQuery query;
     query.experiment = experiment;
+    query.now_ns = clock->NowNs();
     auto report = BuildReportFrom(db, query);
     if (!report.ok()) return report.status();
     return format == "json" ? reports::ReportJson(*report).dump(2) + "\n"
@@ -374,10 +375,11 @@ int RunExperiment(const RunArgs& args) {
     }
     model = *planned;
     fmt::print(stderr,
-               "scale model: {} robots of {:g} cores each on {} cores here: each worker is held to "
+               "scale model: {} robots with {:g} {} each on {} cores here: each worker is held to "
                "{:g} cores and every clock of the run goes {:g} times slower than real time; the "
                "times below and in the record are the modelled fleet's\n",
-               robots, model.robot_cores, cores, model.share_cores, model.time_scale);
+               robots, model.robot_cores, model.robot_cores == 1.0 ? "core" : "cores", cores,
+               model.share_cores, model.time_scale);
   }
   int exit_code = 0;
   fmt::print(stderr, "{}: {} conditions from {}\n", experiment->name, experiment->conditions.size(),

@@ -544,7 +544,7 @@ core::Result<Report> BuildReport(analytics::Database& db, const ReportQuery& que
   }
   for (const analytics::ExperimentName& e : *experiments)
     report.experiments.push_back(e.name + " #" + std::to_string(e.id));
-  const int64_t now = core::UnixTimeNs();
+  const int64_t now = query.now_ns != 0 ? query.now_ns : core::UnixTimeNs();
   auto runs = LoadRuns(reader, selection);
   if (!runs.ok()) return runs.status();
   if (core::Status s = AddConditions(reader, selection, *runs, report); !s.ok()) return s;

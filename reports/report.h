@@ -215,6 +215,9 @@ struct ReportQuery {
   std::string condition;   // empty: every condition
   std::string compare_a, compare_b;
   int max_timelines = 8;
+  // Now on the record's clock, where intervals still open end (a live report); 0: the system
+  // clock's now (a scale model's record runs slower than it).
+  int64_t now_ns = 0;
 };
 
 // Refused with the reason when the database cannot be read or a named experiment, condition or

@@ -304,8 +304,9 @@ TEST_F(FleetProcessTest, AScaleModelHoldsEachWorkerToItsShareAndRecordsModelTime
   ASSERT_EQ(Wait(pid_, 400.0), 0) << "see " << (dir_ / "stderr");
   const double real_s = std::chrono::duration<double>(Clock::now() - started).count();
   EXPECT_FALSE(fs::exists(v1) || fs::exists(v2)) << "its cgroups were left behind";
-  EXPECT_NE(testing::ReadFile((dir_ / "stderr").string()).find("scale model: 2 robots of 2 cores"),
-            std::string::npos);
+  EXPECT_NE(
+      testing::ReadFile((dir_ / "stderr").string()).find("scale model: 2 robots with 2 cores each"),
+      std::string::npos);
   auto db = analytics::Database::Open(db_);
   ASSERT_TRUE(db.ok());
   analytics::Database& d = **db;
