@@ -68,8 +68,7 @@ core::Result<CpuCaps> CpuCaps::Create() {
   } else {
     return core::Status::Error(
         "no cgroup cpu controller here (neither /sys/fs/cgroup/cpu nor cgroup v2 with cpu): a "
-        "scale "
-        "model cannot hold each worker to its share of the CPU");
+        "scale model cannot hold each worker to its share of the CPU");
   }
   RemoveAbandoned(root);
   const fs::path folder = root / ("guidefleet-" + std::to_string(getpid()));
@@ -81,13 +80,11 @@ core::Result<CpuCaps> CpuCaps::Create() {
   }
   if (v2) {
     // The controller must be enabled for the children of the root and of our folder.
-    if (core::Status s = Write(root / "cgroup.subtree_control", "+cpu"); !s.ok()) {
-      (void)rmdir(folder.c_str());
-      return s;
-    }
-    if (core::Status s = Write(folder / "cgroup.subtree_control", "+cpu"); !s.ok()) {
-      (void)rmdir(folder.c_str());
-      return s;
+    for (const fs::path& parent : {root, folder}) {
+      if (core::Status s = Write(parent / "cgroup.subtree_control", "+cpu"); !s.ok()) {
+        (void)rmdir(folder.c_str());
+        return s;
+      }
     }
   }
   return CpuCaps(folder, v2);
