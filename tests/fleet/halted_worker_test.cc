@@ -13,8 +13,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <tests/support/dds_domain.h>
-#include <tests/support/recording_fleet_log.h>
 
 #include <idl/dds_bus.h>
 #include <orchestrator/fleet.h>
@@ -22,6 +20,7 @@
 #include <worker/node/worker_node.h>
 
 #include "../worker/worker_scenes.h"
+#include "fleet_with_worker.h"
 
 namespace gf {
 namespace {
@@ -52,33 +51,14 @@ class SwitchedRobot : public worker::node::RobotProvider {
   std::atomic<int> jobs_{0};
 };
 
-class HaltedWorkerTest : public ::testing::Test {
+class HaltedWorkerTest : public ::testing::Test, protected gf::testing::FleetWithWorker {
  protected:
   void SetUp() override {
     robot_.Set({true, "emergency stop on /h1/estop"});
-    const idl::DdsOptions dds{gf::testing::ExclusiveDomain(), ""};
-    auto bus = idl::DdsBus::Create(dds, idl::WireRole::kOrchestrator, "orchestrator");
-    ASSERT_TRUE(bus.ok()) << bus.message();
-    auto fleet = orchestrator::Fleet::Create(std::move(bus).value(), log_, core::SystemClock());
-    ASSERT_TRUE(fleet.ok()) << fleet.message();
-    fleet_ = std::move(fleet).value();
-    auto worker_bus = idl::DdsBus::Create(dds, idl::WireRole::kRobot, "r1");
-    ASSERT_TRUE(worker_bus.ok()) << worker_bus.message();
-    auto node = worker::node::WorkerNode::Create({"r1", &robot_}, std::move(worker_bus).value(),
-                                                 core::SystemClock());
-    ASSERT_TRUE(node.ok()) << node.message();
-    node_ = std::move(node).value();
-    worker_ = std::thread([this] { node_->Run(stop_); });
-    ASSERT_TRUE(fleet_->WaitForWorkers(1, 30.0, stop_));
+    ASSERT_TRUE(StartFleetAndWorker(&robot_));
   }
 
-  void TearDown() override {
-    if (fleet_) fleet_->BeginShutdown();
-    stop_ = true;
-    if (worker_.joinable()) worker_.join();
-    node_.reset();
-    fleet_.reset();
-  }
+  void TearDown() override { StopFleetAndWorker(); }
 
   // r1 as the fleet last heard it, once `ok` holds or `timeout_s` has passed.
   orchestrator::WorkerInfo WorkerUntil(
@@ -105,11 +85,6 @@ class HaltedWorkerTest : public ::testing::Test {
   }
 
   SwitchedRobot robot_;
-  gf::testing::RecordingFleetLog log_;
-  std::unique_ptr<orchestrator::Fleet> fleet_;
-  std::unique_ptr<worker::node::WorkerNode> node_;
-  std::atomic<bool> stop_{false};
-  std::thread worker_;
 };
 
 TEST_F(HaltedWorkerTest, AJobGivenBeforeTheStopWasHeardIsTakenBackAndRunsWhenGivenAgain) {

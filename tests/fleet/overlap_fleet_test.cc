@@ -11,8 +11,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <tests/support/dds_domain.h>
-#include <tests/support/recording_fleet_log.h>
 
 #include <idl/dds_bus.h>
 #include <orchestrator/automatic_operator.h>
@@ -23,6 +21,7 @@
 #include <worker/node/worker_node.h>
 
 #include "../worker/worker_scenes.h"
+#include "fleet_with_worker.h"
 
 namespace gf {
 namespace {
@@ -30,34 +29,13 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-class OverlapFleetTest : public ::testing::Test {
+class OverlapFleetTest : public ::testing::Test, protected gf::testing::FleetWithWorker {
  protected:
-  void SetUp() override {
-    const idl::DdsOptions dds{gf::testing::ExclusiveDomain(), ""};
-    auto bus = idl::DdsBus::Create(dds, idl::WireRole::kOrchestrator, "orchestrator");
-    ASSERT_TRUE(bus.ok()) << bus.message();
-    orchestrator_bus_ = bus->get();
-    auto fleet = orchestrator::Fleet::Create(std::move(bus).value(), log_, core::SystemClock());
-    ASSERT_TRUE(fleet.ok()) << fleet.message();
-    fleet_ = std::move(fleet).value();
-    auto worker_bus = idl::DdsBus::Create(dds, idl::WireRole::kRobot, "r1");
-    ASSERT_TRUE(worker_bus.ok()) << worker_bus.message();
-    worker_bus_ = worker_bus->get();
-    auto node = worker::node::WorkerNode::Create({"r1", nullptr}, std::move(worker_bus).value(),
-                                                 core::SystemClock());
-    ASSERT_TRUE(node.ok()) << node.message();
-    node_ = std::move(node).value();
-    worker_ = std::thread([this] { node_->Run(stop_); });
-    ASSERT_TRUE(fleet_->WaitForWorkers(1, 30.0, stop_));
-  }
+  void SetUp() override { ASSERT_TRUE(StartFleetAndWorker(nullptr)); }
 
   void TearDown() override {
     operator_.reset();
-    fleet_->BeginShutdown();
-    stop_ = true;
-    if (worker_.joinable()) worker_.join();
-    node_.reset();
-    fleet_.reset();
+    StopFleetAndWorker();
   }
 
   // An operator that answers each request with `script(request, observation)`: at once, or for a
@@ -115,14 +93,7 @@ class OverlapFleetTest : public ::testing::Test {
   static orchestrator::OperatorAnswer PushO1() { return {false, "o1", 1.50, 0.20}; }
   static orchestrator::OperatorAnswer Reach() { return {true, "", 0.0, 0.0}; }
 
-  gf::testing::RecordingFleetLog log_;
-  std::unique_ptr<orchestrator::Fleet> fleet_;
-  std::unique_ptr<worker::node::WorkerNode> node_;
-  idl::Bus* orchestrator_bus_ = nullptr;  // owned by fleet_
-  idl::Bus* worker_bus_ = nullptr;        // owned by node_
   std::unique_ptr<orchestrator::AutomaticOperator> operator_;
-  std::atomic<bool> stop_{false};
-  std::thread worker_;
 };
 
 TEST_F(OverlapFleetTest, ALookAheadAnswerThatArrivesBeforeTheRobotNeedsItIsUsed) {
